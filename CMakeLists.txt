@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarmsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet: float rays are millimetres off for 0.15 m IR rays
+# (shared notes). The define and the libraries must match; a test checks it.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/swarmsim/version.h)
+
+# Library targets mirror the data flow: behaviours link only the control API,
+# so a stray Bullet include in a controller fails the build.
+add_subdirectory(src/common)
+add_subdirectory(src/control)
+add_subdirectory(src/world)
+add_subdirectory(src/robots)
+add_subdirectory(src/behaviours)
+add_subdirectory(src/scenario)
+add_subdirectory(src/simulation)
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

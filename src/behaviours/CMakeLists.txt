@@ -1,0 +1,7 @@
+# Controllers and switching rules: readings in, commands out. Links the
+# control API only; a Bullet or world include here fails the build.
+add_library(swarmsim_behaviours
+  builtin_controllers.cpp
+)
+target_include_directories(swarmsim_behaviours PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swarmsim_behaviours PUBLIC swarmsim_control)

@@ -1,0 +1,28 @@
+#pragma once
+#include <cstdint>
+#include <string_view>
+#include <optional>
+
+namespace swarmsim {
+
+// An LED or blob colour. Off (all zero) is what an unlit LED shows.
+struct Colour {
+  std::uint8_t r = 0, g = 0, b = 0;
+  constexpr bool isOff() const { return r == 0 && g == 0 && b == 0; }
+  friend constexpr bool operator==(Colour, Colour) = default;
+};
+
+namespace colours {
+inline constexpr Colour off{0, 0, 0};
+inline constexpr Colour red{255, 0, 0};
+inline constexpr Colour green{0, 255, 0};
+inline constexpr Colour blue{0, 0, 255};
+inline constexpr Colour yellow{255, 255, 0};
+inline constexpr Colour white{255, 255, 255};
+}  // namespace colours
+
+// Parses a colour name ("red", "green", "blue", "yellow", "white", "off").
+std::optional<Colour> colourFromName(std::string_view name);
+std::string_view colourName(Colour c);  // "rgb" triple name if not a named colour
+
+}  // namespace swarmsim

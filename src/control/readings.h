@@ -1,0 +1,84 @@
+#pragma once
+// The robot's side of the controller API: what sensors report and what
+// actuators accept, as plain values. Nothing here knows about the simulator,
+// so the same controller source can be compiled against a real robot's
+// drivers that fill these structs. Angles are radians, counter-clockwise,
+// 0 = the robot's front; distances are metres.
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "control/colour.h"
+
+namespace swarmsim {
+
+// One IR proximity sensor. value in [0, 1]: 0 = nothing within range,
+// rising linearly to 1 at contact (value = 1 - d / range, d from the body).
+struct ProximityReading {
+  double angle;
+  double value;
+};
+
+// One ambient light sensor. value >= 0, 0 when no light is within range or
+// the light is behind the sensor (see docs/sensors.md for the curve).
+struct LightReading {
+  double angle;
+  double value;
+};
+
+// One ground sensor under the base: the grey level of the floor under it,
+// in [0, 1] (0 black, 1 white).
+struct GroundReading {
+  double value;
+};
+
+// A coloured LED seen by the omnidirectional camera.
+struct CameraBlob {
+  Colour colour;
+  double angle;
+  double distance;
+};
+
+inline constexpr std::size_t kMessageBytes = 10;
+using Message = std::array<std::uint8_t, kMessageBytes>;
+
+// A range-and-bearing packet from a robot in line of sight.
+struct RangeAndBearingPacket {
+  double range;
+  double bearing;
+  Message data;
+};
+
+// Everything a controller may read in one control step. A span is empty when
+// the robot has no such sensor.
+struct Readings {
+  std::span<const ProximityReading> proximity;
+  std::span<const LightReading> light;
+  std::span<const GroundReading> ground;
+  std::span<const CameraBlob> camera;
+  std::span<const RangeAndBearingPacket> range_and_bearing;
+  bool carrying_prey = false;  // the prey holder's own sensor
+};
+
+// How the prey holder should act this step (prey is an object the robot
+// carries; see docs/scenario.md "Prey").
+enum class PreyIntent : std::uint8_t {
+  hold,     // keep what is carried, take nothing
+  grab,     // take prey: from a source zone under the robot, or from a
+            // touching robot that offers it
+  release,  // offer carried prey: dropped if over a nest, else handed to a
+            // touching robot that grabs
+};
+
+// Everything a controller may command in one control step. Commands are
+// buffered: they take effect after every robot has decided.
+struct Commands {
+  double left_wheel_speed = 0.0;   // m/s at the rim, capped by the model
+  double right_wheel_speed = 0.0;  // m/s at the rim, capped by the model
+  Colour leds = colours::off;      // the whole LED ring
+  PreyIntent prey = PreyIntent::hold;
+  bool send_message = false;       // range and bearing: broadcast `message`
+  Message message{};
+};
+
+}  // namespace swarmsim

@@ -1,0 +1,67 @@
+#pragma once
+// Explicit, self-describing registration: each controller, sensor or
+// actuator type registers by name with its parameter schema and a one-line
+// description. Names are resolved while a world is built (unknown names are
+// errors that list the valid ones); `swarmsim list` prints every registry.
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "control/params.h"
+
+namespace swarmsim {
+
+template <class Base, class... Args>
+class Registry {
+ public:
+  struct Type {
+    std::string name;
+    std::string description;
+    std::vector<ParamInfo> params;
+    // Checks entries without building anything.
+    std::function<std::vector<ParamError>(const std::vector<ParamEntry>&)> check;
+    // Builds an instance from entries that passed check().
+    std::function<std::unique_ptr<Base>(const std::vector<ParamEntry>&, Args...)> create;
+  };
+
+  // T must be constructible as T(const P&, Args...).
+  template <class T, class P>
+  Registry& add(std::string name, std::string description, ParamSchema<P> schema) {
+    auto shared = std::make_shared<const ParamSchema<P>>(std::move(schema));
+    types_.push_back(Type{
+        std::move(name), std::move(description), shared->info(),
+        [shared](const std::vector<ParamEntry>& entries) {
+          P p{};
+          return shared->apply(entries, p);
+        },
+        [shared](const std::vector<ParamEntry>& entries, Args... args) -> std::unique_ptr<Base> {
+          P p{};
+          shared->apply(entries, p);
+          return std::make_unique<T>(p, args...);
+        }});
+    return *this;
+  }
+
+  const Type* find(std::string_view name) const {
+    for (const auto& t : types_)
+      if (t.name == name) return &t;
+    return nullptr;
+  }
+  const std::vector<Type>& types() const { return types_; }
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& t : types_) out.push_back(t.name);
+    return out;
+  }
+
+ private:
+  std::vector<Type> types_;
+};
+
+class Controller;
+struct ControllerContext;
+using ControllerRegistry = Registry<Controller, const ControllerContext&>;
+
+}  // namespace swarmsim

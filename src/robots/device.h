@@ -1,0 +1,77 @@
+#pragma once
+// Sensors and actuators: the simulated hardware between a controller and the
+// world. Sensors turn world queries into Readings; actuators turn Commands
+// into world changes. Each type registers once (builtin_devices.cpp) and is
+// declared per robot model in its URDF.
+#include <span>
+#include <vector>
+
+#include "control/random.h"
+#include "control/readings.h"
+#include "control/registry.h"
+#include "world/world.h"
+
+namespace swarmsim::robots {
+
+// What every robot shows to the others' sensors: written by actuators in
+// the actuation phase, read by sensors in the next sensing phase.
+struct Signals {
+  Colour leds = colours::off;
+  bool carrying_prey = false;
+  bool broadcasting = false;
+  Message message{};
+};
+
+// Storage behind a Readings view; reused every step (no allocation once warm).
+struct ReadingBuffers {
+  std::vector<ProximityReading> proximity;
+  std::vector<LightReading> light;
+  std::vector<GroundReading> ground;
+  std::vector<CameraBlob> camera;
+  std::vector<RangeAndBearingPacket> range_and_bearing;
+  std::vector<world::BodyId> scratch_bodies;
+  std::vector<double> scratch_distances;
+  Readings view(bool carrying_prey) const;
+};
+
+struct SensingContext {
+  const world::World& world;
+  world::BodyId body;
+  world::Pose2 pose;
+  std::span<const Signals> signals;  // every robot's, indexed by BodyId
+  RandomStream& random;              // the robot's own stream
+  double noise;                      // relative uniform noise: reading *= 1 + U(-noise, noise)
+};
+
+class Sensor {
+ public:
+  virtual ~Sensor() = default;
+  virtual void read(const SensingContext& context, ReadingBuffers& out) const = 0;
+  // How far this sensor looks (m), for bookkeeping and documentation.
+  virtual double range() const = 0;
+};
+
+struct ActuationContext {
+  world::World& world;
+  world::BodyId body;
+  Signals& signals;  // this robot's
+};
+
+class Actuator {
+ public:
+  virtual ~Actuator() = default;
+  virtual void apply(const Commands& commands, ActuationContext& context) const = 0;
+};
+
+using SensorRegistry = Registry<Sensor>;
+using ActuatorRegistry = Registry<Actuator>;
+
+struct DeviceRegistries {
+  const SensorRegistry& sensors;
+  const ActuatorRegistry& actuators;
+};
+
+// Every built-in sensor and actuator type.
+DeviceRegistries builtinDevices();
+
+}  // namespace swarmsim::robots

@@ -1,0 +1,10 @@
+# Scenario YAML -> validated ScenarioDefinition.
+add_library(swarmsim_scenario
+  scenario_loader.cpp
+)
+target_include_directories(swarmsim_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swarmsim_scenario
+  PUBLIC swarmsim_world swarmsim_common swarmsim_control
+  PRIVATE swarmsim_robots swarmsim_behaviours PkgConfig::YAMLCPP)
+target_compile_definitions(swarmsim_scenario PRIVATE
+  SWARMSIM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/urdf")
