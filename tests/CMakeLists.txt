@@ -1,18 +1,18 @@
-# One test program per library, mirroring src/.
-function(swarmsim_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(${name} PRIVATE
+# One test program per library, mirroring src/: tests/<lib>/*.cpp.
+function(swarmsim_test dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_executable(${dir}_tests ${sources})
+  target_link_libraries(${dir}_tests PRIVATE ${ARGN} GTest::gtest_main)
+  target_include_directories(${dir}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${dir}_tests PRIVATE
     SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWARMSIM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${dir}_tests DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_subdirectory(control)
-add_subdirectory(world)
-add_subdirectory(robots)
-add_subdirectory(behaviours)
-add_subdirectory(scenario)
-add_subdirectory(simulation)
+swarmsim_test(control swarmsim_control)
+swarmsim_test(world swarmsim_world)
+swarmsim_test(robots swarmsim_robots)
+swarmsim_test(behaviours swarmsim_behaviours)
+swarmsim_test(scenario swarmsim_scenario)
+swarmsim_test(simulation swarmsim_simulation)

@@ -1,7 +1,6 @@
 # Scenario YAML -> validated ScenarioDefinition.
-add_library(swarmsim_scenario
-  scenario_loader.cpp
-)
+file(GLOB sources CONFIGURE_DEPENDS *.cpp)
+add_library(swarmsim_scenario ${sources})
 target_include_directories(swarmsim_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swarmsim_scenario
   PUBLIC swarmsim_world swarmsim_common swarmsim_control

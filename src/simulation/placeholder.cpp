@@ -1,0 +1,1 @@
+// Build placeholder until this folder has sources; delete when it does.

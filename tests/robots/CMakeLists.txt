@@ -1,1 +1,0 @@
-# robots tests

@@ -1,0 +1,2 @@
+// Build placeholder until this folder has sources; delete when it does.
+#include <gtest/gtest.h>
