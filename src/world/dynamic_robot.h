@@ -12,10 +12,11 @@ namespace swarmsim::world {
 
 class DynamicWheeledRobot {
  public:
-  // Adds the bodies and constraints to `world`; `group`/`mask` are the
-  // collision filter the chassis uses.
+  // Adds the bodies and constraints to `world`. The chassis gets
+  // `group`/`mask` as collision filter and `user_index` (the BodyId) as
+  // its user index; every other part gets user index -1.
   DynamicWheeledRobot(btDiscreteDynamicsWorld& world, const WheeledBodySpec& spec,
-                      const Pose2& start, int group, int mask);
+                      const Pose2& start, int group, int mask, int user_index);
   ~DynamicWheeledRobot();  // removes everything it added
   DynamicWheeledRobot(const DynamicWheeledRobot&) = delete;
   DynamicWheeledRobot& operator=(const DynamicWheeledRobot&) = delete;

@@ -1,0 +1,412 @@
+#include "world/world.h"
+
+#include <btBulletCollisionCommon.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "world/bullet_conversions.h"
+#include "world/dynamic_robot.h"
+
+namespace swarmsim::world {
+
+namespace {
+
+// Collision filter groups. Kinematic robots never pair with walls in the
+// broadphase: their wall contacts are resolved exactly against the outline.
+constexpr int kKinematicGroup = btBroadphaseProxy::KinematicFilter;
+constexpr int kKinematicMask = btBroadphaseProxy::KinematicFilter | btBroadphaseProxy::DefaultFilter;
+constexpr int kDynamicGroup = btBroadphaseProxy::DefaultFilter;
+constexpr int kDynamicMask = btBroadphaseProxy::AllFilter;
+
+// Overlap resolution passes per control step; fewer leave overlaps of a few
+// centimetres in dense groups (shared notes), more cost without benefit.
+constexpr int kResolutionPasses = 4;
+
+struct Wall {
+  Vec2 a, b;
+};
+
+struct Body {
+  WheeledBodySpec spec;
+  double left = 0, right = 0;
+  Pose2 pose;  // kinematic bodies only
+  std::unique_ptr<btCollisionObject> object;  // kinematic bodies only
+  std::unique_ptr<DynamicWheeledRobot> dynamic;
+};
+
+Pose2 integrateDifferentialDrive(const Pose2& p, double left, double right, double separation,
+                                 double dt) {
+  const double v = (left + right) / 2;
+  const double w = (right - left) / separation;
+  Pose2 next = p;
+  if (std::abs(w * dt) < 1e-9) {
+    next.x += v * std::cos(p.yaw) * dt;
+    next.y += v * std::sin(p.yaw) * dt;
+  } else {
+    next.yaw = p.yaw + w * dt;
+    next.x += v / w * (std::sin(next.yaw) - std::sin(p.yaw));
+    next.y -= v / w * (std::cos(next.yaw) - std::cos(p.yaw));
+  }
+  next.yaw = std::remainder(next.yaw, 2 * M_PI);
+  return next;
+}
+
+double yawOf(const Eigen::Quaterniond& q) {
+  return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+class CollectBodies : public btBroadphaseAabbCallback {
+ public:
+  explicit CollectBodies(std::vector<BodyId>& out) : out_(out) {}
+  bool process(const btBroadphaseProxy* proxy) override {
+    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    if (object->getUserIndex() >= 0) out_.push_back(static_cast<BodyId>(object->getUserIndex()));
+    return true;
+  }
+
+ private:
+  std::vector<BodyId>& out_;
+};
+
+}  // namespace
+
+struct World::Impl {
+  WorldDefinition definition;
+  std::vector<Wall> walls;
+  long steps = 0;
+  std::vector<Body> bodies;
+  bool has_dynamic = false;
+  double max_radius = 0;
+
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld bullet{&dispatcher, &broadphase, &solver, &configuration};
+  std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
+  std::vector<std::unique_ptr<btRigidBody>> static_bodies;
+
+  std::vector<Vec2> displacement;          // per body, one resolution pass
+  mutable std::vector<BodyId> scratch;     // queries run on the world's own thread
+
+  explicit Impl(const WorldDefinition& d) : definition(d) {
+    bullet.setGravity(btVector3(0, 0, -definition.physics.gravity));
+    buildWalls();
+    buildFloor();
+  }
+
+  ~Impl() {
+    bodies.clear();  // dynamic robots remove themselves from `bullet`
+    for (auto& b : static_bodies) bullet.removeRigidBody(b.get());
+  }
+
+  void addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& where) {
+    btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape.get());
+    info.m_startWorldTransform = where;
+    info.m_friction = 0.5;
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setUserIndex(-1);
+    bullet.addRigidBody(body.get());
+    static_shapes.push_back(std::move(shape));
+    static_bodies.push_back(std::move(body));
+  }
+
+  void buildFloor() {
+    addStatic(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity());
+  }
+
+  // Walls stand outside the outline, their inner faces on its edges.
+  void buildWalls() {
+    const auto& outline = definition.arena.outline.points;
+    const std::size_t n = outline.size();
+    double signed_area = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      signed_area += outline[i].x() * outline[(i + 1) % n].y() - outline[(i + 1) % n].x() * outline[i].y();
+    const double outward_sign = signed_area > 0 ? 1 : -1;
+    const double thickness = definition.arena.wall_thickness;
+    const double height = definition.arena.wall_height;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 a = outline[i], b = outline[(i + 1) % n];
+      walls.push_back({a, b});
+      const Vec2 along = (b - a).normalized();
+      const Vec2 outward = outward_sign * Vec2(along.y(), -along.x());
+      const Vec2 centre = (a + b) / 2 + outward * thickness / 2;
+      btTransform where(btQuaternion(btVector3(0, 0, 1), std::atan2(along.y(), along.x())),
+                        btVector3(centre.x(), centre.y(), height / 2));
+      addStatic(std::make_unique<btBoxShape>(btVector3((b - a).norm() / 2 + thickness, thickness / 2,
+                                                       height / 2)),
+                where);
+    }
+  }
+
+  Vec2 centre(BodyId id) const {
+    const Body& b = bodies[id];
+    if (b.dynamic) {
+      const Vec3 p = b.dynamic->position();
+      return {p.x(), p.y()};
+    }
+    return {b.pose.x, b.pose.y};
+  }
+
+  void syncKinematic(Body& b) {
+    btTransform t(btQuaternion(btVector3(0, 0, 1), b.pose.yaw),
+                  btVector3(b.pose.x, b.pose.y, b.spec.height / 2));
+    b.object->setWorldTransform(t);
+    bullet.updateSingleAabb(b.object.get());
+  }
+
+  void stepKinematic(double dt) {
+    for (auto& b : bodies)
+      if (!b.dynamic)
+        b.pose = integrateDifferentialDrive(b.pose, b.left, b.right, b.spec.wheel_separation, dt);
+    for (int pass = 0; pass < kResolutionPasses; ++pass)
+      if (!resolveOverlaps()) break;
+  }
+
+  // One Jacobi pass: displacements are summed before any is applied, so the
+  // order in which Bullet reports pairs cannot change the result.
+  // Returns whether anything moved.
+  bool resolveOverlaps() {
+    for (auto& b : bodies)
+      if (!b.dynamic) syncKinematic(b);
+    broadphase.calculateOverlappingPairs(&dispatcher);
+    displacement.assign(bodies.size(), Vec2::Zero());
+    bool moved = false;
+    btBroadphasePairArray& pairs = broadphase.getOverlappingPairCache()->getOverlappingPairArray();
+    for (int i = 0; i < pairs.size(); ++i) {
+      const auto* a = static_cast<const btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
+      const auto* b = static_cast<const btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
+      if (a->getUserIndex() < 0 || b->getUserIndex() < 0) continue;
+      moved |= separate(static_cast<BodyId>(a->getUserIndex()), static_cast<BodyId>(b->getUserIndex()));
+    }
+    for (BodyId id = 0; id < bodies.size(); ++id) {
+      Body& b = bodies[id];
+      if (b.dynamic) continue;
+      b.pose.x += displacement[id].x();
+      b.pose.y += displacement[id].y();
+      moved |= keepInsideWalls(b);
+    }
+    return moved;
+  }
+
+  bool separate(BodyId i, BodyId j) {
+    const Vec2 delta = centre(j) - centre(i);
+    const double minimum = bodies[i].spec.radius + bodies[j].spec.radius;
+    const double distance2 = delta.squaredNorm();
+    if (distance2 >= minimum * minimum) return false;
+    const double distance = std::sqrt(distance2);
+    // Coincident centres: separate along x, deterministically.
+    const Vec2 normal = distance > 1e-12 ? Vec2(delta / distance) : Vec2(1, 0);
+    const double overlap = minimum - distance;
+    const bool i_moves = !bodies[i].dynamic, j_moves = !bodies[j].dynamic;
+    const double share = (i_moves && j_moves) ? 0.5 : 1.0;
+    if (i_moves) displacement[i] -= normal * overlap * share;
+    if (j_moves) displacement[j] += normal * overlap * share;
+    return i_moves || j_moves;
+  }
+
+  bool keepInsideWalls(Body& b) {
+    bool moved = false;
+    Vec2 p(b.pose.x, b.pose.y);
+    if (!definition.arena.outline.contains(p)) {
+      p = nearestOnOutline(p);
+      moved = true;
+    }
+    for (const Wall& w : walls) {
+      const Vec2 closest = closestOnSegment(p, w.a, w.b);
+      const Vec2 away = p - closest;
+      const double distance = away.norm();
+      if (distance >= b.spec.radius) continue;
+      const Vec2 inward = distance > 1e-12 ? Vec2(away / distance) : inwardNormal(w);
+      p = closest + inward * b.spec.radius;
+      moved = true;
+    }
+    b.pose.x = p.x();
+    b.pose.y = p.y();
+    return moved;
+  }
+
+  Vec2 nearestOnOutline(const Vec2& p) const {
+    Vec2 best = walls.front().a;
+    for (const Wall& w : walls) {
+      const Vec2 c = closestOnSegment(p, w.a, w.b);
+      if ((c - p).squaredNorm() < (best - p).squaredNorm()) best = c;
+    }
+    return best;
+  }
+
+  Vec2 inwardNormal(const Wall& w) const {
+    const Vec2 along = (w.b - w.a).normalized();
+    const Vec2 left(-along.y(), along.x());
+    const Vec2 probe = (w.a + w.b) / 2 + left * 1e-6;
+    return definition.arena.outline.contains(probe) ? left : Vec2(-left);
+  }
+
+  void stepDynamic(double dt) {
+    const int substeps = definition.physics.substeps;
+    const double h = dt / substeps;
+    for (int s = 0; s < substeps; ++s) {
+      for (auto& b : bodies)
+        if (b.dynamic) b.dynamic->applyMotors(h);
+      bullet.stepSimulation(h, 0);
+    }
+  }
+
+  void collectNear(const Vec2& c, double radius, std::vector<BodyId>& out) const {
+    const double reach = radius + max_radius;
+    CollectBodies callback(out);
+    const_cast<btDbvtBroadphase&>(broadphase)
+        .aabbTest(btVector3(c.x() - reach, c.y() - reach, -1e3),
+                  btVector3(c.x() + reach, c.y() + reach, 1e3), callback);
+  }
+};
+
+World::World(const WorldDefinition& definition) : impl_(std::make_unique<Impl>(definition)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+const WorldDefinition& World::definition() const { return impl_->definition; }
+
+BodyId World::addWheeledRobot(const WheeledBodySpec& spec, const Pose2& start) {
+  auto& impl = *impl_;
+  const auto id = static_cast<BodyId>(impl.bodies.size());
+  Body body;
+  body.spec = spec;
+  body.pose = start;
+  if (spec.level_of_detail == LevelOfDetail::dynamic) {
+    body.dynamic = std::make_unique<DynamicWheeledRobot>(impl.bullet, spec, start, kDynamicGroup,
+                                                         kDynamicMask, static_cast<int>(id));
+    impl.has_dynamic = true;
+  } else {
+    auto shape = std::make_unique<btCylinderShapeZ>(btVector3(spec.radius, spec.radius, spec.height / 2));
+    body.object = std::make_unique<btCollisionObject>();
+    body.object->setCollisionShape(shape.get());
+    body.object->setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT);
+    body.object->setUserIndex(static_cast<int>(id));
+    impl.static_shapes.push_back(std::move(shape));
+    impl.bullet.addCollisionObject(body.object.get(), kKinematicGroup, kKinematicMask);
+  }
+  impl.max_radius = std::max(impl.max_radius, spec.radius);
+  impl.bodies.push_back(std::move(body));
+  if (!impl.bodies.back().dynamic) impl.syncKinematic(impl.bodies.back());
+  return id;
+}
+
+std::size_t World::bodyCount() const { return impl_->bodies.size(); }
+
+void World::setWheelSpeeds(BodyId id, double left, double right) {
+  Body& b = impl_->bodies.at(id);
+  const double cap = b.spec.max_wheel_speed;
+  b.left = std::clamp(left, -cap, cap);
+  b.right = std::clamp(right, -cap, cap);
+  if (b.dynamic) b.dynamic->setWheelSpeeds(b.left, b.right);
+}
+
+void World::step() {
+  const double dt = impl_->definition.physics.control_step;
+  if (impl_->has_dynamic) impl_->stepDynamic(dt);
+  impl_->stepKinematic(dt);
+  ++impl_->steps;
+}
+
+double World::time() const { return impl_->steps * impl_->definition.physics.control_step; }
+
+Pose2 World::pose(BodyId id) const {
+  const Body& b = impl_->bodies.at(id);
+  if (!b.dynamic) return b.pose;
+  const Vec3 p = b.dynamic->position();
+  return {p.x(), p.y(), yawOf(b.dynamic->orientation())};
+}
+
+Vec3 World::position(BodyId id) const {
+  const Body& b = impl_->bodies.at(id);
+  return b.dynamic ? b.dynamic->position() : Vec3(b.pose.x, b.pose.y, 0);
+}
+
+Eigen::Quaterniond World::orientation(BodyId id) const {
+  const Body& b = impl_->bodies.at(id);
+  if (b.dynamic) return b.dynamic->orientation();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(b.pose.yaw, Vec3::UnitZ()));
+}
+
+const WheeledBodySpec& World::spec(BodyId id) const { return impl_->bodies.at(id).spec; }
+
+void World::bodiesNear(const Vec2& centre, double radius, BodyId exclude,
+                       std::vector<BodyId>& out) const {
+  const auto& impl = *impl_;
+  const std::size_t first = out.size();
+  impl.collectNear(centre, radius, out);
+  auto keep = out.begin() + static_cast<std::ptrdiff_t>(first);
+  for (auto it = keep; it != out.end(); ++it) {
+    const double reach = radius + impl.bodies[*it].spec.radius;
+    if (*it != exclude && (impl.centre(*it) - centre).squaredNorm() <= reach * reach) *keep++ = *it;
+  }
+  out.erase(keep, out.end());
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+}
+
+void World::rimRayDistances(BodyId from, double height, std::span<const double> angles,
+                            double max_range, std::span<double> out) const {
+  assert(out.size() == angles.size());
+  const auto& impl = *impl_;
+  const Pose2 p = pose(from);
+  const Vec2 c(p.x, p.y);
+  const double rim = impl.bodies[from].spec.radius;
+  auto& near = impl.scratch;
+  near.clear();
+  bodiesNear(c, rim + max_range, from, near);
+  const double wall_reach = rim + max_range;
+  for (std::size_t k = 0; k < angles.size(); ++k) {
+    const Vec2 dir(std::cos(p.yaw + angles[k]), std::sin(p.yaw + angles[k]));
+    const Vec2 origin = c + dir * rim;
+    double best = max_range;
+    for (const Wall& w : impl.walls) {
+      if ((closestOnSegment(c, w.a, w.b) - c).squaredNorm() > wall_reach * wall_reach) continue;
+      if (height > impl.definition.arena.wall_height) continue;
+      const double t = raySegment(origin, dir, w.a, w.b);
+      if (t >= 0 && t < best) best = t;
+    }
+    for (BodyId other : near) {
+      const Body& b = impl.bodies[other];
+      if (height > b.spec.height) continue;
+      const double t = rayCircle(origin, dir, impl.centre(other), b.spec.radius);
+      if (t >= 0 && t < best) best = t;
+    }
+    out[k] = best;
+  }
+}
+
+bool World::wallsBlock(const Vec2& a, const Vec2& b) const {
+  for (const Wall& w : impl_->walls)
+    if (segmentsIntersect(a, b, w.a, w.b)) return true;
+  return false;
+}
+
+const ZoneDefinition* World::zoneAt(const Vec2& p) const {
+  const auto& zones = impl_->definition.zones;
+  for (auto it = zones.rbegin(); it != zones.rend(); ++it)
+    if (it->area.contains(p)) return &*it;
+  return nullptr;
+}
+
+double World::groundAt(const Vec2& p) const {
+  const ZoneDefinition* zone = zoneAt(p);
+  return zone ? zone->ground : impl_->definition.arena.floor_ground;
+}
+
+bool World::isFree(const Vec2& centre, double radius) const {
+  const auto& impl = *impl_;
+  if (!impl.definition.arena.outline.contains(centre)) return false;
+  if (impl.definition.arena.outline.distanceToBoundary(centre) < radius) return false;
+  auto& near = impl.scratch;
+  near.clear();
+  bodiesNear(centre, radius, std::numeric_limits<BodyId>::max(), near);
+  return near.empty();
+}
+
+}  // namespace swarmsim::world
