@@ -14,7 +14,7 @@ namespace swarmsim {
 
 struct ParamInfo {
   std::string name;
-  std::string type;         // "number", "integer", "boolean" or "choice"
+  std::string type;         // "number", "integer", "boolean", "text" or "choice"
   std::string description;  // one line, with the unit
   std::string default_text;
   std::string range_text;   // e.g. "[0, 1]" or "partitioned|non_partitioned"
@@ -39,6 +39,7 @@ class ParamSchema {
   ParamSchema& integer(std::string name, long P::*field, std::string description, long min,
                        long max);
   ParamSchema& boolean(std::string name, bool P::*field, std::string description);
+  ParamSchema& text(std::string name, std::string P::*field, std::string description);
   ParamSchema& choice(std::string name, std::string P::*field, std::vector<std::string> choices,
                       std::string description);
 

@@ -62,6 +62,18 @@ ParamSchema<P>& ParamSchema<P>::boolean(std::string name, bool P::*field,
 }
 
 template <class P>
+ParamSchema<P>& ParamSchema<P>::text(std::string name, std::string P::*field,
+                                     std::string description) {
+  const P defaults{};
+  add({name, "text", std::move(description), defaults.*field, "any text"},
+      [=](P& p, std::string_view text) -> std::optional<std::string> {
+        p.*field = std::string(text);
+        return std::nullopt;
+      });
+  return *this;
+}
+
+template <class P>
 ParamSchema<P>& ParamSchema<P>::choice(std::string name, std::string P::*field,
                                        std::vector<std::string> choices,
                                        std::string description) {

@@ -17,8 +17,9 @@ namespace swarmsim::robots {
 // the actuation phase, read by sensors in the next sensing phase.
 struct Signals {
   Colour leds = colours::off;
-  bool carrying_prey = false;
-  bool broadcasting = false;
+  bool carrying_prey = false;  // written by the simulation's prey handling
+  PreyIntent prey_intent = PreyIntent::hold;  // read by the prey handling
+  bool broadcasting = false;  // has a range-and-bearing emitter
   Message message{};
 };
 
@@ -42,6 +43,11 @@ struct SensingContext {
   RandomStream& random;              // the robot's own stream
   double noise;                      // relative uniform noise: reading *= 1 + U(-noise, noise)
 };
+
+// A reading with the scenario's uniform multiplicative noise.
+inline double withNoise(double value, const SensingContext& context) {
+  return value * (1.0 + context.random.uniform(-context.noise, context.noise));
+}
 
 class Sensor {
  public:
@@ -73,5 +79,15 @@ struct DeviceRegistries {
 
 // Every built-in sensor and actuator type.
 DeviceRegistries builtinDevices();
+
+// Registration of each built-in device type (one per device file).
+void registerProximityRing(SensorRegistry& registry);
+void registerLightRing(SensorRegistry& registry);
+void registerGroundSensors(SensorRegistry& registry);
+void registerOmnidirectionalCamera(SensorRegistry& registry);
+void registerRangeAndBearing(SensorRegistry& sensors, ActuatorRegistry& actuators);
+void registerDifferentialDrive(ActuatorRegistry& registry);
+void registerLedRing(ActuatorRegistry& registry);
+void registerPreyHolder(ActuatorRegistry& registry);
 
 }  // namespace swarmsim::robots

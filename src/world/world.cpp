@@ -22,9 +22,12 @@ constexpr int kKinematicMask = btBroadphaseProxy::KinematicFilter | btBroadphase
 constexpr int kDynamicGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kDynamicMask = btBroadphaseProxy::AllFilter;
 
-// Overlap resolution passes per control step; fewer leave overlaps of a few
-// centimetres in dense groups (shared notes), more cost without benefit.
-constexpr int kResolutionPasses = 4;
+// Overlaps are resolved by passes over the pairs the broadphase found once
+// per step, until none is deeper than the tolerance. Walls are resolved
+// exactly in every pass, so robots never end a step inside a wall.
+constexpr int kMaxResolutionPasses = 16;
+constexpr double kOverlapTolerance = 1e-4;  // m
+constexpr double kPairMargin = 0.02;        // m, AABB inflation for the passes
 
 struct Wall {
   Vec2 a, b;
@@ -91,6 +94,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
 
   std::vector<Vec2> displacement;          // per body, one resolution pass
+  std::vector<std::pair<BodyId, BodyId>> robot_pairs;
   mutable std::vector<BodyId> scratch;     // queries run on the world's own thread
 
   explicit Impl(const WorldDefinition& d) : definition(d) {
@@ -156,48 +160,62 @@ struct World::Impl {
     btTransform t(btQuaternion(btVector3(0, 0, 1), b.pose.yaw),
                   btVector3(b.pose.x, b.pose.y, b.spec.height / 2));
     b.object->setWorldTransform(t);
-    bullet.updateSingleAabb(b.object.get());
+    // Inflated so that the pairs found once per step still cover the small
+    // moves of the resolution passes.
+    const double reach = b.spec.radius + kPairMargin;
+    broadphase.setAabb(b.object->getBroadphaseHandle(),
+                       btVector3(b.pose.x - reach, b.pose.y - reach, 0),
+                       btVector3(b.pose.x + reach, b.pose.y + reach, b.spec.height), &dispatcher);
   }
 
   void stepKinematic(double dt) {
     for (auto& b : bodies)
-      if (!b.dynamic)
+      if (!b.dynamic) {
         b.pose = integrateDifferentialDrive(b.pose, b.left, b.right, b.spec.wheel_separation, dt);
-    for (int pass = 0; pass < kResolutionPasses; ++pass)
-      if (!resolveOverlaps()) break;
-  }
-
-  // One Jacobi pass: displacements are summed before any is applied, so the
-  // order in which Bullet reports pairs cannot change the result.
-  // Returns whether anything moved.
-  bool resolveOverlaps() {
+        syncKinematic(b);
+      }
+    broadphase.calculateOverlappingPairs(&dispatcher);
+    collectRobotPairs();
+    for (int pass = 0; pass < kMaxResolutionPasses; ++pass)
+      if (resolveOverlaps() < kOverlapTolerance) break;
     for (auto& b : bodies)
       if (!b.dynamic) syncKinematic(b);
-    broadphase.calculateOverlappingPairs(&dispatcher);
-    displacement.assign(bodies.size(), Vec2::Zero());
-    bool moved = false;
+  }
+
+  void collectRobotPairs() {
+    robot_pairs.clear();
     btBroadphasePairArray& pairs = broadphase.getOverlappingPairCache()->getOverlappingPairArray();
     for (int i = 0; i < pairs.size(); ++i) {
       const auto* a = static_cast<const btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
       const auto* b = static_cast<const btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
       if (a->getUserIndex() < 0 || b->getUserIndex() < 0) continue;
-      moved |= separate(static_cast<BodyId>(a->getUserIndex()), static_cast<BodyId>(b->getUserIndex()));
+      robot_pairs.emplace_back(static_cast<BodyId>(a->getUserIndex()),
+                               static_cast<BodyId>(b->getUserIndex()));
     }
+  }
+
+  // One Jacobi pass: displacements are summed before any is applied, so the
+  // order in which Bullet reports pairs cannot change the result. Returns
+  // the deepest overlap it found (m).
+  double resolveOverlaps() {
+    displacement.assign(bodies.size(), Vec2::Zero());
+    double deepest = 0;
+    for (const auto& [i, j] : robot_pairs) deepest = std::max(deepest, separate(i, j));
     for (BodyId id = 0; id < bodies.size(); ++id) {
       Body& b = bodies[id];
       if (b.dynamic) continue;
       b.pose.x += displacement[id].x();
       b.pose.y += displacement[id].y();
-      moved |= keepInsideWalls(b);
+      deepest = std::max(deepest, keepInsideWalls(b));
     }
-    return moved;
+    return deepest;
   }
 
-  bool separate(BodyId i, BodyId j) {
+  double separate(BodyId i, BodyId j) {
     const Vec2 delta = centre(j) - centre(i);
     const double minimum = bodies[i].spec.radius + bodies[j].spec.radius;
     const double distance2 = delta.squaredNorm();
-    if (distance2 >= minimum * minimum) return false;
+    if (distance2 >= minimum * minimum) return 0;
     const double distance = std::sqrt(distance2);
     // Coincident centres: separate along x, deterministically.
     const Vec2 normal = distance > 1e-12 ? Vec2(delta / distance) : Vec2(1, 0);
@@ -206,15 +224,17 @@ struct World::Impl {
     const double share = (i_moves && j_moves) ? 0.5 : 1.0;
     if (i_moves) displacement[i] -= normal * overlap * share;
     if (j_moves) displacement[j] += normal * overlap * share;
-    return i_moves || j_moves;
+    return overlap;
   }
 
-  bool keepInsideWalls(Body& b) {
-    bool moved = false;
+  // Projects the body back inside the walls; returns how deep it was (m).
+  double keepInsideWalls(Body& b) {
+    double depth = 0;
     Vec2 p(b.pose.x, b.pose.y);
     if (!definition.arena.outline.contains(p)) {
-      p = nearestOnOutline(p);
-      moved = true;
+      const Vec2 inside = nearestOnOutline(p);
+      depth = (inside - p).norm() + b.spec.radius;
+      p = inside;
     }
     for (const Wall& w : walls) {
       const Vec2 closest = closestOnSegment(p, w.a, w.b);
@@ -223,11 +243,11 @@ struct World::Impl {
       if (distance >= b.spec.radius) continue;
       const Vec2 inward = distance > 1e-12 ? Vec2(away / distance) : inwardNormal(w);
       p = closest + inward * b.spec.radius;
-      moved = true;
+      depth = std::max(depth, b.spec.radius - distance);
     }
     b.pose.x = p.x();
     b.pose.y = p.y();
-    return moved;
+    return depth;
   }
 
   Vec2 nearestOnOutline(const Vec2& p) const {

@@ -1,0 +1,37 @@
+# E1, narrow-nest arena (../shared/spec/experiments.md): interference
+# reduction through task partitioning. 6 m2: a 3.125 m x 1.6 m harvest area,
+# then a 1 m long store area narrowing to 0.4 m at the nest wall.
+name: narrow_nest
+description: E1 interference reduction, narrow nest (the nest is the congested place)
+parameters:
+  robots: 10               # N
+  strategy: partitioned    # partitioned | non_partitioned (theta = 0)
+  level_of_detail: kinematic
+seed: 1
+control_steps: 18000       # one simulated hour
+sensor_noise: 0.1
+physics:
+  control_step: 0.2
+arena:
+  outline: [[0, 0], [3.125, 0], [4.125, 0.6], [4.125, 1.0], [3.125, 1.6], [0, 1.6]]
+  wall_height: 0.2
+  floor_ground: 1.0
+zones:
+  - {name: source, role: source, ground: 0.0, stripe: [0, 0.25]}
+  - {name: exchange, role: exchange, ground: 0.5, stripe: [2.875, 3.375]}
+  - {name: nest, role: nest, ground: 0.25, stripe: [3.875, 4.125]}
+lights:
+  - {position: [4.125, 0.8, 0.3], intensity: 1.0}
+robots:
+  - group: sbots
+    model: sbot
+    count: ${robots}
+    placement: {stripe: [0, 3.125]}   # the harvest area
+    level_of_detail: ${level_of_detail}
+    controller:
+      name: harvester_storer
+      params: {strategy: "${strategy}"}
+outputs:
+  timeseries_every: 1
+  interference_map: true
+  interference_cell: 0.01

@@ -1,0 +1,26 @@
+#include "robots/device.h"
+
+namespace swarmsim::robots {
+
+Readings ReadingBuffers::view(bool carrying_prey) const {
+  return Readings{proximity, light, ground, camera, range_and_bearing, carrying_prey};
+}
+
+DeviceRegistries builtinDevices() {
+  static const auto registries = [] {
+    auto both = std::make_pair(SensorRegistry{}, ActuatorRegistry{});
+    auto& [sensors, actuators] = both;
+    registerProximityRing(sensors);
+    registerLightRing(sensors);
+    registerGroundSensors(sensors);
+    registerOmnidirectionalCamera(sensors);
+    registerRangeAndBearing(sensors, actuators);
+    registerDifferentialDrive(actuators);
+    registerLedRing(actuators);
+    registerPreyHolder(actuators);
+    return both;
+  }();
+  return {registries.first, registries.second};
+}
+
+}  // namespace swarmsim::robots

@@ -1,0 +1,35 @@
+// Differential drive: two wheel rim speeds; the world caps and applies them.
+#include "robots/device.h"
+
+namespace swarmsim::robots {
+
+namespace {
+
+struct DifferentialDriveParams {
+  std::string left_joint;
+  std::string right_joint;
+  double max_speed = 0.1;  // m/s at the rim
+};
+
+class DifferentialDrive : public Actuator {
+ public:
+  explicit DifferentialDrive(const DifferentialDriveParams&) {}
+  void apply(const Commands& commands, ActuationContext& context) const override {
+    context.world.setWheelSpeeds(context.body, commands.left_wheel_speed,
+                                 commands.right_wheel_speed);
+  }
+};
+
+}  // namespace
+
+void registerDifferentialDrive(ActuatorRegistry& registry) {
+  using P = DifferentialDriveParams;
+  registry.add<DifferentialDrive, P>(
+      "differential_drive", "two driven wheels: Commands left/right rim speeds, capped at max_speed",
+      ParamSchema<P>()
+          .text("left_joint", &P::left_joint, "URDF joint of the left wheel")
+          .text("right_joint", &P::right_joint, "URDF joint of the right wheel")
+          .number("max_speed", &P::max_speed, "maximum rim speed (m/s)", 0.001, 10));
+}
+
+}  // namespace swarmsim::robots

@@ -1,0 +1,57 @@
+// IR proximity sensors evenly spaced in a ring around the body.
+#include <algorithm>
+#include <cmath>
+
+#include "robots/device.h"
+
+namespace swarmsim::robots {
+
+namespace {
+
+struct ProximityRingParams {
+  long count = 24;
+  double range = 0.15;       // m, from the body's rim
+  double height = 0.06;      // m above the floor
+  double first_angle = 0.0;  // rad, CCW from the front
+};
+
+class ProximityRing : public Sensor {
+ public:
+  explicit ProximityRing(const ProximityRingParams& p) : p_(p) {
+    for (long k = 0; k < p.count; ++k) angles_.push_back(p.first_angle + 2 * M_PI * k / p.count);
+  }
+
+  void read(const SensingContext& context, ReadingBuffers& out) const override {
+    auto& distances = out.scratch_distances;
+    distances.resize(angles_.size());
+    context.world.rimRayDistances(context.body, p_.height, angles_, p_.range, distances);
+    out.proximity.resize(angles_.size());
+    for (std::size_t k = 0; k < angles_.size(); ++k) {
+      const double ideal = distances[k] >= p_.range ? 0.0 : 1.0 - distances[k] / p_.range;
+      out.proximity[k] = {angles_[k], std::clamp(withNoise(ideal, context), 0.0, 1.0)};
+    }
+  }
+
+  double range() const override { return p_.range; }
+
+ private:
+  ProximityRingParams p_;
+  std::vector<double> angles_;
+};
+
+}  // namespace
+
+void registerProximityRing(SensorRegistry& registry) {
+  using P = ProximityRingParams;
+  registry.add<ProximityRing, P>(
+      "proximity_ring",
+      "IR proximity ring: value 1 - d/range for the nearest wall or body within range, else 0",
+      ParamSchema<P>()
+          .integer("count", &P::count, "number of sensors, evenly spaced", 1, 256)
+          .number("range", &P::range, "detection range from the rim (m)", 0.001, 5)
+          .number("height", &P::height, "height above the floor (m)", 0, 2)
+          .number("first_angle", &P::first_angle, "angle of the first sensor (rad, CCW from front)",
+                  -2 * M_PI, 2 * M_PI));
+}
+
+}  // namespace swarmsim::robots

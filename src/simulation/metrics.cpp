@@ -1,0 +1,63 @@
+#include "simulation/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "simulation/simulation.h"
+
+namespace swarmsim::simulation {
+
+Metrics::Metrics(const world::Box2& arena, double map_cell, bool keep_map, long timeseries_every)
+    : timeseries_every_(timeseries_every), keep_map_(keep_map) {
+  map_.origin = arena.min;
+  map_.cell = map_cell;
+  if (keep_map) {
+    map_.columns = static_cast<long>(std::ceil((arena.max.x() - arena.min.x()) / map_cell));
+    map_.rows = static_cast<long>(std::ceil((arena.max.y() - arena.min.y()) / map_cell));
+    map_.counts.assign(static_cast<std::size_t>(map_.columns * map_.rows), 0);
+  }
+}
+
+void Metrics::countPreyEvents(long delivered, long passed) {
+  delivered_ += delivered;
+  passed_ += passed;
+}
+
+std::size_t Metrics::subtaskIndex(std::string_view name) {
+  const auto it = std::find(subtasks_.begin(), subtasks_.end(), name);
+  if (it != subtasks_.end()) return static_cast<std::size_t>(it - subtasks_.begin());
+  subtasks_.emplace_back(name);
+  current_.push_back(0);
+  for (auto& row : rows_) row.robots_per_subtask.push_back(0);
+  return subtasks_.size() - 1;
+}
+
+void Metrics::bin(const world::Vec2& p) {
+  const auto column = static_cast<long>(std::floor((p.x() - map_.origin.x()) / map_.cell));
+  const auto row = static_cast<long>(std::floor((p.y() - map_.origin.y()) / map_.cell));
+  if (column < 0 || row < 0 || column >= map_.columns || row >= map_.rows) return;
+  ++map_.counts[static_cast<std::size_t>(row * map_.columns + column)];
+}
+
+void Metrics::observe(const Simulation& simulation) {
+  std::fill(current_.begin(), current_.end(), 0);
+  long carrying = 0;
+  for (const Robot& robot : simulation.robots()) {
+    const ControllerStatus& status = robot.status;
+    ++current_[subtaskIndex(status.subtask)];
+    if (status.perceives_obstacle) {
+      ++interference_steps_;
+      if (keep_map_) {
+        const world::Pose2 p = simulation.world().pose(robot.body);
+        bin({p.x, p.y});
+      }
+    }
+    if (status.in_partition_manoeuvre) ++partition_steps_;
+    if (simulation.signals()[robot.body].carrying_prey) ++carrying;
+  }
+  const long step = simulation.stepsDone();
+  if (step % timeseries_every_ == 0 || simulation.finished())
+    rows_.push_back({step, current_, carrying, delivered_});
+}
+
+}  // namespace swarmsim::simulation

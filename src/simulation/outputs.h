@@ -1,0 +1,23 @@
+#pragma once
+// A run's result files (docs/outputs.md). Every file is written to a
+// temporary name and renamed; metrics.json goes last, so a folder with a
+// metrics.json holds a complete run.
+#include <string>
+
+#include "common/result.h"
+#include "simulation/simulation.h"
+
+namespace swarmsim::simulation {
+
+// Creates `directory` and removes a previous run's metrics.json from it, so
+// that an interrupted run never leaves one behind that looks complete.
+Result<bool> prepareOutputDirectory(const std::string& directory);
+
+// metrics.json, timeseries.csv, interference_map.csv, scenario.resolved.yaml.
+Result<bool> writeRunOutputs(const Simulation& simulation, const std::string& directory);
+
+// The metrics.json text (deterministic: same run, same bytes).
+std::string metricsJson(const Simulation& simulation);
+std::string timeseriesCsv(const Simulation& simulation);
+
+}  // namespace swarmsim::simulation

@@ -1,0 +1,40 @@
+#pragma once
+// A scenario ready to run: its definition plus everything resolved from it
+// once (robot models, their sensors and actuators, controller types). Shared
+// read-only by every run; each run builds its own Simulation from it.
+#include <memory>
+#include <vector>
+
+#include "common/result.h"
+#include "control/controller.h"
+#include "control/registry.h"
+#include "robots/device.h"
+#include "robots/robot_model.h"
+#include "scenario/scenario.h"
+
+namespace swarmsim::simulation {
+
+// The hardware of one robot model: built once, used by all its robots.
+struct RobotHardware {
+  std::shared_ptr<const robots::RobotModel> model;
+  std::vector<std::unique_ptr<robots::Sensor>> sensors;
+  std::vector<std::unique_ptr<robots::Actuator>> actuators;
+};
+
+struct PreparedGroup {
+  const scenario::RobotGroupDefinition* definition;
+  std::shared_ptr<const RobotHardware> hardware;
+  const ControllerRegistry::Type* controller;
+  world::WheeledBodySpec body;  // the model's body at the group's level of detail
+};
+
+struct PreparedScenario {
+  scenario::ScenarioDefinition definition;
+  std::vector<PreparedGroup> groups;
+};
+
+// Loads every group's model and checks its controller; errors point at the
+// scenario keys that named them.
+Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefinition definition);
+
+}  // namespace swarmsim::simulation

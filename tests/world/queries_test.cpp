@@ -1,0 +1,81 @@
+// The world's sensing queries against known geometry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "world/world.h"
+#include "world_test_support.h"
+
+namespace swarmsim::world {
+namespace {
+
+using testing::sbotBody;
+using testing::squareArena;
+
+TEST(Queries, RimRaysMeasureTheDistanceToAWall) {
+  World world(squareArena(2));
+  const BodyId robot = world.addWheeledRobot(sbotBody(), {1.9, 1, 0});
+  const double angles[] = {0, M_PI / 2, M_PI};
+  double out[3];
+  world.rimRayDistances(robot, 0.05, angles, 0.15, out);
+  EXPECT_NEAR(out[0], 2 - 1.9 - 0.058, 1e-12);  // wall ahead
+  EXPECT_EQ(out[1], 0.15);                       // nothing within range
+  EXPECT_EQ(out[2], 0.15);
+}
+
+TEST(Queries, RimRaysSeeOtherRobotsButNotAboveThem) {
+  World world(squareArena(2));
+  const BodyId robot = world.addWheeledRobot(sbotBody(), {1, 1, M_PI / 2});
+  world.addWheeledRobot(sbotBody(), {1, 1.2, 0});
+  const double front[] = {0};
+  double out[1];
+  world.rimRayDistances(robot, 0.05, front, 0.15, out);
+  EXPECT_NEAR(out[0], 0.2 - 2 * 0.058, 1e-12);
+  world.rimRayDistances(robot, 0.15, front, 0.15, out);  // above the 0.1 m body
+  EXPECT_EQ(out[0], 0.15);
+}
+
+TEST(Queries, BodiesNearAreSortedAndExcludeTheAsker) {
+  World world(squareArena(4));
+  const BodyId a = world.addWheeledRobot(sbotBody(), {1, 1, 0});
+  const BodyId b = world.addWheeledRobot(sbotBody(), {1.5, 1, 0});
+  world.addWheeledRobot(sbotBody(), {3, 3, 0});
+  const BodyId d = world.addWheeledRobot(sbotBody(), {1, 1.3, 0});
+  std::vector<BodyId> near;
+  world.bodiesNear({1, 1}, 0.6, a, near);
+  EXPECT_EQ(near, (std::vector<BodyId>{b, d}));
+}
+
+TEST(Queries, WallsBlockLineOfSight) {
+  WorldDefinition d;
+  d.arena.outline = Polygon{{{0, 0}, {2, 0}, {2, 2}, {1, 2}, {1, 1}, {0, 1}}};  // an L
+  World world(d);
+  EXPECT_FALSE(world.wallsBlock({0.5, 0.5}, {1.5, 0.5}));
+  EXPECT_FALSE(world.wallsBlock({1.5, 0.5}, {1.5, 1.5}));
+  EXPECT_TRUE(world.wallsBlock({0.5, 0.8}, {1.5, 1.5}));  // around the inner corner
+}
+
+TEST(Queries, GroundReadsTheTopmostZoneOrTheFloor) {
+  WorldDefinition d = squareArena(2);
+  d.zones.push_back({"source", ZoneRole::source, 0.0, Polygon::rectangle({0, 0}, {0.5, 2})});
+  d.zones.push_back({"spot", ZoneRole::plain, 0.7, Polygon::rectangle({0.4, 0}, {0.6, 2})});
+  World world(d);
+  EXPECT_EQ(world.groundAt({0.2, 1}), 0.0);
+  EXPECT_EQ(world.groundAt({0.45, 1}), 0.7);
+  EXPECT_EQ(world.groundAt({1.5, 1}), 1.0);
+  EXPECT_EQ(world.zoneAt({0.2, 1})->name, "source");
+  EXPECT_EQ(world.zoneAt({1.5, 1}), nullptr);
+}
+
+TEST(Queries, FreePlacesAreInsideClearOfWallsAndBodies) {
+  World world(squareArena(2));
+  world.addWheeledRobot(sbotBody(), {1, 1, 0});
+  EXPECT_TRUE(world.isFree({1.5, 1.5}, 0.058));
+  EXPECT_FALSE(world.isFree({1.1, 1}, 0.058));   // overlaps the robot
+  EXPECT_FALSE(world.isFree({0.03, 1}, 0.058));  // in the wall
+  EXPECT_FALSE(world.isFree({3, 1}, 0.058));     // outside
+}
+
+}  // namespace
+}  // namespace swarmsim::world
