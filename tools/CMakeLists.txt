@@ -4,3 +4,6 @@ target_compile_definitions(swarmsim PRIVATE SWARMSIM_MODEL_DIR="${PROJECT_SOURCE
 
 add_executable(swarmsim_bench bench.cpp)
 target_link_libraries(swarmsim_bench PRIVATE swarmsim_simulation)
+target_compile_definitions(swarmsim_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# `cmake --build build --target bench` runs the benchmark.
+add_custom_target(bench COMMAND swarmsim_bench DEPENDS swarmsim_bench USES_TERMINAL)

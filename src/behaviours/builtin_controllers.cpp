@@ -1,5 +1,6 @@
 #include "behaviours/builtin_controllers.h"
 
+#include "behaviours/harvester_storer.h"
 #include "control/controller.h"
 
 namespace swarmsim::behaviours {
@@ -8,6 +9,7 @@ const ControllerRegistry& builtinControllers() {
   static const ControllerRegistry registry = [] {
     ControllerRegistry r;
     // One line per controller: r.add<Type, Params>(name, description, schema).
+    r.add<HarvesterStorer, HarvesterStorerParams>("harvester_storer", "foraging harvester/storer, threshold switching", HarvesterStorerParams::schema());
     return r;
   }();
   return registry;

@@ -22,6 +22,11 @@ struct Diagnostic {
 
 using Diagnostics = std::vector<Diagnostic>;
 
+// An error about a whole file or folder (no line).
+inline Diagnostic fileError(std::string file, std::string message) {
+  return Diagnostic{SourceLocation{std::move(file), 0, 0, {}}, std::move(message)};
+}
+
 std::string formatAll(const Diagnostics& diagnostics);  // one per line
 
 }  // namespace swarmsim

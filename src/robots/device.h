@@ -3,6 +3,7 @@
 // world. Sensors turn world queries into Readings; actuators turn Commands
 // into world changes. Each type registers once (builtin_devices.cpp) and is
 // declared per robot model in its URDF.
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -47,6 +48,11 @@ struct SensingContext {
 // A reading with the scenario's uniform multiplicative noise.
 inline double withNoise(double value, const SensingContext& context) {
   return value * (1.0 + context.random.uniform(-context.noise, context.noise));
+}
+
+// The angle of `offset` seen from a robot facing unit `heading`, in (-pi, pi].
+inline double relativeAngle(const world::Vec2& heading, const world::Vec2& offset) {
+  return std::atan2(heading.x() * offset.y() - heading.y() * offset.x(), heading.dot(offset));
 }
 
 class Sensor {

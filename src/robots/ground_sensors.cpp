@@ -1,6 +1,8 @@
 // Ground sensors under the base, reading the floor's grey level.
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "robots/device.h"
 
 namespace swarmsim::robots {
@@ -16,24 +18,25 @@ class GroundSensors : public Sensor {
  public:
   // The first sensor sits 45 degrees left of the front, the rest evenly CCW.
   explicit GroundSensors(const GroundSensorsParams& p) : p_(p) {
-    for (long k = 0; k < p.count; ++k) angles_.push_back(M_PI / 4 + 2 * M_PI * k / p.count);
+    for (long k = 0; k < p.count; ++k) {
+      const double a = M_PI / 4 + 2 * M_PI * k / p.count;
+      offsets_.emplace_back(p.offset * std::cos(a), p.offset * std::sin(a));
+    }
   }
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    out.ground.resize(angles_.size());
-    for (std::size_t k = 0; k < angles_.size(); ++k) {
-      const double a = context.pose.yaw + angles_[k];
-      const world::Vec2 at(context.pose.x + p_.offset * std::cos(a),
-                           context.pose.y + p_.offset * std::sin(a));
-      out.ground[k] = {withNoise(context.world.groundAt(at), context)};
-    }
+    const Eigen::Rotation2Dd to_world(context.pose.yaw);
+    const world::Vec2 centre(context.pose.x, context.pose.y);
+    out.ground.resize(offsets_.size());
+    for (std::size_t k = 0; k < offsets_.size(); ++k)
+      out.ground[k] = {withNoise(context.world.groundAt(centre + to_world * offsets_[k]), context)};
   }
 
   double range() const override { return p_.offset; }
 
  private:
   GroundSensorsParams p_;
-  std::vector<double> angles_;
+  std::vector<world::Vec2> offsets_;  // body frame, m
 };
 
 }  // namespace

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "robots/device.h"
 
 namespace swarmsim::robots {
@@ -28,16 +30,20 @@ double lightReading(const world::Vec3& sensor, const world::Vec3& facing,
 class LightRing : public Sensor {
  public:
   explicit LightRing(const LightRingParams& p) : p_(p) {
-    for (long k = 0; k < p.count; ++k) angles_.push_back(2 * M_PI * k / p.count);
+    for (long k = 0; k < p.count; ++k) {
+      angles_.push_back(2 * M_PI * k / p.count);
+      directions_.emplace_back(std::cos(angles_.back()), std::sin(angles_.back()));
+    }
   }
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     const auto& lights = context.world.definition().lights;
     const double rim = context.world.spec(context.body).radius;
+    const Eigen::Rotation2Dd to_world(context.pose.yaw);
     out.light.resize(angles_.size());
     for (std::size_t k = 0; k < angles_.size(); ++k) {
-      const double a = context.pose.yaw + angles_[k];
-      const world::Vec3 facing(std::cos(a), std::sin(a), 0);
+      const world::Vec2 d = to_world * directions_[k];
+      const world::Vec3 facing(d.x(), d.y(), 0);
       const world::Vec3 sensor =
           world::Vec3(context.pose.x, context.pose.y, p_.height) + facing * rim;
       double value = 0;
@@ -51,6 +57,7 @@ class LightRing : public Sensor {
  private:
   LightRingParams p_;
   std::vector<double> angles_;
+  std::vector<world::Vec2> directions_;  // body frame, unit
 };
 
 }  // namespace

@@ -18,6 +18,7 @@ class OmnidirectionalCamera : public Sensor {
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     const world::Vec2 self(context.pose.x, context.pose.y);
+    const world::Vec2 heading(std::cos(context.pose.yaw), std::sin(context.pose.yaw));
     auto& near = out.scratch_bodies;
     near.clear();
     context.world.bodiesNear(self, p_.range, context.body, near);
@@ -29,8 +30,7 @@ class OmnidirectionalCamera : public Sensor {
       const world::Vec2 offset = world::Vec2(p.x, p.y) - self;
       const double distance = offset.norm();
       if (distance > p_.range || context.world.wallsBlock(self, {p.x, p.y})) continue;
-      const double angle = std::remainder(std::atan2(offset.y(), offset.x()) - context.pose.yaw,
-                                          2 * M_PI);
+      const double angle = relativeAngle(heading, offset);
       out.camera.push_back({leds, angle, withNoise(distance, context)});
     }
   }

@@ -18,6 +18,7 @@ class RangeAndBearingReceiver : public Sensor {
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     const world::Vec2 self(context.pose.x, context.pose.y);
+    const world::Vec2 heading(std::cos(context.pose.yaw), std::sin(context.pose.yaw));
     auto& near = out.scratch_bodies;
     near.clear();
     context.world.bodiesNear(self, p_.range, context.body, near);
@@ -29,8 +30,7 @@ class RangeAndBearingReceiver : public Sensor {
       const world::Vec2 offset = world::Vec2(p.x, p.y) - self;
       const double range = offset.norm();
       if (range > p_.range || context.world.wallsBlock(self, {p.x, p.y})) continue;
-      const double bearing = std::remainder(std::atan2(offset.y(), offset.x()) - context.pose.yaw,
-                                            2 * M_PI);
+      const double bearing = relativeAngle(heading, offset);
       out.range_and_bearing.push_back({withNoise(range, context), bearing, emitter.message});
     }
   }

@@ -1,9 +1,12 @@
 #pragma once
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
+#include "control/registry.h"
 #include "scenario/scenario.h"
 
 namespace swarmsim::scenario {
@@ -13,6 +16,8 @@ struct LoadOptions {
   std::optional<std::uint64_t> seed;              // --seed
   // Directories searched for a `model: NAME` that is not a path.
   std::vector<std::string> model_path;
+  // Where controller names are looked up; nullptr = every built-in one.
+  const ControllerRegistry* controllers = nullptr;
 };
 
 // Parses and validates a scenario file strictly: unknown keys, wrong types,

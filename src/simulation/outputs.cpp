@@ -40,11 +40,11 @@ Result<bool> writeAtomically(const fs::path& path, const std::string& text) {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;
     out.flush();
-    if (!out) return Diagnostic{{path.string()}, "cannot write file"};
+    if (!out) return fileError(path.string(), "cannot write file");
   }
   std::error_code error;
   fs::rename(temporary, path, error);
-  if (error) return Diagnostic{{path.string()}, "cannot rename into place: " + error.message()};
+  if (error) return fileError(path.string(), "cannot rename into place: " + error.message());
   return true;
 }
 
@@ -115,9 +115,9 @@ std::string timeseriesCsv(const Simulation& simulation) {
 Result<bool> prepareOutputDirectory(const std::string& directory) {
   std::error_code error;
   fs::create_directories(directory, error);
-  if (error) return Diagnostic{{directory}, "cannot create output folder: " + error.message()};
+  if (error) return fileError(directory, "cannot create output folder: " + error.message());
   fs::remove(fs::path(directory) / "metrics.json", error);
-  if (error) return Diagnostic{{directory}, "cannot remove an old metrics.json: " + error.message()};
+  if (error) return fileError(directory, "cannot remove an old metrics.json: " + error.message());
   return true;
 }
 

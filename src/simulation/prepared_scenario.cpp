@@ -2,7 +2,6 @@
 
 #include <map>
 
-#include "behaviours/builtin_controllers.h"
 #include "robots/model_loader.h"
 
 namespace swarmsim::simulation {
@@ -29,7 +28,8 @@ Result<std::shared_ptr<const RobotHardware>> buildHardware(const std::string& fi
 
 }  // namespace
 
-Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefinition definition) {
+Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefinition definition,
+                                                        const ControllerRegistry& controllers) {
   auto prepared = std::make_shared<PreparedScenario>();
   prepared->definition = std::move(definition);
   Diagnostics errors;
@@ -44,11 +44,11 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
       }
       hardware = built.value();
     }
-    const auto* controller = behaviours::builtinControllers().find(group.controller.name);
+    const auto* controller = controllers.find(group.controller.name);
     if (!controller) {
       errors.push_back({group.controller.where,
                         "unknown controller '" + group.controller.name + "'; valid: " +
-                            joinNames(behaviours::builtinControllers().names(), ", ")});
+                            joinNames(controllers.names(), ", ")});
       continue;
     }
     world::WheeledBodySpec body = hardware->model->body;

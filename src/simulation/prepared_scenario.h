@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "behaviours/builtin_controllers.h"
 #include "common/result.h"
 #include "control/controller.h"
 #include "control/registry.h"
@@ -33,8 +34,10 @@ struct PreparedScenario {
   std::vector<PreparedGroup> groups;
 };
 
-// Loads every group's model and checks its controller; errors point at the
-// scenario keys that named them.
-Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefinition definition);
+// Loads every group's model and resolves its controller in `controllers`;
+// errors point at the scenario keys that named them.
+Result<std::shared_ptr<const PreparedScenario>> prepare(
+    scenario::ScenarioDefinition definition,
+    const ControllerRegistry& controllers = behaviours::builtinControllers());
 
 }  // namespace swarmsim::simulation

@@ -4,7 +4,6 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <memory>
-#include <vector>
 
 #include "world/world.h"
 
@@ -14,7 +13,8 @@ class DynamicWheeledRobot {
  public:
   // Adds the bodies and constraints to `world`. The chassis gets
   // `group`/`mask` as collision filter and `user_index` (the BodyId) as
-  // its user index; every other part gets user index -1.
+  // its user index; every other part gets user index -1. Also switches the
+  // world's solver to two friction directions per contact (see the .cpp).
   DynamicWheeledRobot(btDiscreteDynamicsWorld& world, const WheeledBodySpec& spec,
                       const Pose2& start, int group, int mask, int user_index);
   ~DynamicWheeledRobot();  // removes everything it added
@@ -32,15 +32,24 @@ class DynamicWheeledRobot {
   const btCollisionObject* chassis() const;
 
  private:
+  struct Wheel {
+    std::unique_ptr<btRigidBody> body;
+    std::unique_ptr<btHingeConstraint> hinge;
+    double target = 0;  // hinge motor velocity (rad/s), sign as Bullet wants it
+  };
+  void addWheel(Wheel& wheel, double side, double friction, int group);
+  void moveFloorContactUnder(Wheel& wheel);
+
   btDiscreteDynamicsWorld& world_;
   WheeledBodySpec spec_;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
-  std::vector<std::unique_ptr<btMotionState>> motion_states_;
-  std::vector<std::unique_ptr<btRigidBody>> bodies_;  // [0] = chassis
-  std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
-  btHingeConstraint* left_ = nullptr;
-  btHingeConstraint* right_ = nullptr;
-  double left_target_ = 0, right_target_ = 0;
+  btCylinderShapeZ hull_;
+  btSphereShape caster_;
+  btCompoundShape chassis_shape_{false, 3};
+  btCylinderShape wheel_shape_;
+  std::unique_ptr<btRigidBody> chassis_;  // its frame: on the axis, at axle height
+  Wheel left_, right_;                    // left at body +y
+  btBroadphaseProxy* floor_ = nullptr;    // the world's floor plane, if it has one
+  btManifoldArray manifolds_;             // scratch for moveFloorContactUnder
 };
 
 }  // namespace swarmsim::world

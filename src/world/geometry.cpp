@@ -6,20 +6,21 @@
 
 namespace swarmsim::world {
 
-namespace {
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-}  // namespace
-
 bool Polygon::contains(const Vec2& p) const {
   bool inside = false;
   const std::size_t n = points.size();
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
     const Vec2& a = points[i];
     const Vec2& b = points[j];
-    if ((closestOnSegment(p, a, b) - p).squaredNorm() < 1e-24) return true;
     if ((a.y() > p.y()) != (b.y() > p.y()) &&
         p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
       inside = !inside;
+    // The crossing test alone puts part of the boundary outside.
+    const double off_line = cross(b - a, p - a);
+    if (off_line * off_line <= 1e-24 * (b - a).squaredNorm() &&
+        p.x() >= std::min(a.x(), b.x()) && p.x() <= std::max(a.x(), b.x()) &&
+        p.y() >= std::min(a.y(), b.y()) && p.y() <= std::max(a.y(), b.y()))
+      return true;
   }
   return inside;
 }
@@ -66,44 +67,17 @@ Polygon Polygon::rectangle(Vec2 min, Vec2 max) {
   return Polygon{{min, {max.x(), min.y()}, max, {min.x(), max.y()}}};
 }
 
-double raySegment(const Vec2& origin, const Vec2& dir, const Vec2& a, const Vec2& b) {
-  const Vec2 edge = b - a;
-  const double denom = cross(dir, edge);
-  if (std::abs(denom) < 1e-15) return -1;
-  const Vec2 offset = a - origin;
-  const double t = cross(offset, edge) / denom;
-  const double u = cross(offset, dir) / denom;
-  return (t >= 0 && u >= 0 && u <= 1) ? t : -1;
-}
-
-double rayCircle(const Vec2& origin, const Vec2& dir, const Vec2& centre, double radius) {
-  const Vec2 offset = origin - centre;
-  const double b = offset.dot(dir);
-  const double c = offset.squaredNorm() - radius * radius;
-  if (c < 0) return -1;  // starts inside
-  const double disc = b * b - c;
-  if (disc < 0) return -1;
-  const double t = -b - std::sqrt(disc);
-  return t >= 0 ? t : -1;
-}
-
 bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  if ((d1 > 0 && d2 > 0) || (d1 < 0 && d2 < 0)) return false;
   const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-    return true;
-  auto onSegment = [](const Vec2& p, const Vec2& q, const Vec2& r) {
-    return (closestOnSegment(r, p, q) - r).squaredNorm() < 1e-24;
+  if ((d3 > 0 && d4 > 0) || (d3 < 0 && d4 < 0)) return false;
+  if (d1 != 0 || d2 != 0 || d3 != 0 || d4 != 0) return true;
+  // Collinear: they meet when their extents overlap.
+  auto overlaps = [](double p, double q, double r, double s) {
+    return std::max(std::min(p, q), std::min(r, s)) <= std::min(std::max(p, q), std::max(r, s));
   };
-  return onSegment(a, b, c) || onSegment(a, b, d) || onSegment(c, d, a) || onSegment(c, d, b);
-}
-
-Vec2 closestOnSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 edge = b - a;
-  const double length2 = edge.squaredNorm();
-  if (length2 == 0) return a;
-  const double t = std::clamp((p - a).dot(edge) / length2, 0.0, 1.0);
-  return a + t * edge;
+  return overlaps(a.x(), b.x(), c.x(), d.x()) && overlaps(a.y(), b.y(), c.y(), d.y());
 }
 
 }  // namespace swarmsim::world

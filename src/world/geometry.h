@@ -1,6 +1,8 @@
 #pragma once
 // Planar and 3D geometry in SI units, Z up. No physics engine types here.
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace swarmsim::world {
@@ -18,6 +20,10 @@ struct Box2 {
   bool contains(const Vec2& p) const {
     return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
   }
+  bool overlaps(const Box2& o) const {
+    return min.x() <= o.max.x() && o.min.x() <= max.x() && min.y() <= o.max.y() &&
+           o.min.y() <= max.y();
+  }
 };
 
 // A simple polygon (counter-clockwise or clockwise, not self-intersecting).
@@ -34,14 +40,41 @@ struct Polygon {
   static Polygon rectangle(Vec2 min, Vec2 max);
 };
 
-// The point where the ray origin + t * dir (|dir| = 1) first meets the
-// segment a-b, as t >= 0; negative when it misses.
-double raySegment(const Vec2& origin, const Vec2& dir, const Vec2& a, const Vec2& b);
+inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// The first t >= 0 where the ray origin + t * dir (|dir| = 1) meets the
+// segment a-b; negative when it misses. Inline: sensors call it per ray.
+inline double raySegment(const Vec2& origin, const Vec2& dir, const Vec2& a, const Vec2& b) {
+  const Vec2 edge = b - a;
+  const double denom = cross(dir, edge);
+  if (std::abs(denom) < 1e-15) return -1;
+  const Vec2 offset = a - origin;
+  const double t = cross(offset, edge) / denom;
+  const double u = cross(offset, dir) / denom;
+  return (t >= 0 && u >= 0 && u <= 1) ? t : -1;
+}
+
 // The first t >= 0 where the ray meets the circle; negative when it misses
 // or starts inside.
-double rayCircle(const Vec2& origin, const Vec2& dir, const Vec2& centre, double radius);
-bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+inline double rayCircle(const Vec2& origin, const Vec2& dir, const Vec2& centre, double radius) {
+  const Vec2 offset = origin - centre;
+  const double b = offset.dot(dir);
+  const double c = offset.squaredNorm() - radius * radius;
+  if (c < 0 || b > 0) return -1;  // starts inside, or points away
+  const double disc = b * b - c;
+  if (disc < 0) return -1;
+  return -b - std::sqrt(disc);
+}
+
 // Closest point to p on segment a-b.
-Vec2 closestOnSegment(const Vec2& p, const Vec2& a, const Vec2& b);
+inline Vec2 closestOnSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 edge = b - a;
+  const double length2 = edge.squaredNorm();
+  if (length2 == 0) return a;
+  const double t = std::clamp((p - a).dot(edge) / length2, 0.0, 1.0);
+  return a + t * edge;
+}
+
+bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
 }  // namespace swarmsim::world

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "world/body_grid.h"
 #include "world/bullet_conversions.h"
 #include "world/dynamic_robot.h"
 
@@ -28,9 +29,13 @@ constexpr int kDynamicMask = btBroadphaseProxy::AllFilter;
 constexpr int kMaxResolutionPasses = 16;
 constexpr double kOverlapTolerance = 1e-4;  // m
 constexpr double kPairMargin = 0.02;        // m, AABB inflation for the passes
+constexpr double kGridCell = 0.5;           // m, about the camera's range
+
 
 struct Wall {
   Vec2 a, b;
+  Vec2 inward;  // unit normal pointing into the arena
+  Box2 bounds;
 };
 
 struct Body {
@@ -62,24 +67,12 @@ double yawOf(const Eigen::Quaterniond& q) {
   return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
 }
 
-class CollectBodies : public btBroadphaseAabbCallback {
- public:
-  explicit CollectBodies(std::vector<BodyId>& out) : out_(out) {}
-  bool process(const btBroadphaseProxy* proxy) override {
-    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
-    if (object->getUserIndex() >= 0) out_.push_back(static_cast<BodyId>(object->getUserIndex()));
-    return true;
-  }
-
- private:
-  std::vector<BodyId>& out_;
-};
-
 }  // namespace
 
 struct World::Impl {
   WorldDefinition definition;
   std::vector<Wall> walls;
+  std::vector<Box2> zone_bounds;  // one per zone, a cheap first test
   long steps = 0;
   std::vector<Body> bodies;
   bool has_dynamic = false;
@@ -95,12 +88,18 @@ struct World::Impl {
 
   std::vector<Vec2> displacement;          // per body, one resolution pass
   std::vector<std::pair<BodyId, BodyId>> robot_pairs;
-  mutable std::vector<BodyId> scratch;     // queries run on the world's own thread
+  // Scratch space for queries, which run on the world's own thread.
+  mutable std::vector<BodyId> scratch;
+  mutable std::vector<const Wall*> scratch_walls;
+  mutable BodyGrid grid_cache;
+  mutable std::vector<Vec2> grid_centres;
+  mutable bool grid_stale = true;
 
   explicit Impl(const WorldDefinition& d) : definition(d) {
     bullet.setGravity(btVector3(0, 0, -definition.physics.gravity));
     buildWalls();
     buildFloor();
+    for (const auto& zone : definition.zones) zone_bounds.push_back(zone.area.bounds());
   }
 
   ~Impl() {
@@ -135,9 +134,9 @@ struct World::Impl {
     const double height = definition.arena.wall_height;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 a = outline[i], b = outline[(i + 1) % n];
-      walls.push_back({a, b});
       const Vec2 along = (b - a).normalized();
       const Vec2 outward = outward_sign * Vec2(along.y(), -along.x());
+      walls.push_back({a, b, -outward, {a.cwiseMin(b), a.cwiseMax(b)}});
       const Vec2 centre = (a + b) / 2 + outward * thickness / 2;
       btTransform where(btQuaternion(btVector3(0, 0, 1), std::atan2(along.y(), along.x())),
                         btVector3(centre.x(), centre.y(), height / 2));
@@ -178,8 +177,10 @@ struct World::Impl {
     collectRobotPairs();
     for (int pass = 0; pass < kMaxResolutionPasses; ++pass)
       if (resolveOverlaps() < kOverlapTolerance) break;
-    for (auto& b : bodies)
-      if (!b.dynamic) syncKinematic(b);
+    // Dynamic bodies collide with the kinematic ones where they now are.
+    if (has_dynamic)
+      for (auto& b : bodies)
+        if (!b.dynamic) syncKinematic(b);
   }
 
   void collectRobotPairs() {
@@ -229,26 +230,32 @@ struct World::Impl {
 
   // Projects the body back inside the walls; returns how deep it was (m).
   double keepInsideWalls(Body& b) {
-    double depth = 0;
+    const double r = b.spec.radius;
     Vec2 p(b.pose.x, b.pose.y);
+    // Far from every wall's line: nothing to do (the usual case).
+    bool near_a_wall = false;
+    for (const Wall& w : walls) near_a_wall |= w.inward.dot(p - w.a) < r;
+    if (!near_a_wall) return 0;
+    double depth = 0;
     if (!definition.arena.outline.contains(p)) {
       const Vec2 inside = nearestOnOutline(p);
-      depth = (inside - p).norm() + b.spec.radius;
+      depth = (inside - p).norm() + r;
       p = inside;
     }
     for (const Wall& w : walls) {
+      if (w.inward.dot(p - w.a) >= r) continue;
       const Vec2 closest = closestOnSegment(p, w.a, w.b);
       const Vec2 away = p - closest;
       const double distance = away.norm();
-      if (distance >= b.spec.radius) continue;
-      const Vec2 inward = distance > 1e-12 ? Vec2(away / distance) : inwardNormal(w);
-      p = closest + inward * b.spec.radius;
-      depth = std::max(depth, b.spec.radius - distance);
+      if (distance >= r) continue;
+      p = closest + (distance > 1e-12 ? Vec2(away / distance) : w.inward) * r;
+      depth = std::max(depth, r - distance);
     }
     b.pose.x = p.x();
     b.pose.y = p.y();
     return depth;
   }
+
 
   Vec2 nearestOnOutline(const Vec2& p) const {
     Vec2 best = walls.front().a;
@@ -257,13 +264,6 @@ struct World::Impl {
       if ((c - p).squaredNorm() < (best - p).squaredNorm()) best = c;
     }
     return best;
-  }
-
-  Vec2 inwardNormal(const Wall& w) const {
-    const Vec2 along = (w.b - w.a).normalized();
-    const Vec2 left(-along.y(), along.x());
-    const Vec2 probe = (w.a + w.b) / 2 + left * 1e-6;
-    return definition.arena.outline.contains(probe) ? left : Vec2(-left);
   }
 
   void stepDynamic(double dt) {
@@ -276,12 +276,14 @@ struct World::Impl {
     }
   }
 
-  void collectNear(const Vec2& c, double radius, std::vector<BodyId>& out) const {
-    const double reach = radius + max_radius;
-    CollectBodies callback(out);
-    const_cast<btDbvtBroadphase&>(broadphase)
-        .aabbTest(btVector3(c.x() - reach, c.y() - reach, -1e3),
-                  btVector3(c.x() + reach, c.y() + reach, 1e3), callback);
+  const BodyGrid& grid() const {
+    if (grid_stale) {
+      grid_centres.resize(bodies.size());
+      for (BodyId id = 0; id < bodies.size(); ++id) grid_centres[id] = centre(id);
+      grid_cache.rebuild(definition.arena.outline.bounds(), kGridCell, grid_centres);
+      grid_stale = false;
+    }
+    return grid_cache;
   }
 };
 
@@ -313,6 +315,7 @@ BodyId World::addWheeledRobot(const WheeledBodySpec& spec, const Pose2& start) {
   }
   impl.max_radius = std::max(impl.max_radius, spec.radius);
   impl.bodies.push_back(std::move(body));
+  impl.grid_stale = true;
   if (!impl.bodies.back().dynamic) impl.syncKinematic(impl.bodies.back());
   return id;
 }
@@ -331,6 +334,7 @@ void World::step() {
   const double dt = impl_->definition.physics.control_step;
   if (impl_->has_dynamic) impl_->stepDynamic(dt);
   impl_->stepKinematic(dt);
+  impl_->grid_stale = true;
   ++impl_->steps;
 }
 
@@ -360,35 +364,37 @@ void World::bodiesNear(const Vec2& centre, double radius, BodyId exclude,
                        std::vector<BodyId>& out) const {
   const auto& impl = *impl_;
   const std::size_t first = out.size();
-  impl.collectNear(centre, radius, out);
-  auto keep = out.begin() + static_cast<std::ptrdiff_t>(first);
-  for (auto it = keep; it != out.end(); ++it) {
-    const double reach = radius + impl.bodies[*it].spec.radius;
-    if (*it != exclude && (impl.centre(*it) - centre).squaredNorm() <= reach * reach) *keep++ = *it;
-  }
-  out.erase(keep, out.end());
+  impl.grid().forEachNear(centre, radius + impl.max_radius, [&](std::uint32_t id) {
+    const double reach = radius + impl.bodies[id].spec.radius;
+    if (id != exclude && (impl.grid_centres[id] - centre).squaredNorm() <= reach * reach)
+      out.push_back(id);
+  });
   std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 
-void World::rimRayDistances(BodyId from, double height, std::span<const double> angles,
+void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> directions,
                             double max_range, std::span<double> out) const {
-  assert(out.size() == angles.size());
+  assert(out.size() == directions.size());
   const auto& impl = *impl_;
   const Pose2 p = pose(from);
   const Vec2 c(p.x, p.y);
   const double rim = impl.bodies[from].spec.radius;
+  const double reach = rim + max_range;
   auto& near = impl.scratch;
   near.clear();
-  bodiesNear(c, rim + max_range, from, near);
-  const double wall_reach = rim + max_range;
-  for (std::size_t k = 0; k < angles.size(); ++k) {
-    const Vec2 dir(std::cos(p.yaw + angles[k]), std::sin(p.yaw + angles[k]));
+  bodiesNear(c, reach, from, near);
+  auto& walls = impl.scratch_walls;
+  walls.clear();
+  if (height <= impl.definition.arena.wall_height)
+    for (const Wall& w : impl.walls)
+      if ((closestOnSegment(c, w.a, w.b) - c).squaredNorm() <= reach * reach) walls.push_back(&w);
+  const Eigen::Rotation2Dd to_world(p.yaw);
+  for (std::size_t k = 0; k < directions.size(); ++k) {
+    const Vec2 dir = to_world * directions[k];
     const Vec2 origin = c + dir * rim;
     double best = max_range;
-    for (const Wall& w : impl.walls) {
-      if ((closestOnSegment(c, w.a, w.b) - c).squaredNorm() > wall_reach * wall_reach) continue;
-      if (height > impl.definition.arena.wall_height) continue;
-      const double t = raySegment(origin, dir, w.a, w.b);
+    for (const Wall* w : walls) {
+      const double t = raySegment(origin, dir, w->a, w->b);
       if (t >= 0 && t < best) best = t;
     }
     for (BodyId other : near) {
@@ -402,15 +408,16 @@ void World::rimRayDistances(BodyId from, double height, std::span<const double> 
 }
 
 bool World::wallsBlock(const Vec2& a, const Vec2& b) const {
+  const Box2 line{a.cwiseMin(b), a.cwiseMax(b)};
   for (const Wall& w : impl_->walls)
-    if (segmentsIntersect(a, b, w.a, w.b)) return true;
+    if (w.bounds.overlaps(line) && segmentsIntersect(a, b, w.a, w.b)) return true;
   return false;
 }
 
 const ZoneDefinition* World::zoneAt(const Vec2& p) const {
   const auto& zones = impl_->definition.zones;
-  for (auto it = zones.rbegin(); it != zones.rend(); ++it)
-    if (it->area.contains(p)) return &*it;
+  for (std::size_t i = zones.size(); i-- > 0;)
+    if (impl_->zone_bounds[i].contains(p) && zones[i].area.contains(p)) return &zones[i];
   return nullptr;
 }
 

@@ -69,10 +69,11 @@ class World {
   // left out; appends to `out` in increasing BodyId order.
   void bodiesNear(const Vec2& centre, double radius, BodyId exclude,
                   std::vector<BodyId>& out) const;
-  // Horizontal rays from the rim of `from` at `height` above the floor, at
-  // body-frame `angles`: distance from the rim to the first wall or body,
-  // or `max_range` when none is closer. out.size() == angles.size().
-  void rimRayDistances(BodyId from, double height, std::span<const double> angles,
+  // Horizontal rays from the rim of `from` at `height` above the floor,
+  // along body-frame unit `directions`: distance from the rim to the first
+  // wall or body, or `max_range` when none is closer.
+  // out.size() == directions.size().
+  void rimRayDistances(BodyId from, double height, std::span<const Vec2> directions,
                        double max_range, std::span<double> out) const;
   // True when an arena wall crosses the straight line a-b.
   bool wallsBlock(const Vec2& a, const Vec2& b) const;

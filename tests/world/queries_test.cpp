@@ -16,9 +16,9 @@ using testing::squareArena;
 TEST(Queries, RimRaysMeasureTheDistanceToAWall) {
   World world(squareArena(2));
   const BodyId robot = world.addWheeledRobot(sbotBody(), {1.9, 1, 0});
-  const double angles[] = {0, M_PI / 2, M_PI};
+  const Vec2 directions[] = {{1, 0}, {0, 1}, {-1, 0}};  // front, left, back
   double out[3];
-  world.rimRayDistances(robot, 0.05, angles, 0.15, out);
+  world.rimRayDistances(robot, 0.05, directions, 0.15, out);
   EXPECT_NEAR(out[0], 2 - 1.9 - 0.058, 1e-12);  // wall ahead
   EXPECT_EQ(out[1], 0.15);                       // nothing within range
   EXPECT_EQ(out[2], 0.15);
@@ -28,7 +28,7 @@ TEST(Queries, RimRaysSeeOtherRobotsButNotAboveThem) {
   World world(squareArena(2));
   const BodyId robot = world.addWheeledRobot(sbotBody(), {1, 1, M_PI / 2});
   world.addWheeledRobot(sbotBody(), {1, 1.2, 0});
-  const double front[] = {0};
+  const Vec2 front[] = {{1, 0}};
   double out[1];
   world.rimRayDistances(robot, 0.05, front, 0.15, out);
   EXPECT_NEAR(out[0], 0.2 - 2 * 0.058, 1e-12);

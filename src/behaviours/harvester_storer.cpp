@@ -1,0 +1,172 @@
+#include "behaviours/harvester_storer.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "behaviours/steering.h"
+
+namespace swarmsim::behaviours {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// Largest random turn of a storer wandering in the exchange zone (rad/step).
+constexpr double kWanderTurn = 0.5;
+// Proximity echoes this close to the bearing of the robot a storer approaches
+// come from that robot, which it must touch (rad). At hand-over distance a
+// robot of the same size echoes within about 0.44 rad of its bearing.
+constexpr double kPartnerHalfWidth = 0.5;
+
+double towardLight(const std::optional<double>& light) { return light.value_or(0); }
+double awayFromLight(const std::optional<double>& light) {
+  return light ? wrapBearing(*light + kPi) : 0;
+}
+
+std::optional<CameraBlob> nearestShowing(std::span<const CameraBlob> camera, Colour colour) {
+  std::optional<CameraBlob> nearest;
+  for (const CameraBlob& blob : camera)
+    if (blob.colour == colour && (!nearest || blob.distance < nearest->distance)) nearest = blob;
+  return nearest;
+}
+
+std::unique_ptr<SwitchingRule> switchingRule(const HarvesterStorerParams& p, RandomStream& random) {
+  if (p.strategy == "non_partitioned") return std::make_unique<DeterministicThreshold>(0);
+  return std::make_unique<DeterministicThreshold>(
+      DeterministicThreshold::drawn(p.theta_max, random));
+}
+
+}  // namespace
+
+ParamSchema<HarvesterStorerParams> HarvesterStorerParams::schema() {
+  using P = HarvesterStorerParams;
+  return ParamSchema<P>()
+      .number("speed", &P::speed, "travel speed between zones (m/s)", 0.01, 1)
+      .number("seek_speed", &P::seek_speed, "speed of a storer in the exchange zone (m/s)", 0.01, 1)
+      .number("avoidance_threshold", &P::avoidance_threshold,
+              "proximity value above which an obstacle is perceived (1)", 0, 1)
+      .integer("theta_max", &P::theta_max,
+               "switching threshold theta is drawn from U[0, theta_max] (control steps)", 0,
+               1'000'000)
+      .choice("strategy", &P::strategy, {"partitioned", "non_partitioned"},
+              "partitioned: hand prey over in the exchange zone; non_partitioned: theta = 0")
+      .number("floor_level", &P::floor_level, "ground grey level of plain floor (1)", 0, 1)
+      .number("exchange_level", &P::exchange_level, "ground grey level of the exchange zone (1)",
+              0, 1)
+      .number("nest_level", &P::nest_level, "ground grey level of the nest (1)", 0, 1)
+      .number("source_level", &P::source_level, "ground grey level of the source (1)", 0, 1);
+}
+
+HarvesterStorer::HarvesterStorer(const HarvesterStorerParams& params,
+                                 const ControllerContext& context)
+    : params_(params),
+      random_(context.random),
+      zones_({params.floor_level, params.exchange_level, params.nest_level, params.source_level}),
+      avoidance_(params.avoidance_threshold, *context.random),
+      switching_(switchingRule(params, *context.random)) {}
+
+void HarvesterStorer::step(const Readings& in, Commands& out) {
+  const Perception seen = sense(in);
+  state_ = harvesting() ? harvesterNext(seen) : storerNext(seen);
+  applySwitchingRule();
+  const Action action = harvesting() ? harvesterAction(seen) : storerAction(seen);
+  out.leds = action.leds;
+  out.prey = action.prey;
+  setWheels(action.drive, in.proximity, out);
+}
+
+ControllerStatus HarvesterStorer::status() const {
+  return {harvesting() ? "harvest" : "store", perceives_obstacle_, waiting()};
+}
+
+HarvesterStorer::Perception HarvesterStorer::sense(const Readings& in) {
+  perceives_obstacle_ = perceivesObstacle(in.proximity, params_.avoidance_threshold);
+  return {zones_.update(in.ground), in.carrying_prey, lightBearing(in.light),
+          nearestShowing(in.camera, signal::offering)};
+}
+
+bool HarvesterStorer::harvesting() const {
+  return state_ == State::fetching || state_ == State::bringing || state_ == State::offering;
+}
+
+// t_w counts the waiting steps; leaving the waiting state (a pass) or
+// switching starts it again from zero. Steps a seeking storer spends over the
+// zone's edge count too, so that a storer that lost the zone still switches.
+void HarvesterStorer::applySwitchingRule() {
+  if (!waiting()) {
+    waited_ = 0;
+    return;
+  }
+  ++waited_;
+  if (!switching_->shouldSwitch(waited_)) return;
+  state_ = state_ == State::offering ? State::delivering : State::fetching;
+  waited_ = 0;
+}
+
+// --- Harvester: source -> exchange zone, offer, back.
+
+HarvesterStorer::State HarvesterStorer::harvesterNext(const Perception& seen) const {
+  if (!seen.carrying) return State::fetching;  // also: the prey was passed
+  if (state_ == State::fetching) return State::bringing;
+  return seen.zone == Zone::exchange ? State::offering : state_;
+}
+
+HarvesterStorer::Action HarvesterStorer::harvesterAction(const Perception& seen) const {
+  if (state_ == State::fetching)
+    return {travel(awayFromLight(seen.light)), signal::harvesting,
+            seen.zone == Zone::source ? PreyIntent::grab : PreyIntent::hold};
+  if (state_ == State::bringing)
+    return {travel(towardLight(seen.light)), signal::harvesting, PreyIntent::hold};
+  // Offering: standing still so that a storer can reach it.
+  return {Drive{}, signal::offering, PreyIntent::release};
+}
+
+// --- Storer: exchange zone, receive, nest, back.
+
+HarvesterStorer::State HarvesterStorer::storerNext(const Perception& seen) const {
+  if (seen.carrying) return State::delivering;  // also: the prey was received
+  if (state_ == State::delivering) return State::returning;
+  return seen.zone == Zone::exchange ? State::seeking : state_;
+}
+
+HarvesterStorer::Action HarvesterStorer::storerAction(const Perception& seen) {
+  if (state_ == State::delivering)
+    return {travel(towardLight(seen.light)), signal::storing_loaded,
+            seen.zone == Zone::nest ? PreyIntent::release : PreyIntent::hold};
+  if (state_ == State::returning)
+    return {travel(awayFromLight(seen.light)), signal::storing_empty, PreyIntent::hold};
+  return {seek(seen), signal::storing_empty, PreyIntent::grab};
+}
+
+// Approaches the nearest offering harvester; without one, wanders slowly in
+// the exchange zone, turning back into it when it strays over an edge.
+HarvesterStorer::Drive HarvesterStorer::seek(const Perception& seen) {
+  const bool in_zone = seen.zone == Zone::exchange;
+  if (in_zone) light_at_zone_edge_ = seen.light;
+  if (seen.offerer) return {seen.offerer->angle, params_.seek_speed, seen.offerer->angle};
+  const double bearing = in_zone ? random_->uniform(-kWanderTurn, kWanderTurn) : backIntoZone(seen);
+  return {bearing, params_.seek_speed, std::nullopt};
+}
+
+// The reverse of the heading the storer left the zone with, the light serving
+// as a compass: which side of the zone it is on cannot be told from the light
+// alone, since the light is close and its bearing swings as the robot moves.
+double HarvesterStorer::backIntoZone(const Perception& seen) const {
+  if (!seen.light || !light_at_zone_edge_) return 0;
+  return wrapBearing(*seen.light - *light_at_zone_edge_ + kPi);
+}
+
+// A robot standing still avoids nothing: the moving ones avoid it.
+void HarvesterStorer::setWheels(const Drive& drive, std::span<const ProximityReading> proximity,
+                                Commands& out) {
+  double bearing = drive.bearing;
+  if (drive.speed > 0) {
+    std::optional<Sector> partner;
+    if (drive.partner) partner = Sector{*drive.partner, kPartnerHalfWidth};
+    bearing = avoidance_.bearing(drive.bearing, proximity, partner);
+  }
+  const WheelSpeeds wheels = wheelsToward(bearing, drive.speed);
+  out.left_wheel_speed = wheels.left;
+  out.right_wheel_speed = wheels.right;
+}
+
+}  // namespace swarmsim::behaviours

@@ -1,0 +1,97 @@
+#pragma once
+// The harvester/storer foraging state machine of the sequential-task
+// experiments (docs/controllers.md): harvesters fetch prey from the source
+// and hand it over in the exchange zone, storers take it from there to the
+// nest, and a switching rule moves a waiting robot to the other subtask.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "behaviours/avoidance.h"
+#include "behaviours/ground_zones.h"
+#include "behaviours/switching_rule.h"
+#include "control/controller.h"
+#include "control/params.h"
+
+namespace swarmsim::behaviours {
+
+struct HarvesterStorerParams {
+  double speed = 0.1;                // m/s, travelling between zones
+  double seek_speed = 0.05;          // m/s, a storer in the exchange zone
+  double avoidance_threshold = 0.1;  // proximity value above which an obstacle is perceived
+  long theta_max = 1000;             // control steps, bound of the drawn switching threshold
+  std::string strategy = "partitioned";  // or "non_partitioned": theta = 0
+  double floor_level = ZoneLevels{}.floor;
+  double exchange_level = ZoneLevels{}.exchange;
+  double nest_level = ZoneLevels{}.nest;
+  double source_level = ZoneLevels{}.source;
+
+  static ParamSchema<HarvesterStorerParams> schema();
+};
+
+// LED colours that show the robot's state. `offering` is the hand-over
+// protocol: storers approach only robots that show it.
+namespace signal {
+inline constexpr Colour harvesting = colours::yellow;
+inline constexpr Colour offering = colours::red;
+inline constexpr Colour storing_empty = colours::blue;
+inline constexpr Colour storing_loaded = colours::green;
+}  // namespace signal
+
+class HarvesterStorer final : public Controller {
+ public:
+  HarvesterStorer(const HarvesterStorerParams& params, const ControllerContext& context);
+  void step(const Readings& in, Commands& out) override;
+  ControllerStatus status() const override;
+
+ private:
+  enum class State {
+    fetching,    // harvester, empty: to the source
+    bringing,    // harvester, carrying: to the exchange zone
+    offering,    // harvester, carrying, in the exchange zone: waits for a storer
+    seeking,     // storer, empty, in the exchange zone: looks for an offering harvester
+    delivering,  // storer, carrying: to the nest
+    returning,   // storer, empty: back to the exchange zone
+  };
+  struct Perception {
+    Zone zone;
+    bool carrying;
+    std::optional<double> light;        // bearing, rad
+    std::optional<CameraBlob> offerer;  // nearest robot showing signal::offering
+  };
+  struct Drive {
+    double bearing = 0;             // rad, where to go
+    double speed = 0;               // m/s; 0 stands still
+    std::optional<double> partner;  // bearing of a robot to touch: not an obstacle
+  };
+  struct Action {
+    Drive drive;
+    Colour leds;
+    PreyIntent prey;
+  };
+
+  Perception sense(const Readings& in);
+  State harvesterNext(const Perception& seen) const;
+  State storerNext(const Perception& seen) const;
+  void applySwitchingRule();
+  Action harvesterAction(const Perception& seen) const;
+  Action storerAction(const Perception& seen);
+  Drive seek(const Perception& seen);
+  double backIntoZone(const Perception& seen) const;
+  Drive travel(double bearing) const { return {bearing, params_.speed, std::nullopt}; }
+  void setWheels(const Drive& drive, std::span<const ProximityReading> proximity, Commands& out);
+  bool harvesting() const;
+  bool waiting() const { return state_ == State::offering || state_ == State::seeking; }
+
+  HarvesterStorerParams params_;
+  RandomStream* random_;
+  ZoneRecogniser zones_;
+  Avoidance avoidance_;
+  std::unique_ptr<SwitchingRule> switching_;
+  State state_ = State::fetching;
+  long waited_ = 0;  // t_w, control steps
+  bool perceives_obstacle_ = false;
+  std::optional<double> light_at_zone_edge_;  // light bearing, last step a seeker was in the zone
+};
+
+}  // namespace swarmsim::behaviours

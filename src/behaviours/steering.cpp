@@ -1,0 +1,35 @@
+#include "behaviours/steering.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace swarmsim::behaviours {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+}  // namespace
+
+double wrapBearing(double bearing) { return std::remainder(bearing, 2 * kPi); }
+
+std::optional<double> lightBearing(std::span<const LightReading> light) {
+  double x = 0, y = 0;
+  for (const LightReading& r : light) {
+    x += r.value * std::cos(r.angle);
+    y += r.value * std::sin(r.angle);
+  }
+  if (x == 0 && y == 0) return std::nullopt;
+  return std::atan2(y, x);
+}
+
+bool perceivesObstacle(std::span<const ProximityReading> proximity, double threshold) {
+  return std::any_of(proximity.begin(), proximity.end(),
+                     [threshold](const ProximityReading& r) { return r.value > threshold; });
+}
+
+WheelSpeeds wheelsToward(double bearing, double speed) {
+  const double turn = 4 * wrapBearing(bearing) / kPi;
+  return {speed * std::clamp(1 - turn, -1.0, 1.0), speed * std::clamp(1 + turn, -1.0, 1.0)};
+}
+
+}  // namespace swarmsim::behaviours

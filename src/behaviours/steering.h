@@ -1,0 +1,31 @@
+#pragma once
+// Heading arithmetic for a differential-drive robot: where the light is,
+// whether an obstacle is near, and the wheel speeds that turn towards a
+// bearing. Bearings are radians, counter-clockwise, 0 = the robot's front.
+#include <optional>
+#include <span>
+
+#include "control/readings.h"
+
+namespace swarmsim::behaviours {
+
+struct WheelSpeeds {
+  double left;   // m/s
+  double right;  // m/s
+};
+
+// The bearing wrapped to [-pi, pi].
+double wrapBearing(double bearing);
+
+// Bearing of the light: the ring's readings summed as vectors; nullopt when
+// no sensor sees it.
+std::optional<double> lightBearing(std::span<const LightReading> light);
+
+// True when any proximity reading exceeds `threshold`.
+bool perceivesObstacle(std::span<const ProximityReading> proximity, double threshold);
+
+// Wheel speeds that drive at `speed` (m/s) towards `bearing`: straight at 0,
+// pivoting on one wheel at +-pi/4, turning on the spot beyond +-pi/2.
+WheelSpeeds wheelsToward(double bearing, double speed);
+
+}  // namespace swarmsim::behaviours

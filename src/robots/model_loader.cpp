@@ -1,0 +1,588 @@
+// Loading a robot model in three passes over one file: TinyXML for syntax,
+// locations, the checks urdfdom cannot locate and the <swarmsim> block;
+// urdfdom for links and joints; assimp for meshes. Then the wheeled body is
+// derived from the result.
+#include "robots/model_loader.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <assimp/Importer.hpp>
+#include <cassert>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+namespace swarmsim::robots {
+namespace {
+
+namespace fs = std::filesystem;
+
+Diagnostic located(SourceLocation where, std::string message) {
+  return Diagnostic{std::move(where), std::move(message)};
+}
+
+// --- Mesh files ---
+
+// The file a mesh URI names: a path relative to the URDF's directory,
+// file:///absolute/path, or package://pkg/rest with `pkg` the nearest
+// directory of that name beside the URDF's directory or one of its ancestors.
+Result<fs::path> resolveMeshUri(const std::string& uri, const fs::path& urdf_dir,
+                                const SourceLocation& where) {
+  const std::string file_scheme = "file://", package_scheme = "package://";
+  if (uri.starts_with(package_scheme)) {
+    const std::string rest = uri.substr(package_scheme.size());
+    const std::string package = rest.substr(0, rest.find('/'));
+    const std::string inside = rest.size() > package.size() ? rest.substr(package.size() + 1) : "";
+    for (fs::path dir = urdf_dir;; dir = dir.parent_path()) {
+      if (fs::is_directory(dir / package)) return (dir / package / inside).lexically_normal();
+      if (dir == dir.parent_path()) break;
+    }
+    return located(where, "mesh '" + uri + "': no directory '" + package + "' in " +
+                              urdf_dir.string() + " or any directory above it");
+  }
+  std::string path = uri;
+  if (uri.starts_with(file_scheme))
+    path = uri.substr(file_scheme.size());
+  else if (uri.find("://") != std::string::npos)
+    return located(
+        where, "mesh '" + uri + "': unsupported URI scheme (use a path, file:// or package://)");
+  return (urdf_dir / path).lexically_normal();  // an absolute path replaces urdf_dir
+}
+
+Result<std::shared_ptr<const Mesh>> importMesh(const fs::path& path, const Vec3& scale,
+                                               const SourceLocation& where) {
+  Assimp::Importer importer;
+  // Normals dropped so that identical positions join: we keep positions only.
+  const aiScene* scene = importer.ReadFile(
+      path.string(), aiProcess_Triangulate | aiProcess_DropNormals |
+                         aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    return located(where, "cannot load mesh " + path.string() + ": " + importer.GetErrorString());
+  auto mesh = std::make_shared<Mesh>();
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh& part = *scene->mMeshes[m];
+    const auto first = static_cast<std::uint32_t>(mesh->vertices.size());
+    for (unsigned v = 0; v < part.mNumVertices; ++v) {
+      const aiVector3D& p = part.mVertices[v];
+      mesh->vertices.push_back((Vec3(p.x, p.y, p.z).cwiseProduct(scale)).cast<float>());
+    }
+    for (unsigned f = 0; f < part.mNumFaces; ++f)
+      if (part.mFaces[f].mNumIndices == 3)  // lines and points are not surfaces
+        for (unsigned i = 0; i < 3; ++i)
+          mesh->indices.push_back(first + part.mFaces[f].mIndices[i]);
+  }
+  if (mesh->indices.empty()) return located(where, "mesh " + path.string() + " has no triangles");
+  return std::shared_ptr<const Mesh>(std::move(mesh));
+}
+
+// Every model and run shares one copy of each mesh file at each scale:
+// assimp's OBJ import alone costs about 40 ms.
+Result<std::shared_ptr<const Mesh>> cachedMesh(const fs::path& path, const Vec3& scale,
+                                               const SourceLocation& where) {
+  static std::mutex mutex;
+  static std::map<std::tuple<std::string, double, double, double>, std::shared_ptr<const Mesh>>
+      cache;
+  const std::lock_guard lock(mutex);
+  const auto key = std::make_tuple(path.string(), scale.x(), scale.y(), scale.z());
+  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  auto mesh = importMesh(path, scale, where);
+  if (mesh) cache.emplace(key, *mesh);
+  return mesh;
+}
+
+// --- urdfdom ---
+
+// urdfdom says why it rejects an element only through console_bridge, and
+// it keeps going after some errors (a malformed <visual> is dropped), so any
+// error it logs fails the model.
+class UrdfdomErrors : public console_bridge::OutputHandler {
+ public:
+  explicit UrdfdomErrors(console_bridge::OutputHandler* previous) : previous_(previous) {}
+  void log(const std::string& text, console_bridge::LogLevel level, const char* filename,
+           int line) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      messages.push_back(text);
+    else if (previous_)
+      previous_->log(text, level, filename, line);
+  }
+  std::vector<std::string> messages;
+
+ private:
+  console_bridge::OutputHandler* previous_;
+};
+
+urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml, std::vector<std::string>& errors) {
+  static std::mutex mutex;  // console_bridge has one output handler per process
+  const std::lock_guard lock(mutex);
+  UrdfdomErrors handler(console_bridge::getOutputHandler());
+  console_bridge::useOutputHandler(&handler);
+  auto model = urdf::parseURDF(xml);
+  console_bridge::restorePreviousOutputHandler();
+  errors = std::move(handler.messages);
+  if (!model && errors.empty()) errors.push_back("urdfdom rejected the model");
+  return errors.empty() ? model : nullptr;
+}
+
+Vec3 toVec3(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+Pose3 toPose(const urdf::Pose& pose) {
+  const auto& q = pose.rotation;
+  return Pose3{toVec3(pose.position), Eigen::Quaterniond(q.w, q.x, q.y, q.z)};
+}
+
+Eigen::Isometry3d toIsometry(const Pose3& pose) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translate(pose.position);
+  out.rotate(pose.orientation);
+  return out;
+}
+
+Joint::Kind toJointKind(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE:
+      return Joint::Kind::revolute;
+    case urdf::Joint::CONTINUOUS:
+      return Joint::Kind::continuous;
+    case urdf::Joint::PRISMATIC:
+      return Joint::Kind::prismatic;
+    case urdf::Joint::FLOATING:
+      return Joint::Kind::floating;
+    case urdf::Joint::PLANAR:
+      return Joint::Kind::planar;
+    default:
+      return Joint::Kind::fixed;  // urdfdom rejects UNKNOWN
+  }
+}
+
+Joint toJoint(const urdf::Joint& in) {
+  Joint out{.name = in.name,
+            .kind = toJointKind(in.type),
+            .parent = in.parent_link_name,
+            .child = in.child_link_name,
+            .origin = toPose(in.parent_to_joint_origin_transform),
+            .axis = toVec3(in.axis)};
+  if (in.limits) {
+    out.lower = in.limits->lower;
+    out.upper = in.limits->upper;
+    out.effort = in.limits->effort;
+    out.velocity = in.limits->velocity;
+  }
+  return out;
+}
+
+// The collision cylinder with the largest volume, or nullptr.
+const Geometry* largestCylinder(const std::vector<Geometry>& geometries) {
+  const Geometry* best = nullptr;
+  const auto volume = [](const Geometry& g) {
+    return g.shape.radius * g.shape.radius * g.shape.length;
+  };
+  for (const auto& g : geometries)
+    if (g.shape.kind == Shape::Kind::cylinder && (!best || volume(g) > volume(*best))) best = &g;
+  return best;
+}
+
+// What the body model needs from one wheel; both wheels must agree.
+struct WheelSpec {
+  double radius, width, mass, effort;
+  friend bool operator==(const WheelSpec&, const WheelSpec&) = default;
+};
+
+struct Wheel {
+  WheelSpec spec;
+  Vec3 position;  // of the joint, in the root link frame
+};
+
+// --- The loader ---
+
+class Loader {
+ public:
+  Loader(const std::string& urdf_path, const DeviceRegistries& devices)
+      : file_(fs::absolute(urdf_path).lexically_normal().string()),
+        dir_(fs::path(file_).parent_path()),
+        devices_(devices) {}
+
+  Result<RobotModel> load() {
+    if (!readXml()) return errors_;
+    const TiXmlElement& robot = *doc_.RootElement();
+    indexNamed(robot, "link", links_);
+    indexNamed(robot, "joint", joints_);
+    checkJointLinks();
+    checkMaterials(robot);
+    resolveMeshes();
+    readSwarmsimBlock(robot);
+    if (!errors_.empty() || !readUrdf()) return failure();
+    fillModel(robot);
+    if (errors_.empty()) deriveBody();
+    if (!errors_.empty()) return failure();
+    return std::move(model_);
+  }
+
+ private:
+  SourceLocation location(int line = 0, int column = 0, std::string key_path = {}) const {
+    return SourceLocation{file_, line, column, std::move(key_path)};
+  }
+  SourceLocation at(const TiXmlBase& node, std::string key_path = {}) const {
+    return location(node.Row(), node.Column(), std::move(key_path));
+  }
+  void error(SourceLocation where, std::string message) {
+    errors_.push_back(located(std::move(where), std::move(message)));
+  }
+  void error(const TiXmlBase& node, std::string message) { error(at(node), std::move(message)); }
+
+  Diagnostics failure() {
+    std::stable_sort(errors_.begin(), errors_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+      return std::tie(a.where.line, a.where.column) < std::tie(b.where.line, b.where.column);
+    });
+    return std::move(errors_);
+  }
+
+  bool readXml() {
+    std::ifstream in(file_);
+    if (!in) {
+      error(location(), "cannot read the robot model file");
+      return false;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    text_ = text.str();
+    doc_.SetTabSize(1);  // columns count characters, as compilers do
+    doc_.Parse(text_.c_str());
+    if (doc_.Error()) {
+      error(location(doc_.ErrorRow(), doc_.ErrorCol()),
+            std::string("XML error: ") + doc_.ErrorDesc());
+      return false;
+    }
+    if (doc_.RootElement()->ValueStr() != "robot") {
+      error(*doc_.RootElement(),
+            "expected <robot>, found <" + doc_.RootElement()->ValueStr() + ">");
+      return false;
+    }
+    model_.file = file_;
+    return true;
+  }
+
+  // Indexes the named <kind> children of <robot> (links or joints).
+  void indexNamed(const TiXmlElement& robot, const std::string& kind,
+                  std::map<std::string, const TiXmlElement*>& index) {
+    for (const auto* e = robot.FirstChildElement(kind); e; e = e->NextSiblingElement(kind)) {
+      const std::string name = e->Attribute("name") ? e->Attribute("name") : "";
+      if (name.empty()) {
+        error(*e, "<" + kind + "> needs a name");
+      } else if (const auto [it, added] = index.emplace(name, e); !added) {
+        error(*e, kind + " '" + name + "' is defined twice; first at line " +
+                      std::to_string(it->second->Row()));
+      }
+    }
+  }
+
+  void checkJointLinks() {
+    for (const auto& [name, joint] : joints_)
+      for (const char* end : {"parent", "child"}) {
+        const TiXmlElement* e = joint->FirstChildElement(end);
+        const char* link = e ? e->Attribute("link") : nullptr;
+        if (!link)
+          error(e ? *e : *joint, "joint '" + name + "' needs <" + end + " link=\"...\"/>");
+        else if (!links_.contains(link))
+          error(*e, "joint '" + name + "': " + end + " link '" + link + "' is not defined");
+      }
+  }
+
+  template <class F>
+  void forEachVisualAndCollision(F&& f) const {
+    for (const auto& [name, link] : links_)
+      for (const auto* part = link->FirstChildElement(); part; part = part->NextSiblingElement())
+        if (part->ValueStr() == "visual" || part->ValueStr() == "collision") f(*part);
+  }
+
+  // urdfdom only warns about a visual naming an undefined material, and
+  // draws it grey.
+  void checkMaterials(const TiXmlElement& robot) {
+    std::set<std::string> defined;
+    std::vector<const TiXmlElement*> references;
+    const auto classify = [&](const TiXmlElement* material) {
+      if (!material || !material->Attribute("name")) return;  // urdfdom reports a nameless one
+      if (material->FirstChildElement("color") || material->FirstChildElement("texture"))
+        defined.insert(material->Attribute("name"));
+      else
+        references.push_back(material);
+    };
+    for (const auto* m = robot.FirstChildElement("material"); m;
+         m = m->NextSiblingElement("material"))
+      classify(m);
+    forEachVisualAndCollision(
+        [&](const TiXmlElement& part) { classify(part.FirstChildElement("material")); });
+    for (const auto* m : references)
+      if (!defined.contains(m->Attribute("name")))
+        error(*m, std::string("material '") + m->Attribute("name") + "' is not defined");
+  }
+
+  // Resolves every <mesh> of every link's visuals and collisions, so that a
+  // missing file is reported at its element.
+  void resolveMeshes() {
+    forEachVisualAndCollision([&](const TiXmlElement& part) {
+      const TiXmlElement* geometry = part.FirstChildElement("geometry");
+      const TiXmlElement* mesh = geometry ? geometry->FirstChildElement("mesh") : nullptr;
+      if (mesh) resolveMesh(*mesh);
+    });
+  }
+
+  void resolveMesh(const TiXmlElement& mesh) {
+    const std::string uri = mesh.Attribute("filename") ? mesh.Attribute("filename") : "";
+    if (uri.empty()) return error(mesh, "<mesh> needs a filename");
+    if (mesh_files_.contains(uri)) return;
+    auto path = resolveMeshUri(uri, dir_, at(mesh));
+    if (!path) return error(path.errors().front().where, path.errors().front().message);
+    if (!fs::is_regular_file(*path))
+      return error(mesh, "mesh file '" + uri + "' not found (tried " + path->string() + ")");
+    mesh_files_.emplace(uri, MeshFile{*path, at(mesh)});
+  }
+
+  // --- The <swarmsim> block ---
+
+  void readSwarmsimBlock(const TiXmlElement& robot) {
+    const TiXmlElement* block = robot.FirstChildElement("swarmsim");
+    if (!block) return;
+    if (const auto* second = block->NextSiblingElement("swarmsim"))
+      error(*second,
+            "a second <swarmsim> block; the first is at line " + std::to_string(block->Row()));
+    for (const auto* e = block->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      if (e->ValueStr() == "sensor")
+        declare(*e, devices_.sensors, model_.sensors);
+      else if (e->ValueStr() == "actuator")
+        declare(*e, devices_.actuators, model_.actuators);
+      else
+        error(at(*e, "swarmsim/" + e->ValueStr()),
+              "unknown element <" + e->ValueStr() + ">; valid: sensor, actuator");
+    }
+  }
+
+  template <class Registry>
+  void declare(const TiXmlElement& e, const Registry& registry,
+               std::vector<DeviceDeclaration>& out) {
+    const std::string path = "swarmsim/" + e.ValueStr() + "[" + std::to_string(out.size()) + "]";
+    DeviceDeclaration& device = out.emplace_back(DeviceDeclaration{{}, {}, at(e, path)});
+    for (const auto* a = e.FirstAttribute(); a; a = a->Next()) {
+      if (a->NameTStr() == "type")
+        device.type = a->ValueStr();
+      else
+        device.params.push_back(ParamEntry{a->NameTStr(), a->ValueStr()});
+    }
+    const auto* type = registry.find(device.type);
+    if (!type) {
+      const std::string problem =
+          device.type.empty() ? "needs a type" : "unknown type '" + device.type + "'";
+      return error(attribute(device, "type"), "<" + e.ValueStr() + "> " + problem +
+                                                  "; valid: " + joinNames(registry.names(), ", "));
+    }
+    for (const auto& problem : type->check(device.params))
+      error(attribute(device, device.params[problem.entry].key),
+            device.type + ": " + problem.message);
+  }
+
+  // --- urdfdom and the model ---
+
+  bool readUrdf() {
+    std::vector<std::string> messages;
+    urdf_ = parseUrdf(text_, messages);
+    for (const auto& message : messages) error(location(), "urdfdom: " + message);
+    return urdf_ != nullptr;
+  }
+
+  // Links and joints in file order, not urdfdom's (alphabetical) order.
+  void fillModel(const TiXmlElement& robot) {
+    model_.name = urdf_->getName();
+    model_.root_link = urdf_->getRoot()->name;
+    for (const auto* e = robot.FirstChildElement("link"); e; e = e->NextSiblingElement("link"))
+      model_.links.push_back(toLink(*urdf_->getLink(e->Attribute("name"))));
+    for (const auto* e = robot.FirstChildElement("joint"); e; e = e->NextSiblingElement("joint"))
+      model_.joints.push_back(toJoint(*urdf_->getJoint(e->Attribute("name"))));
+  }
+
+  Link toLink(const urdf::Link& in) {
+    Link out;
+    out.name = in.name;
+    if (const auto& inertial = in.inertial) {
+      out.mass = inertial->mass;
+      out.inertial_origin = toPose(inertial->origin);
+      out.inertia << inertial->ixx, inertial->ixy, inertial->ixz,  //
+          inertial->ixy, inertial->iyy, inertial->iyz,             //
+          inertial->ixz, inertial->iyz, inertial->izz;
+    }
+    for (const auto& visual : in.visual_array) {
+      Geometry& g =
+          out.visuals.emplace_back(Geometry{toShape(*visual->geometry), toPose(visual->origin)});
+      if (visual->material) {
+        const auto& c = visual->material->color;
+        const float rgba[4] = {c.r, c.g, c.b, c.a};
+        std::copy_n(rgba, 4, g.rgba);
+      }
+    }
+    for (const auto& collision : in.collision_array)
+      out.collisions.push_back(Geometry{toShape(*collision->geometry), toPose(collision->origin)});
+    return out;
+  }
+
+  Shape toShape(const urdf::Geometry& in) {
+    Shape out;
+    switch (in.type) {
+      case urdf::Geometry::BOX:
+        out.box_size = toVec3(static_cast<const urdf::Box&>(in).dim);
+        break;
+      case urdf::Geometry::SPHERE:
+        out.kind = Shape::Kind::sphere;
+        out.radius = static_cast<const urdf::Sphere&>(in).radius;
+        break;
+      case urdf::Geometry::CYLINDER:
+        out.kind = Shape::Kind::cylinder;
+        out.radius = static_cast<const urdf::Cylinder&>(in).radius;
+        out.length = static_cast<const urdf::Cylinder&>(in).length;
+        break;
+      case urdf::Geometry::MESH: {
+        const auto& mesh = static_cast<const urdf::Mesh&>(in);
+        const MeshFile& file = mesh_files_.at(mesh.filename);  // resolved by resolveMeshes()
+        out.kind = Shape::Kind::mesh;
+        out.mesh_file = file.path.string();
+        out.mesh_scale = toVec3(mesh.scale);
+        if (auto loaded = cachedMesh(file.path, out.mesh_scale, file.where))
+          out.mesh = *loaded;
+        else
+          errors_.push_back(loaded.errors().front());
+        break;
+      }
+    }
+    return out;
+  }
+
+  // --- The wheeled body ---
+
+  void deriveBody() {
+    world::WheeledBodySpec& body = model_.body;
+    body.mass = 0;
+    for (const auto& link : model_.links) body.mass += link.mass;
+    const Geometry* footprint = largestCylinder(model_.link(model_.root_link)->collisions);
+    if (footprint) {
+      body.radius = footprint->shape.radius;
+      // The root frame is on the floor, so the cylinder's top is the height.
+      body.height = footprint->origin.position.z() + footprint->shape.length / 2;
+    }
+    const auto drive = std::find_if(model_.actuators.begin(), model_.actuators.end(),
+                                    [](const auto& a) { return a.type == "differential_drive"; });
+    if (drive == model_.actuators.end()) return;
+    if (!footprint)
+      return error(*links_.at(model_.root_link),
+                   "root link '" + model_.root_link +
+                       "' needs a collision cylinder: the body of the differential_drive");
+    deriveWheels(*drive);
+  }
+
+  void deriveWheels(const DeviceDeclaration& drive) {
+    if (driveParam(drive, "left_joint") == driveParam(drive, "right_joint"))
+      return error(attribute(drive, "right_joint"),
+                   "differential_drive: left and right wheel are the same joint");
+    const auto left = wheel(drive, "left_joint");
+    const auto right = wheel(drive, "right_joint");
+    if (!left || !right) return;
+    if (!(left->spec == right->spec))
+      return error(
+          attribute(drive, "right_joint"),
+          "differential_drive: the two wheels differ (collision cylinder, mass or effort); "
+          "the body model needs identical wheels");
+    world::WheeledBodySpec& body = model_.body;
+    body.wheel_radius = left->spec.radius;
+    body.wheel_width = left->spec.width;
+    body.wheel_mass = left->spec.mass;
+    body.max_wheel_torque = left->spec.effort;
+    body.wheel_separation = (left->position - right->position).norm();
+    if (const auto max_speed = parseNumber(driveParam(drive, "max_speed")))
+      body.max_wheel_speed = *max_speed;
+    else
+      error(attribute(drive, "max_speed"), "differential_drive needs max_speed (m/s)");
+  }
+
+  std::optional<Wheel> wheel(const DeviceDeclaration& drive, const std::string& key_name) {
+    const std::string name = driveParam(drive, key_name);
+    const Joint* joint = model_.joint(name);
+    if (!joint) {
+      error(attribute(drive, key_name), "differential_drive: no joint named '" + name + "'");
+      return std::nullopt;
+    }
+    const TiXmlElement& joint_element = *joints_.at(name);
+    if (joint->kind != Joint::Kind::continuous && joint->kind != Joint::Kind::revolute) {
+      error(joint_element, "wheel joint '" + name + "' must be continuous or revolute");
+      return std::nullopt;
+    }
+    if (joint->effort <= 0) {
+      error(joint_element,
+            "wheel joint '" + name + "' needs <limit effort=\"...\"> (N m): the motor torque");
+      return std::nullopt;
+    }
+    const Link& link = *model_.link(joint->child);
+    const Geometry* tyre = largestCylinder(link.collisions);
+    if (!tyre) {
+      error(*links_.at(link.name), "wheel link '" + link.name + "' needs a collision cylinder");
+      return std::nullopt;
+    }
+    return Wheel{{tyre->shape.radius, tyre->shape.length, link.mass, joint->effort},
+                 positionInRoot(*joint)};
+  }
+
+  // The joint's origin in the root link frame, through any intermediate links.
+  Vec3 positionInRoot(const Joint& joint) const {
+    Eigen::Isometry3d pose = toIsometry(joint.origin);
+    for (std::string link = joint.parent; link != model_.root_link;) {
+      const auto up = std::find_if(model_.joints.begin(), model_.joints.end(),
+                                   [&](const Joint& j) { return j.child == link; });
+      assert(up != model_.joints.end());  // urdfdom built the tree
+      pose = toIsometry(up->origin) * pose;
+      link = up->parent;
+    }
+    return pose.translation();
+  }
+
+  // The drive's attribute as written, or the registry's default for it.
+  std::string driveParam(const DeviceDeclaration& device, const std::string& name) const {
+    for (const auto& p : device.params)
+      if (p.key == name) return p.text;
+    for (const auto& info : devices_.actuators.find(device.type)->params)
+      if (info.name == name) return info.default_text;
+    return "";
+  }
+
+  static SourceLocation attribute(const DeviceDeclaration& device, const std::string& name) {
+    SourceLocation where = device.where;
+    where.key_path += "." + name;
+    return where;
+  }
+
+  struct MeshFile {
+    fs::path path;
+    SourceLocation where;  // of the first <mesh> naming it
+  };
+
+  std::string file_;
+  fs::path dir_;
+  const DeviceRegistries& devices_;
+  std::string text_;
+  TiXmlDocument doc_;
+  Diagnostics errors_;
+  std::map<std::string, const TiXmlElement*> links_, joints_;  // by name
+  std::map<std::string, MeshFile> mesh_files_;                 // by URI as written
+  urdf::ModelInterfaceSharedPtr urdf_;
+  RobotModel model_;
+};
+
+}  // namespace
+
+Result<RobotModel> loadRobotModel(const std::string& urdf_path, const DeviceRegistries& devices) {
+  return Loader(urdf_path, devices).load();
+}
+
+}  // namespace swarmsim::robots

@@ -1,1 +1,0 @@
-// Build placeholder until this folder has sources; delete when it does.

@@ -1,0 +1,25 @@
+#pragma once
+// Regions of the floor (zones, robot placements) and the arena outline, as
+// written in a scenario: stripes across the arena, rectangles and polygons.
+#include <optional>
+
+#include "scenario/yaml_reader.h"
+#include "world/geometry.h"
+
+namespace swarmsim::scenario {
+
+// The keys that name a region's shape; a region has exactly one.
+const Keys& regionKeys();
+
+// The region that mapping f describes; nullopt after an error. A stripe is
+// cut from `arena` (nothing is reported when the arena itself was bad,
+// i.e. empty).
+std::optional<world::Polygon> readRegion(Reader& r, const Field& f, const world::Polygon& arena);
+
+// A simple polygon of at least 3 points; nullopt after an error.
+std::optional<world::Polygon> readPolygon(Reader& r, const Field& f);
+
+// The part of `outline` with x_from <= x <= x_to (Sutherland-Hodgman).
+world::Polygon clipStripe(const world::Polygon& outline, double x_from, double x_to);
+
+}  // namespace swarmsim::scenario

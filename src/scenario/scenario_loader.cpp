@@ -1,0 +1,261 @@
+#include "scenario/scenario_loader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "behaviours/builtin_controllers.h"
+#include "scenario/parameters.h"
+#include "scenario/regions.h"
+#include "scenario/yaml_reader.h"
+
+namespace swarmsim::scenario {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What reading a robot group needs besides its own node.
+struct GroupContext {
+  const world::Polygon& arena;
+  fs::path scenario_dir;
+  const std::vector<std::string>& model_path;
+  const ControllerRegistry& controllers;
+};
+
+// name -> key path of the entry that took it first
+using TakenNames = std::map<std::string, std::string>;
+
+Keys concat(Keys keys, const Keys& more) {
+  keys.insert(keys.end(), more.begin(), more.end());
+  return keys;
+}
+
+fs::path absolutePath(const fs::path& path) {
+  std::error_code ignored;
+  return fs::absolute(path, ignored).lexically_normal();
+}
+
+void readName(Reader& r, const Field& f, std::string& out, TakenNames& taken) {
+  if (!r.read(f, out)) return;
+  const auto [first, fresh] = taken.emplace(out, f.path);
+  if (!fresh) r.error(f, "name '" + out + "' is already used by " + first->second);
+}
+
+void readPhysics(Reader& r, const Field& f, world::PhysicsSettings& physics) {
+  if (!r.map(f, {"control_step", "substeps", "gravity"}, {})) return;
+  r.read(f["control_step"], physics.control_step, Range::positive(10));
+  r.read(f["substeps"], physics.substeps, {1, 1000});
+  r.read(f["gravity"], physics.gravity, {0, 100});
+}
+
+void readArena(Reader& r, const Field& f, world::ArenaDefinition& arena) {
+  if (!r.map(f, {"outline", "rectangle", "wall_height", "wall_thickness", "floor_ground"}, {}))
+    return;
+  r.read(f["wall_height"], arena.wall_height, Range::positive(10));
+  r.read(f["wall_thickness"], arena.wall_thickness, Range::positive(1));
+  r.read(f["floor_ground"], arena.floor_ground, {0, 1});
+  const auto shape = r.oneOf(f, {"outline", "rectangle"});
+  world::Vec2 size{0, 0};
+  if (shape == "outline") {
+    if (auto outline = readPolygon(r, f["outline"])) arena.outline = *outline;
+  } else if (shape == "rectangle" && r.read(f["rectangle"], size, Range::positive())) {
+    arena.outline = world::Polygon::rectangle({0, 0}, size);
+  }
+}
+
+void readZones(Reader& r, const Field& f, const world::Polygon& arena,
+               std::vector<world::ZoneDefinition>& zones) {
+  if (!r.list(f)) return;
+  static const Keys keys = concat({"name", "role", "ground"}, regionKeys());
+  TakenNames taken;
+  for (const auto& item : f.items()) {
+    if (!r.map(item, keys, {"name", "ground"})) continue;
+    world::ZoneDefinition zone;
+    readName(r, item["name"], zone.name, taken);
+    r.choice(item["role"], zone.role,
+             {{"source", world::ZoneRole::source}, {"exchange", world::ZoneRole::exchange},
+              {"nest", world::ZoneRole::nest}, {"plain", world::ZoneRole::plain}});
+    r.read(item["ground"], zone.ground, {0, 1});
+    if (auto area = readRegion(r, item, arena)) zone.area = *area;
+    zones.push_back(std::move(zone));
+  }
+}
+
+void readLights(Reader& r, const Field& f, std::vector<world::LightDefinition>& lights) {
+  if (!r.list(f)) return;
+  for (const auto& item : f.items()) {
+    if (!r.map(item, {"position", "intensity"}, {"position"})) continue;
+    world::LightDefinition light;
+    r.read(item["position"], light.position);
+    r.read(item["intensity"], light.intensity, {0, 1e6});
+    lights.push_back(light);
+  }
+}
+
+// A name is looked up as NAME.urdf along the model path, then among the
+// shipped models; a file name is taken relative to the scenario.
+std::vector<fs::path> modelCandidates(const std::string& model, const GroupContext& context) {
+  if (fs::path(model).extension() == ".urdf") return {context.scenario_dir / model};
+  std::vector<fs::path> out;
+  for (const auto& dir : context.model_path) out.push_back(fs::path(dir) / (model + ".urdf"));
+  out.push_back(fs::path(SWARMSIM_MODEL_DIR) / (model + ".urdf"));
+  return out;
+}
+
+void readModel(Reader& r, const Field& f, const GroupContext& context,
+               RobotGroupDefinition& group) {
+  std::string model;
+  if (!r.read(f, model)) return;
+  group.model_where = r.where(f);
+  std::vector<std::string> tried;
+  for (const auto& candidate : modelCandidates(model, context)) {
+    std::error_code ignored;
+    if (fs::is_regular_file(candidate, ignored)) {
+      group.model = absolutePath(candidate).string();
+      return;
+    }
+    tried.push_back(absolutePath(candidate).string());
+  }
+  r.error(f, "model '" + model + "' not found; tried " + joinNames(tried, ", "));
+}
+
+void readControllerParams(Reader& r, const Field& f, ControllerDefinition& controller) {
+  if (!r.map(f)) return;
+  for (const auto& [key, value] : f.entries()) {
+    const auto text = r.scalar(value, "a number, string or boolean");
+    if (!key.node.IsScalar() || !text) continue;
+    controller.params.push_back({key.node.Scalar(), *text});
+    controller.params_where.push_back(r.where(key));
+  }
+}
+
+void readController(Reader& r, const Field& f, const ControllerRegistry& registry,
+                    ControllerDefinition& controller) {
+  if (!r.map(f, {"name", "params"}, {"name"})) return;
+  readControllerParams(r, f["params"], controller);
+  if (!r.read(f["name"], controller.name)) return;
+  controller.where = r.where(f["name"]);
+  const auto* type = registry.find(controller.name);
+  if (!type) {
+    const auto names = registry.names();
+    return r.error(f["name"], "unknown controller '" + controller.name + "'; valid: " +
+                                  (names.empty() ? "(none)" : joinNames(names, ", ")));
+  }
+  for (const auto& e : type->check(controller.params))
+    r.report({controller.params_where[e.entry], e.message});
+}
+
+void readGroups(Reader& r, const Field& f, const GroupContext& context,
+                std::vector<RobotGroupDefinition>& groups) {
+  if (!r.list(f)) return;
+  if (f.items().empty()) r.error(f, "expected at least one robot group");
+  TakenNames taken;
+  for (const auto& item : f.items()) {
+    if (!r.map(item, {"group", "model", "count", "placement", "level_of_detail", "controller"},
+               {"group", "model", "count", "placement", "controller"}))
+      continue;
+    RobotGroupDefinition group;
+    readName(r, item["group"], group.name, taken);
+    readModel(r, item["model"], context, group);
+    r.read(item["count"], group.count, {0, 100000});
+    if (r.map(item["placement"], regionKeys(), {}))
+      if (auto placement = readRegion(r, item["placement"], context.arena))
+        group.placement = *placement;
+    r.choice(item["level_of_detail"], group.level_of_detail,
+             {{"kinematic", world::LevelOfDetail::kinematic},
+              {"dynamic", world::LevelOfDetail::dynamic}});
+    readController(r, item["controller"], context.controllers, group.controller);
+    groups.push_back(std::move(group));
+  }
+}
+
+void readOutputs(Reader& r, const Field& f, OutputsDefinition& outputs) {
+  if (!r.map(f, {"timeseries_every", "interference_map", "interference_cell"}, {})) return;
+  r.read(f["timeseries_every"], outputs.timeseries_every, Range::atLeast(1));
+  r.read(f["interference_map"], outputs.interference_map);
+  r.read(f["interference_cell"], outputs.interference_cell, Range::positive(1));
+}
+
+void readScenario(Reader& r, const Field& doc, const LoadOptions& options, ScenarioDefinition& s) {
+  r.read(doc["name"], s.name);
+  r.read(doc["description"], s.description);
+  r.read(doc["seed"], s.seed, Range::atLeast(0));
+  if (options.seed) s.seed = *options.seed;
+  r.read(doc["control_steps"], s.control_steps, Range::atLeast(1));
+  r.read(doc["sensor_noise"], s.sensor_noise, {0, 1});
+  readPhysics(r, doc["physics"], s.world.physics);
+  if (r.map(doc["prey"], {"handover_distance"}, {}))
+    r.read(doc["prey"]["handover_distance"], s.handover_distance, {0, 0.5});
+  readArena(r, doc["arena"], s.world.arena);
+  readZones(r, doc["zones"], s.world.arena.outline, s.world.zones);
+  readLights(r, doc["lights"], s.world.lights);
+  const GroupContext context{
+      s.world.arena.outline, fs::path(s.file).parent_path(), options.model_path,
+      options.controllers ? *options.controllers : behaviours::builtinControllers()};
+  readGroups(r, doc["robots"], context, s.groups);
+  readOutputs(r, doc["outputs"], s.outputs);
+}
+
+// The document as it was run: final parameter values and seed written in,
+// so that loading it again gives the same definition.
+std::string resolvedYaml(YAML::Node document, const ScenarioDefinition& s) {
+  for (const auto& [name, value] : s.parameters) document["parameters"][name] = value;
+  document["seed"] = std::to_string(s.seed);
+  YAML::Emitter out;
+  out << document;
+  return out.c_str();
+}
+
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
+  return hash;
+}
+
+Result<ScenarioDefinition> load(const std::string& text, const std::string& file,
+                                const LoadOptions& options) {
+  const YAML::Node root = YAML::Load(text);
+  Reader r(file);
+  const Field doc = r.root(root);
+  if (!root.IsMap()) {
+    r.error(doc, "expected a mapping of scenario keys");
+    return r.diagnostics();
+  }
+  ScenarioDefinition s;
+  s.file = absolutePath(file).string();
+  s.parameters = readParameters(r, doc["parameters"], options.parameters);
+  substituteParameters(r, doc, s.parameters);
+  // Unsubstituted ${} would only cause confusing follow-up errors.
+  if (r.failed()) return r.diagnostics();
+  r.map(doc,
+        {"name", "description", "parameters", "seed", "control_steps", "sensor_noise", "physics",
+         "prey", "arena", "zones", "lights", "robots", "outputs"},
+        {"name", "arena", "robots"});
+  readScenario(r, doc, options, s);
+  if (r.failed()) return r.diagnostics();
+  s.resolved_yaml = resolvedYaml(root, s);
+  s.hash = fnv1a(s.resolved_yaml);
+  return s;
+}
+
+}  // namespace
+
+Result<ScenarioDefinition> loadScenarioText(const std::string& text, const std::string& file,
+                                            const LoadOptions& options) {
+  try {
+    return load(text, file, options);
+  } catch (const YAML::Exception& e) {
+    return Diagnostic{{file, e.mark.line + 1, e.mark.column + 1, ""}, e.msg};
+  }
+}
+
+Result<ScenarioDefinition> loadScenario(const std::string& file, const LoadOptions& options) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Diagnostic{{file, 0, 0, ""}, "cannot read the scenario file"};
+  std::stringstream text;
+  text << in.rdbuf();
+  return loadScenarioText(text.str(), file, options);
+}
+
+}  // namespace swarmsim::scenario

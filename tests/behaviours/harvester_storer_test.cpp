@@ -1,0 +1,353 @@
+#include "behaviours/harvester_storer.h"
+
+#include <gtest/gtest.h>
+
+#include "behaviours/builtin_controllers.h"
+#include "behaviours/senses.h"
+
+namespace swarmsim::behaviours {
+namespace {
+
+using testing::kExchange;
+using testing::kFloor;
+using testing::kNest;
+using testing::kPi;
+using testing::kSource;
+using testing::Senses;
+using testing::step;
+
+constexpr std::uint64_t kSeed = 42;
+constexpr long kSmallThetaMax = 20;
+
+bool turnsRight(const Commands& c) { return c.left_wheel_speed > c.right_wheel_speed; }
+bool turnsLeft(const Commands& c) { return c.right_wheel_speed > c.left_wheel_speed; }
+bool standsStill(const Commands& c) { return c.left_wheel_speed == 0 && c.right_wheel_speed == 0; }
+
+class HarvesterStorerTest : public ::testing::Test {
+ protected:
+  HarvesterStorer& make(HarvesterStorerParams params = {}) {
+    theta_max_ = params.theta_max;
+    random_ = RandomStream(kSeed);
+    controller_ = std::make_unique<HarvesterStorer>(params, ControllerContext{0, 0.2, &random_});
+    return *controller_;
+  }
+  HarvesterStorer& makeWithThetaMax(long theta_max) {
+    HarvesterStorerParams params;
+    params.theta_max = theta_max;
+    return make(params);
+  }
+  // The theta the controller draws at construction from the same stream.
+  static long drawnTheta(long theta_max) {
+    RandomStream random(kSeed);
+    return DeterministicThreshold::drawn(theta_max, random).theta();
+  }
+  std::string_view subtask() const { return controller_->status().subtask; }
+  bool inPartition() const { return controller_->status().in_partition_manoeuvre; }
+
+  // Harvester picks prey at the source and reaches the exchange zone: t_w = 1.
+  Commands arriveWithPrey() {
+    step(*controller_, Senses().on(kSource).lightAt(kPi));
+    step(*controller_, Senses().on(kFloor).lightAt(0).holding(true));
+    return step(*controller_, Senses().on(kExchange).lightAt(0).holding(true));
+  }
+  // Offers until the switching rule turns it into a (loaded) storer.
+  void waitUntilStorer() {
+    arriveWithPrey();
+    for (long waited = 1; waited <= theta_max_ && subtask() == "harvest"; ++waited)
+      step(*controller_, Senses().on(kExchange).lightAt(0).holding(true));
+    EXPECT_EQ(subtask(), "store");
+  }
+  // A storer that delivered its prey and came back to the exchange zone: t_w = 1.
+  Commands seekingStorer() {
+    waitUntilStorer();
+    step(*controller_, Senses().on(kNest).lightAt(0).holding(true));
+    step(*controller_, Senses().on(kNest).lightAt(kPi));
+    return step(*controller_, Senses().on(kExchange).lightAt(kPi));
+  }
+
+  long theta_max_ = 0;
+  RandomStream random_{kSeed};
+  std::unique_ptr<HarvesterStorer> controller_;
+};
+
+TEST_F(HarvesterStorerTest, StartsAsHarvester) {
+  make();
+  EXPECT_EQ(subtask(), "harvest");
+  EXPECT_FALSE(inPartition());
+}
+
+TEST_F(HarvesterStorerTest, EmptyHarvesterGoesAwayFromTheLight) {
+  auto& c = make();
+  const Commands ahead = step(c, Senses().lightAt(0));
+  EXPECT_LE(ahead.left_wheel_speed + ahead.right_wheel_speed, 0) << "does not advance towards it";
+  EXPECT_NE(ahead.left_wheel_speed, ahead.right_wheel_speed);
+  EXPECT_TRUE(turnsRight(step(c, Senses().lightAt(0.5))));
+  const Commands behind = step(c, Senses().lightAt(kPi));
+  EXPECT_DOUBLE_EQ(behind.left_wheel_speed, 0.1);
+  EXPECT_DOUBLE_EQ(behind.right_wheel_speed, 0.1);
+  EXPECT_EQ(behind.leds, signal::harvesting);
+  EXPECT_EQ(behind.prey, PreyIntent::hold);
+}
+
+TEST_F(HarvesterStorerTest, EmptyHarvesterGrabsOverTheSource) {
+  auto& c = make();
+  EXPECT_EQ(step(c, Senses().on(kSource).lightAt(kPi)).prey, PreyIntent::grab);
+}
+
+TEST_F(HarvesterStorerTest, CarryingHarvesterHeadsToTheLight) {
+  auto& c = make();
+  EXPECT_TRUE(turnsLeft(step(c, Senses().lightAt(0.5).holding(true))));
+  const Commands ahead = step(c, Senses().lightAt(0).holding(true));
+  EXPECT_DOUBLE_EQ(ahead.left_wheel_speed, 0.1);
+  EXPECT_DOUBLE_EQ(ahead.right_wheel_speed, 0.1);
+  EXPECT_EQ(ahead.prey, PreyIntent::hold);
+  EXPECT_EQ(ahead.leds, signal::harvesting);
+}
+
+TEST_F(HarvesterStorerTest, StopsAndOffersInTheExchangeZone) {
+  make();
+  const Commands c = arriveWithPrey();
+  EXPECT_TRUE(standsStill(c));
+  EXPECT_EQ(c.leds, signal::offering);
+  EXPECT_EQ(c.prey, PreyIntent::release);
+  EXPECT_EQ(subtask(), "harvest");
+  EXPECT_TRUE(inPartition());
+}
+
+TEST_F(HarvesterStorerTest, OfferingHarvesterStandsStillWhenCrowded) {
+  auto& c = make();
+  arriveWithPrey();
+  const Commands crowded =
+      step(c, Senses().on(kExchange).lightAt(0).holding(true).obstacleAt(0, 0.9));
+  EXPECT_TRUE(standsStill(crowded));
+  EXPECT_TRUE(c.status().perceives_obstacle);
+}
+
+TEST_F(HarvesterStorerTest, BecomesStorerOnceItWaitedLongerThanTheta) {
+  auto& c = makeWithThetaMax(kSmallThetaMax);
+  const long theta = drawnTheta(kSmallThetaMax);
+  ASSERT_GE(theta, 2) << "choose another seed";
+  arriveWithPrey();  // t_w = 1
+  for (long waited = 2; waited <= theta; ++waited) {
+    step(c, Senses().on(kExchange).lightAt(0).holding(true));
+    ASSERT_EQ(subtask(), "harvest") << "t_w = " << waited << ", theta = " << theta;
+  }
+  const Commands storer = step(c, Senses().on(kExchange).lightAt(0.5).holding(true));
+  EXPECT_EQ(subtask(), "store");
+  EXPECT_FALSE(inPartition());
+  EXPECT_EQ(storer.leds, signal::storing_loaded);
+  EXPECT_EQ(storer.prey, PreyIntent::hold);
+  EXPECT_TRUE(turnsLeft(storer)) << "carries its own prey towards the nest";
+}
+
+TEST_F(HarvesterStorerTest, PassingPreyResetsTheWait) {
+  auto& c = makeWithThetaMax(kSmallThetaMax);
+  const long theta = drawnTheta(kSmallThetaMax);
+  ASSERT_GE(theta, 2) << "choose another seed";
+  arriveWithPrey();
+  for (long waited = 2; waited <= theta; ++waited)
+    step(c, Senses().on(kExchange).lightAt(0).holding(true));
+  const Commands passed = step(c, Senses().on(kExchange).lightAt(0));
+  EXPECT_EQ(subtask(), "harvest");
+  EXPECT_FALSE(inPartition());
+  EXPECT_EQ(passed.leds, signal::harvesting);
+  EXPECT_FALSE(standsStill(passed));
+  arriveWithPrey();
+  for (long waited = 2; waited <= theta; ++waited)
+    step(c, Senses().on(kExchange).lightAt(0).holding(true));
+  EXPECT_EQ(subtask(), "harvest") << "t_w started again from zero";
+}
+
+TEST_F(HarvesterStorerTest, EmptyHarvesterPassesThroughTheExchangeZone) {
+  auto& c = makeWithThetaMax(0);
+  for (int i = 0; i < 50; ++i) {
+    const Commands out = step(c, Senses().on(kExchange).lightAt(kPi));
+    ASSERT_EQ(subtask(), "harvest");
+    ASSERT_FALSE(inPartition());
+    ASSERT_DOUBLE_EQ(out.left_wheel_speed, 0.1);
+    ASSERT_EQ(out.prey, PreyIntent::hold);
+  }
+}
+
+TEST_F(HarvesterStorerTest, NonPartitionedRobotDoesTheWholeTrip) {
+  HarvesterStorerParams params;
+  params.strategy = "non_partitioned";
+  auto& c = make(params);
+  const Senses trip[] = {
+      Senses().on(kSource).lightAt(kPi),                  // grabs
+      Senses().on(kFloor).lightAt(0).holding(true),       // to the exchange zone
+      Senses().on(kExchange).lightAt(0).holding(true),    // switches at once
+      Senses().on(kNest).lightAt(0).holding(true),        // releases
+      Senses().on(kNest).lightAt(kPi),                    // back
+      Senses().on(kExchange).lightAt(kPi),                // switches at once
+  };
+  const std::string_view subtasks[] = {"harvest", "harvest", "store", "store", "store", "harvest"};
+  const PreyIntent intents[] = {PreyIntent::grab, PreyIntent::hold, PreyIntent::hold,
+                                PreyIntent::release, PreyIntent::hold, PreyIntent::hold};
+  for (std::size_t i = 0; i < std::size(trip); ++i) {
+    const Commands out = step(c, trip[i]);
+    EXPECT_EQ(subtask(), subtasks[i]) << "step " << i;
+    EXPECT_EQ(out.prey, intents[i]) << "step " << i;
+    EXPECT_FALSE(inPartition()) << "step " << i;
+    EXPECT_FALSE(standsStill(out)) << "step " << i;
+  }
+}
+
+TEST_F(HarvesterStorerTest, SeekingStorerApproachesTheNearestOfferingRobotAndGrabs) {
+  make();
+  ASSERT_GT(drawnTheta(1000), 10) << "choose another seed";
+  const Commands seeking = seekingStorer();
+  EXPECT_EQ(subtask(), "store");
+  EXPECT_TRUE(inPartition());
+  EXPECT_EQ(seeking.leds, signal::storing_empty);
+  EXPECT_EQ(seeking.prey, PreyIntent::grab);
+  const Commands left = step(*controller_, Senses().on(kExchange).lightAt(kPi).blob(
+                                               signal::offering, 0.6, 0.3));
+  EXPECT_TRUE(turnsLeft(left));
+  EXPECT_EQ(left.prey, PreyIntent::grab);
+  const Commands nearer = step(*controller_, Senses()
+                                                 .on(kExchange)
+                                                 .blob(signal::offering, 0.6, 0.4)
+                                                 .blob(signal::offering, -0.6, 0.2)
+                                                 .blob(signal::storing_empty, -0.1, 0.1));
+  EXPECT_TRUE(turnsRight(nearer));
+  EXPECT_TRUE(inPartition());
+}
+
+TEST_F(HarvesterStorerTest, ApproachIgnoresTheEchoOfTheRobotToTouch) {
+  make();
+  seekingStorer();
+  const Commands out = step(*controller_, Senses()
+                                              .on(kExchange)
+                                              .blob(signal::offering, 0, 0.14)
+                                              .obstacleAt(0, 0.9)
+                                              .obstacleAt(kPi / 8, 0.6));
+  EXPECT_DOUBLE_EQ(out.left_wheel_speed, 0.05);
+  EXPECT_DOUBLE_EQ(out.right_wheel_speed, 0.05);
+  EXPECT_TRUE(controller_->status().perceives_obstacle);
+}
+
+TEST_F(HarvesterStorerTest, ReceivedPreyGoesToTheNestAndIsReleasedThere) {
+  make();
+  seekingStorer();
+  const Commands received =
+      step(*controller_, Senses().on(kExchange).lightAt(0.5).holding(true));
+  EXPECT_EQ(subtask(), "store");
+  EXPECT_FALSE(inPartition());
+  EXPECT_TRUE(turnsLeft(received));
+  EXPECT_EQ(received.leds, signal::storing_loaded);
+  EXPECT_EQ(received.prey, PreyIntent::hold);
+  EXPECT_EQ(step(*controller_, Senses().on(kNest).lightAt(0).holding(true)).prey,
+            PreyIntent::release);
+  const Commands back = step(*controller_, Senses().on(kNest).lightAt(0.5));
+  EXPECT_EQ(back.leds, signal::storing_empty);
+  EXPECT_TRUE(turnsRight(back)) << "away from the light";
+  EXPECT_FALSE(inPartition());
+}
+
+TEST_F(HarvesterStorerTest, SeekingStorerTurnsBackIntoTheZone) {
+  make();
+  seekingStorer();
+  const double light_at_edge = 0.5;
+  step(*controller_, Senses().on(kExchange).lightAt(light_at_edge));
+  const Commands over_edge = step(*controller_, Senses().on(kFloor).lightAt(light_at_edge));
+  EXPECT_DOUBLE_EQ(over_edge.left_wheel_speed, -over_edge.right_wheel_speed) << "turns round";
+  EXPECT_TRUE(inPartition());
+  const Commands turned_round =
+      step(*controller_, Senses().on(kFloor).lightAt(light_at_edge + kPi));
+  EXPECT_DOUBLE_EQ(turned_round.left_wheel_speed, 0.05) << "drives back the way it came";
+  EXPECT_DOUBLE_EQ(turned_round.right_wheel_speed, 0.05);
+  const Commands nearly_round =
+      step(*controller_, Senses().on(kFloor).lightAt(light_at_edge + kPi - 0.3));
+  EXPECT_TRUE(turnsRight(nearly_round));
+}
+
+TEST_F(HarvesterStorerTest, StorerSwitchesBackToHarvesterAfterTheta) {
+  makeWithThetaMax(kSmallThetaMax);
+  const long theta = drawnTheta(kSmallThetaMax);
+  seekingStorer();  // t_w = 1
+  for (long waited = 2; waited <= theta; ++waited) {
+    step(*controller_, Senses().on(kExchange).lightAt(kPi));
+    ASSERT_EQ(subtask(), "store");
+  }
+  const Commands out = step(*controller_, Senses().on(kExchange).lightAt(kPi));
+  EXPECT_EQ(subtask(), "harvest");
+  EXPECT_EQ(out.leds, signal::harvesting);
+  EXPECT_FALSE(inPartition());
+}
+
+TEST_F(HarvesterStorerTest, StorerThatLostTheZoneStillSwitches) {
+  makeWithThetaMax(kSmallThetaMax);
+  seekingStorer();
+  for (long waited = 2; waited <= drawnTheta(kSmallThetaMax); ++waited)
+    step(*controller_, Senses().on(kFloor).lightAt(kPi));
+  EXPECT_EQ(subtask(), "store");
+  step(*controller_, Senses().on(kFloor).lightAt(kPi));
+  EXPECT_EQ(subtask(), "harvest");
+}
+
+TEST_F(HarvesterStorerTest, AvoidsAnObstacleOnTheFrontLeft) {
+  auto& c = make();
+  const Commands out = step(c, Senses().lightAt(kPi).obstacleAt(kPi / 8, 0.8));
+  EXPECT_TRUE(turnsRight(out));
+  EXPECT_TRUE(c.status().perceives_obstacle);
+}
+
+TEST_F(HarvesterStorerTest, ObstacleBesideCountsAsPerceivedWithoutSteering) {
+  auto& c = make();
+  const Commands out = step(c, Senses().lightAt(kPi).obstacleAt(kPi / 2, 0.8));
+  EXPECT_DOUBLE_EQ(out.left_wheel_speed, out.right_wheel_speed);
+  EXPECT_TRUE(c.status().perceives_obstacle) << "T_int counts every echo above the threshold";
+}
+
+TEST_F(HarvesterStorerTest, EchoBelowTheThresholdIsNoObstacle) {
+  auto& c = make();
+  const Commands out = step(c, Senses().lightAt(kPi).obstacleAt(kPi / 8, 0.05));
+  EXPECT_DOUBLE_EQ(out.left_wheel_speed, out.right_wheel_speed);
+  EXPECT_FALSE(c.status().perceives_obstacle);
+}
+
+TEST_F(HarvesterStorerTest, SameSeedSameCommands) {
+  const Senses crowded = Senses().on(kExchange).lightAt(kPi).obstacleAt(0, 0.7);
+  auto run = [&] {
+    auto& c = make();
+    seekingStorer();
+    std::vector<double> wheels;
+    for (int i = 0; i < 20; ++i) wheels.push_back(step(c, crowded).left_wheel_speed);
+    return wheels;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(HarvesterStorerRegistration, RegisteredWithItsParameters) {
+  const auto* type = builtinControllers().find("harvester_storer");
+  ASSERT_NE(type, nullptr);
+  std::vector<std::string> names;
+  for (const auto& p : type->params) names.push_back(p.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"speed", "seek_speed", "avoidance_threshold",
+                                             "theta_max", "strategy", "floor_level",
+                                             "exchange_level", "nest_level", "source_level"}));
+  EXPECT_TRUE(type->check({{"strategy", "non_partitioned"}, {"speed", "0.05"}}).empty());
+}
+
+TEST(HarvesterStorerRegistration, RejectsBadParameters) {
+  const auto* type = builtinControllers().find("harvester_storer");
+  ASSERT_NE(type, nullptr);
+  for (const ParamEntry& bad : {ParamEntry{"strategy", "foo"}, ParamEntry{"speed", "-1"},
+                                ParamEntry{"theta_max", "2.5"}, ParamEntry{"theta", "3"},
+                                ParamEntry{"avoidance_threshold", "1.5"}})
+    EXPECT_EQ(type->check({bad}).size(), 1u) << bad.key << " = " << bad.text;
+}
+
+TEST(HarvesterStorerRegistration, CreatesAWorkingController) {
+  RandomStream random(kSeed);
+  const auto controller = builtinControllers().find("harvester_storer")->create(
+      {{"theta_max", "5"}}, ControllerContext{3, 0.2, &random});
+  Commands out;
+  controller->step(Senses().on(kSource).readings(), out);
+  EXPECT_EQ(out.prey, PreyIntent::grab);
+  EXPECT_EQ(controller->status().subtask, "harvest");
+}
+
+}  // namespace
+}  // namespace swarmsim::behaviours

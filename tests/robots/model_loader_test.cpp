@@ -1,0 +1,522 @@
+#include "robots/model_loader.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+namespace swarmsim::robots {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kModels = SWARMSIM_SOURCE_DIR "/models/urdf/";
+const std::string kFixtures = SWARMSIM_TEST_DATA "/models/";
+
+// Small stand-ins for the built-in devices, so that the error tests do not
+// depend on their exact schemas.
+struct RingParams {
+  long count = 8;
+  double range = 0.1;
+};
+struct DriveParams {
+  std::string left_joint, right_joint;
+  double max_speed = 0.1;
+};
+struct NoParams {};
+
+class NullSensor : public Sensor {
+ public:
+  template <class P>
+  explicit NullSensor(const P&) {}
+  void read(const SensingContext&, ReadingBuffers&) const override {}
+  double range() const override { return 0; }
+};
+
+class NullActuator : public Actuator {
+ public:
+  template <class P>
+  explicit NullActuator(const P&) {}
+  void apply(const Commands&, ActuationContext&) const override {}
+};
+
+DeviceRegistries testDevices() {
+  static SensorRegistry sensors = [] {
+    SensorRegistry r;
+    r.add<NullSensor, RingParams>("proximity_ring", "test ring",
+                                  ParamSchema<RingParams>()
+                                      .integer("count", &RingParams::count, "sensors", 1, 64)
+                                      .number("range", &RingParams::range, "m", 0.001, 5));
+    r.add<NullSensor, NoParams>("ground_sensors", "test ground", ParamSchema<NoParams>());
+    return r;
+  }();
+  static ActuatorRegistry actuators = [] {
+    ActuatorRegistry r;
+    r.add<NullActuator, DriveParams>(
+        "differential_drive", "test drive",
+        ParamSchema<DriveParams>()
+            .text("left_joint", &DriveParams::left_joint, "joint")
+            .text("right_joint", &DriveParams::right_joint, "joint")
+            .number("max_speed", &DriveParams::max_speed, "m/s", 0.001, 10));
+    return r;
+  }();
+  return {sensors, actuators};
+}
+
+// Writes inline URDF text to a file of its own, so that line numbers in
+// the expectations can be read off the test.
+class InlineModel : public ::testing::Test {
+ protected:
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result<RobotModel> load(const std::string& urdf) {
+    fs::create_directories(dir_);
+    std::ofstream(path()) << urdf;
+    return loadRobotModel(path(), testDevices());
+  }
+  std::string path() const { return (dir_ / "robot.urdf").string(); }
+
+  // The only error, which the test expects.
+  static Diagnostic onlyError(const Result<RobotModel>& result) {
+    EXPECT_FALSE(result.ok());
+    EXPECT_EQ(result.errors().size(), 1u) << formatAll(result.errors());
+    return result.errors().empty() ? Diagnostic{} : result.errors().front();
+  }
+
+ private:
+  fs::path dir_ =
+      fs::temp_directory_path() / ("swarmsim_model_" + std::to_string(getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+};
+
+void replaceAll(std::string& text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+}
+
+// A base with a body cylinder and two wheels; `extra` goes on line 7.
+std::string wheeledRobot(const std::string& extra,
+                         const std::string& tyre = R"(<cylinder radius="0.02" length="0.01"/>)") {
+  std::string text = R"(<robot name="r">
+  <link name="base"><collision><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.05" length="0.08"/></geometry></collision></link>
+  <link name="left_wheel">MASS<collision><geometry>TYRE</geometry></collision></link>
+  <joint name="left_joint" type="continuous"><parent link="base"/><child link="left_wheel"/><origin xyz="0 0.04 0.02"/>AXLE</joint>
+  <link name="right_wheel">MASS<collision><geometry>TYRE</geometry></collision></link>
+  <joint name="right_joint" type="continuous"><parent link="base"/><child link="right_wheel"/><origin xyz="0 -0.04 0.02"/>AXLE</joint>
+EXTRA</robot>
+)";
+  replaceAll(
+      text, "MASS",
+      R"(<inertial><mass value="0.05"/><inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial>)");
+  replaceAll(text, "TYRE", tyre);
+  replaceAll(text, "AXLE", R"(<axis xyz="0 1 0"/><limit effort="0.1" velocity="5"/>)");
+  replaceAll(text, "EXTRA", extra);
+  return text;
+}
+
+// --- The shipped models, with the built-in devices ---
+
+std::vector<std::string> types(const std::vector<DeviceDeclaration>& devices) {
+  std::vector<std::string> out;
+  for (const auto& d : devices) out.push_back(d.type);
+  return out;
+}
+
+// The attribute `key` of the first sensor, else actuator, of `type`.
+std::string declared(const RobotModel& model, const std::string& type, const std::string& key) {
+  for (const auto* devices : {&model.sensors, &model.actuators})
+    for (const auto& device : *devices)
+      if (device.type == type)
+        for (const auto& p : device.params)
+          if (p.key == key) return p.text;
+  return "(absent)";
+}
+
+struct ShippedModel {
+  std::string file;
+  world::WheeledBodySpec body;
+  std::vector<std::string> sensors, actuators;
+  std::map<std::string, std::string> attributes;  // "type.attribute" -> text
+};
+
+class ShippedModels : public ::testing::TestWithParam<ShippedModel> {};
+
+TEST_P(ShippedModels, GiveTheirBodyAndDevices) {
+  const ShippedModel& expected = GetParam();
+  const auto model = loadRobotModel(kModels + expected.file, builtinDevices());
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  const auto& body = model->body;
+  EXPECT_DOUBLE_EQ(body.radius, expected.body.radius);
+  EXPECT_DOUBLE_EQ(body.height, expected.body.height);
+  EXPECT_DOUBLE_EQ(body.mass, expected.body.mass);
+  EXPECT_DOUBLE_EQ(body.wheel_radius, expected.body.wheel_radius);
+  EXPECT_DOUBLE_EQ(body.wheel_separation, expected.body.wheel_separation);
+  EXPECT_DOUBLE_EQ(body.wheel_width, expected.body.wheel_width);
+  EXPECT_DOUBLE_EQ(body.wheel_mass, expected.body.wheel_mass);
+  EXPECT_DOUBLE_EQ(body.max_wheel_speed, expected.body.max_wheel_speed);
+  EXPECT_DOUBLE_EQ(body.max_wheel_torque, expected.body.max_wheel_torque);
+  EXPECT_EQ(types(model->sensors), expected.sensors);
+  EXPECT_EQ(types(model->actuators), expected.actuators);
+  for (const auto& [name, text] : expected.attributes) {
+    const auto dot = name.find('.');
+    EXPECT_EQ(declared(*model, name.substr(0, dot), name.substr(dot + 1)), text) << name;
+  }
+}
+
+const std::vector<std::string> kRingSensors = {"proximity_ring", "light_ring", "ground_sensors",
+                                               "omnidirectional_camera"};
+
+INSTANTIATE_TEST_SUITE_P(
+    , ShippedModels,
+    ::testing::Values(ShippedModel{"sbot.urdf",
+                                   {.radius = 0.058,
+                                    .height = 0.1,
+                                    .mass = 0.66,
+                                    .wheel_radius = 0.02,
+                                    .wheel_separation = 0.1,
+                                    .wheel_width = 0.015,
+                                    .wheel_mass = 0.05,
+                                    .max_wheel_speed = 0.1,
+                                    .max_wheel_torque = 0.15},
+                                   kRingSensors,
+                                   {"differential_drive", "led_ring", "prey_holder"},
+                                   {{"proximity_ring.count", "16"},
+                                    {"proximity_ring.range", "0.15"},
+                                    {"light_ring.range", "5"},
+                                    {"omnidirectional_camera.range", "0.6"},
+                                    {"led_ring.count", "8"}}},
+                      ShippedModel{"footbot_study.urdf",
+                                   {.radius = 0.058,
+                                    .height = 0.147,
+                                    .mass = 0.84,
+                                    .wheel_radius = 0.029,
+                                    .wheel_separation = 0.095,
+                                    .wheel_width = 0.014,
+                                    .wheel_mass = 0.05,
+                                    .max_wheel_speed = 0.1,
+                                    .max_wheel_torque = 0.2},
+                                   kRingSensors,
+                                   {"differential_drive", "led_ring", "prey_holder"},
+                                   {{"proximity_ring.count", "24"},
+                                    {"proximity_ring.range", "0.15"},
+                                    {"light_ring.range", "5"},
+                                    {"omnidirectional_camera.range", "0.6"},
+                                    {"led_ring.count", "12"}}},
+                      ShippedModel{
+                          "footbot.urdf",
+                          {.radius = 0.085,
+                           .height = 0.147,
+                           .mass = 1.8,
+                           .wheel_radius = 0.029,
+                           .wheel_separation = 0.14,
+                           .wheel_width = 0.02,
+                           .wheel_mass = 0.1,
+                           .max_wheel_speed = 0.3,
+                           .max_wheel_torque = 0.4},
+                          {"proximity_ring", "light_ring", "ground_sensors",
+                           "omnidirectional_camera", "range_and_bearing"},
+                          {"differential_drive", "led_ring", "range_and_bearing", "prey_holder"},
+                          {{"proximity_ring.count", "24"},
+                           {"proximity_ring.range", "0.1"},
+                           {"proximity_ring.height", "0.06"},
+                           {"omnidirectional_camera.height", "0.289"},
+                           {"range_and_bearing.range", "3"},
+                           {"led_ring.count", "12"}}}),
+    [](const auto& info) { return fs::path(info.param.file).stem().string(); });
+
+TEST(ShippedFootbot, LinksJointsAndMaterials) {
+  const auto model = loadRobotModel(kModels + "footbot.urdf", builtinDevices());
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  EXPECT_EQ(model->name, "footbot");
+  EXPECT_EQ(model->root_link, "base_link");
+  ASSERT_EQ(model->links.size(), 4u);
+  EXPECT_EQ(model->links[1].name, "mast");  // file order
+
+  const Joint* wheel = model->joint("left_wheel_joint");
+  ASSERT_NE(wheel, nullptr);
+  EXPECT_EQ(wheel->kind, Joint::Kind::continuous);
+  EXPECT_EQ(wheel->parent, "base_link");
+  EXPECT_EQ(wheel->child, "left_wheel");
+  EXPECT_TRUE(wheel->axis.isApprox(Vec3(0, 1, 0)));
+  EXPECT_TRUE(wheel->origin.position.isApprox(Vec3(0, 0.07, 0.029)));
+  EXPECT_DOUBLE_EQ(wheel->effort, 0.4);
+
+  const Link* tyre = model->link("left_wheel");
+  ASSERT_NE(tyre, nullptr);
+  EXPECT_FLOAT_EQ(tyre->visuals[0].rgba[0], 0.1f);  // the named material "tyre"
+  EXPECT_DOUBLE_EQ(tyre->inertia(1, 1), 4.205e-5);
+  // The wheel cylinder's axis (local z) lies along the joint axis.
+  const Vec3 axis = tyre->collisions[0].origin.orientation * Vec3::UnitZ();
+  EXPECT_NEAR(std::abs(axis.y()), 1.0, 1e-6);
+
+  const Link* mast = model->link("mast");
+  ASSERT_NE(mast, nullptr);
+  const Shape& mirror = mast->visuals[1].shape;
+  ASSERT_EQ(mirror.kind, Shape::Kind::mesh);
+  ASSERT_NE(mirror.mesh, nullptr);
+  EXPECT_EQ(mirror.mesh->vertices.size(), 10u);     // apex, 8 rim, top centre
+  EXPECT_EQ(mirror.mesh->indices.size(), 16u * 3);  // 8 sides, 8 top
+}
+
+TEST(ShippedCasters, FloatOneMillimetreAboveTheFloor) {
+  for (const char* file : {"sbot.urdf", "footbot_study.urdf", "footbot.urdf"}) {
+    const auto model = loadRobotModel(kModels + file, builtinDevices());
+    ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+    int casters = 0;
+    for (const auto& g : model->link(model->root_link)->collisions)
+      if (g.shape.kind == Shape::Kind::sphere) {
+        ++casters;
+        EXPECT_NEAR(g.origin.position.z() - g.shape.radius, 0.001, 1e-12) << file;
+      }
+    EXPECT_EQ(casters, 2) << file;
+  }
+}
+
+// --- Meshes ---
+
+TEST(Meshes, LoadTriangulatedAndScaled) {
+  const auto model = loadRobotModel(kFixtures + "mesh_robot.urdf", testDevices());
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  const Link& base = model->links[0];
+  const Shape& plain = base.visuals[0].shape;
+  ASSERT_NE(plain.mesh, nullptr);
+  EXPECT_EQ(plain.mesh_file, fs::path(kFixtures + "meshes/tetra.stl").lexically_normal().string());
+  EXPECT_EQ(plain.mesh->vertices.size(), 4u);
+  EXPECT_EQ(plain.mesh->indices.size(), 12u);
+  EXPECT_FLOAT_EQ(plain.mesh->vertices[0].norm() + plain.mesh->vertices[1].norm() +
+                      plain.mesh->vertices[2].norm() + plain.mesh->vertices[3].norm(),
+                  3.0f);  // the origin and three unit points
+
+  const Shape& scaled = base.collisions[0].shape;
+  ASSERT_NE(scaled.mesh, nullptr);
+  EXPECT_TRUE(scaled.mesh_scale.isApprox(Vec3(2, 2, 2)));
+  EXPECT_FLOAT_EQ(scaled.mesh->vertices[1].norm() + scaled.mesh->vertices[2].norm() +
+                      scaled.mesh->vertices[3].norm() + scaled.mesh->vertices[0].norm(),
+                  6.0f);
+}
+
+TEST(Meshes, PackageUriFindsTheDirectoryAboveTheUrdf) {
+  const auto model = loadRobotModel(kFixtures + "mesh_robot.urdf", testDevices());
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  const auto& visuals = model->links[0].visuals;
+  EXPECT_EQ(visuals[1].shape.mesh_file, visuals[0].shape.mesh_file);
+  EXPECT_EQ(visuals[1].shape.mesh, visuals[0].shape.mesh);  // one cached copy
+}
+
+TEST(Meshes, LoadingTwiceSharesTheCachedMesh) {
+  const auto first = loadRobotModel(kFixtures + "mesh_robot.urdf", testDevices());
+  const auto second = loadRobotModel(kFixtures + "mesh_robot.urdf", testDevices());
+  ASSERT_TRUE(first.ok() && second.ok());
+  EXPECT_EQ(first->links[0].visuals[0].shape.mesh, second->links[0].visuals[0].shape.mesh);
+  EXPECT_NE(first->links[0].visuals[0].shape.mesh, first->links[0].collisions[0].shape.mesh)
+      << "another scale is another mesh";
+}
+
+TEST_F(InlineModel, FileUriTakesAnAbsolutePath) {
+  const auto model = load(R"(<robot name="r"><link name="base"><visual><geometry>
+    <mesh filename="file://)" +
+                          kFixtures + R"(meshes/tetra.stl"/></geometry></visual></link></robot>)");
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  EXPECT_EQ(model->links[0].visuals[0].shape.mesh->vertices.size(), 4u);
+}
+
+// --- Errors name the file, line and element ---
+
+TEST_F(InlineModel, MalformedXmlGivesTheLine) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <link name="base">
+  </visual>
+</robot>)"));
+  EXPECT_EQ(error.where.file, path());
+  EXPECT_EQ(error.where.line, 3);
+  EXPECT_EQ(error.where.column, 3);
+  EXPECT_NE(error.message.find("XML error"), std::string::npos) << error.message;
+}
+
+TEST_F(InlineModel, MissingMeshNamesTheFileTheElementAndThePathTried) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <link name="base">
+    <visual><geometry>
+      <mesh filename="meshes/missing.stl"/>
+    </geometry></visual>
+  </link>
+</robot>)"));
+  EXPECT_EQ(error.where.line, 4);
+  EXPECT_NE(error.message.find("'meshes/missing.stl' not found"), std::string::npos)
+      << error.message;
+  const std::string tried = (fs::path(path()).parent_path() / "meshes/missing.stl").string();
+  EXPECT_NE(error.message.find("tried " + tried), std::string::npos) << error.message;
+}
+
+TEST_F(InlineModel, UnknownPackageIsReported) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <link name="base"><visual><geometry>
+    <mesh filename="package://no_such_package_here/a.stl"/>
+  </geometry></visual></link>
+</robot>)"));
+  EXPECT_EQ(error.where.line, 3);
+  EXPECT_NE(error.message.find("no directory 'no_such_package_here'"), std::string::npos)
+      << error.message;
+}
+
+TEST_F(InlineModel, JointToAMissingLink) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <link name="base"/>
+  <joint name="j" type="fixed">
+    <parent link="base"/>
+    <child link="arm"/>
+  </joint>
+</robot>)"));
+  EXPECT_EQ(error.where.line, 5);
+  EXPECT_EQ(error.message, "joint 'j': child link 'arm' is not defined");
+}
+
+TEST_F(InlineModel, LinkWithoutAName) {
+  const auto error = onlyError(load("<robot name=\"r\">\n  <link/>\n</robot>"));
+  EXPECT_EQ(error.where.line, 2);
+  EXPECT_EQ(error.message, "<link> needs a name");
+}
+
+TEST_F(InlineModel, UrdfdomErrorsFailTheModelEvenWhenItReturnsOne) {
+  // urdfdom logs the bad mass, drops the inertial and returns a model.
+  const auto result = load(R"(<robot name="r">
+  <link name="base"><inertial><mass value="heavy"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+</robot>)");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.errors().front().where.file, path());
+  EXPECT_NE(formatAll(result.errors()).find("mass [heavy] is not a float"), std::string::npos)
+      << formatAll(result.errors());
+}
+
+TEST_F(InlineModel, DeviceDeclarationsKeepEveryAttributeButType) {
+  const auto model = load(wheeledRobot(R"(  <swarmsim>
+    <sensor type="proximity_ring" count="16" range="0.15"/>
+    <sensor type="ground_sensors"/>
+    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+  </swarmsim>
+)"));
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  ASSERT_EQ(model->sensors.size(), 2u);
+  const DeviceDeclaration& ring = model->sensors[0];
+  EXPECT_EQ(ring.type, "proximity_ring");
+  ASSERT_EQ(ring.params.size(), 2u);
+  EXPECT_EQ(ring.params[1].key, "range");
+  EXPECT_EQ(ring.params[1].text, "0.15");
+  EXPECT_EQ(ring.where.line, 8);
+  EXPECT_EQ(model->sensors[1].where.key_path, "swarmsim/sensor[1]");
+  EXPECT_EQ(model->actuators[0].where.key_path, "swarmsim/actuator[0]");
+}
+
+TEST_F(InlineModel, WheeledBodyIsDerivedWithTheRegistryDefaultSpeed) {
+  const auto model = load(wheeledRobot(R"(  <swarmsim>
+    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+  </swarmsim>
+)"));
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  EXPECT_DOUBLE_EQ(model->body.radius, 0.05);
+  EXPECT_DOUBLE_EQ(model->body.height, 0.09);
+  EXPECT_DOUBLE_EQ(model->body.mass, 0.1);
+  EXPECT_DOUBLE_EQ(model->body.wheel_radius, 0.02);
+  EXPECT_DOUBLE_EQ(model->body.wheel_width, 0.01);
+  EXPECT_DOUBLE_EQ(model->body.wheel_separation, 0.08);
+  EXPECT_DOUBLE_EQ(model->body.max_wheel_speed, 0.1);  // DriveParams' default
+  EXPECT_DOUBLE_EQ(model->body.max_wheel_torque, 0.1);
+}
+
+TEST_F(InlineModel, WithoutADriveOnlyFootprintAndMassAreDerived) {
+  const auto model = load(wheeledRobot(""));
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  const world::WheeledBodySpec defaults;
+  EXPECT_DOUBLE_EQ(model->body.radius, 0.05);
+  EXPECT_DOUBLE_EQ(model->body.mass, 0.1);
+  EXPECT_DOUBLE_EQ(model->body.wheel_separation, defaults.wheel_separation);
+  EXPECT_DOUBLE_EQ(model->body.max_wheel_speed, defaults.max_wheel_speed);
+}
+
+TEST_F(InlineModel, UnknownDeviceTypeListsTheValidOnes) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <link name="base"/>
+  <swarmsim>
+    <sensor type="sonar" count="3"/>
+  </swarmsim>
+</robot>)"));
+  EXPECT_EQ(error.where.line, 4);
+  EXPECT_EQ(error.where.key_path, "swarmsim/sensor[0].type");
+  EXPECT_EQ(error.message, "<sensor> unknown type 'sonar'; valid: proximity_ring, ground_sensors");
+}
+
+TEST_F(InlineModel, BadAttributeValueIsLocatedAtItsElement) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <link name="base"/>
+  <swarmsim>
+    <sensor type="ground_sensors"/>
+    <sensor type="proximity_ring" count="16" range="far"/>
+  </swarmsim>
+</robot>)"));
+  EXPECT_EQ(error.where.line, 5);
+  EXPECT_EQ(error.where.column, 5);
+  EXPECT_EQ(error.where.key_path, "swarmsim/sensor[1].range");
+  EXPECT_EQ(error.message, "proximity_ring: parameter 'range': expected a number, got 'far'");
+}
+
+TEST_F(InlineModel, UnknownElementInTheSwarmsimBlock) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <link name="base"/>
+  <swarmsim>
+    <sensor type="ground_sensors"/>
+    <gripper type="magnet"/>
+  </swarmsim>
+</robot>)"));
+  EXPECT_EQ(error.where.line, 5);
+  EXPECT_EQ(error.where.key_path, "swarmsim/gripper");
+  EXPECT_EQ(error.message, "unknown element <gripper>; valid: sensor, actuator");
+}
+
+TEST_F(InlineModel, DriveNamingAMissingJoint) {
+  const auto error = onlyError(load(wheeledRobot(R"(  <swarmsim>
+    <actuator type="differential_drive" left_joint="left_axle" right_joint="right_joint"/>
+  </swarmsim>
+)")));
+  EXPECT_EQ(error.where.line, 8);
+  EXPECT_EQ(error.where.key_path, "swarmsim/actuator[0].left_joint");
+  EXPECT_EQ(error.message, "differential_drive: no joint named 'left_axle'");
+}
+
+TEST_F(InlineModel, WheelLinkWithoutACylinder) {
+  const auto result = load(wheeledRobot(R"(  <swarmsim>
+    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+  </swarmsim>
+)",
+                                        "<sphere radius=\"0.02\"/>"));
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 2u) << formatAll(result.errors());
+  EXPECT_EQ(result.errors()[0].where.line, 3);  // the left wheel's <link>
+  EXPECT_EQ(result.errors()[0].message, "wheel link 'left_wheel' needs a collision cylinder");
+}
+
+TEST_F(InlineModel, UndefinedMaterial) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <material name="steel"><color rgba="0.5 0.5 0.5 1"/></material>
+  <link name="base"><visual><geometry><box size="1 1 1"/></geometry>
+    <material name="stell"/>
+  </visual></link>
+</robot>)"));
+  EXPECT_EQ(error.where.line, 4);
+  EXPECT_EQ(error.message, "material 'stell' is not defined");
+}
+
+TEST_F(InlineModel, ErrorsComeInLineOrder) {
+  const auto result = load(R"(<robot name="r">
+  <link name="base"><visual><geometry><mesh filename="none.stl"/></geometry></visual></link>
+  <swarmsim><sensor type="sonar"/></swarmsim>
+  <joint name="j" type="fixed"><parent link="base"/><child link="arm"/></joint>
+</robot>)");
+  ASSERT_EQ(result.errors().size(), 3u) << formatAll(result.errors());
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(result.errors()[i].where.line, i + 2);
+}
+
+}  // namespace
+}  // namespace swarmsim::robots

@@ -1,2 +1,0 @@
-// Build placeholder until this folder has sources; delete when it does.
-#include <gtest/gtest.h>

@@ -1,0 +1,75 @@
+// Metrics on tiny hand-built scenarios whose outcome is known.
+#include <gtest/gtest.h>
+
+#include "simulation/outputs.h"
+#include "simulation_fixture.h"
+
+namespace swarmsim::simulation {
+namespace {
+
+using testing::prepareText;
+using testing::runToEnd;
+
+// A 2 m corridor: source at the far left, nest at the right, the light
+// behind the nest. Two homing robots start in the source.
+const std::string kCorridor = R"(name: corridor
+seed: 5
+control_steps: ${steps}
+parameters: {steps: 300}
+arena: {rectangle: [2, 0.5]}
+zones:
+  - {name: source, role: source, ground: 0.0, stripe: [0, 0.3]}
+  - {name: nest, role: nest, ground: 0.25, stripe: [1.7, 2]}
+lights:
+  - {position: [2.2, 0.25, 0.1]}
+robots:
+  - group: couriers
+    model: sbot
+    count: 2
+    placement: {stripe: [0, 0.3]}
+    controller: {name: homing}
+)";
+
+TEST(Metrics, TwoCouriersDeliverTwoPrey) {
+  const auto run = runToEnd(prepareText(kCorridor));
+  ASSERT_TRUE(run);
+  const Metrics& m = run->metrics();
+  EXPECT_EQ(m.preyDelivered(), 2);
+  EXPECT_EQ(m.partitionSteps(), 0);
+  ASSERT_EQ(m.subtasks(), std::vector<std::string>{"homing"});
+  ASSERT_EQ(m.timeseries().size(), 300u);
+  EXPECT_EQ(m.timeseries().front().robots_per_subtask[0], 2);
+  EXPECT_EQ(m.timeseries().front().carrying, 2);  // both picked up in the source
+  EXPECT_EQ(m.timeseries().back().carrying, 0);
+  EXPECT_EQ(m.timeseries().back().delivered, 2);
+}
+
+TEST(Metrics, NothingIsDeliveredBeforeTheCouriersCanReachTheNest) {
+  // 1.4 m at 0.1 m/s needs at least 14 s = 70 steps.
+  const auto run = runToEnd(prepareText(kCorridor, {{"steps", "60"}}));
+  ASSERT_TRUE(run);
+  EXPECT_EQ(run->metrics().preyDelivered(), 0);
+}
+
+TEST(Metrics, JsonHasEveryRequiredKey) {
+  const auto run = runToEnd(prepareText(kCorridor, {{"steps", "20"}}));
+  ASSERT_TRUE(run);
+  const std::string json = metricsJson(*run);
+  for (const char* key : {"\"prey_delivered\"", "\"individual_efficiency\"",
+                          "\"interference_steps\"", "\"partition_steps\"", "\"strategy_cost\"",
+                          "\"robots\": 2", "\"seed\": 5", "\"scenario_hash\"",
+                          "\"swarmsim_version\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_EQ(timeseriesCsv(*run).rfind("step,time,homing,carrying,delivered\n1,0.2", 0), 0u);
+}
+
+TEST(Placement, ARegionTooSmallForTheRobotsIsAnError) {
+  std::string crowded = kCorridor;
+  crowded.replace(crowded.find("count: 2"), 8, "count: 40");
+  auto simulation = Simulation::create(prepareText(crowded));
+  ASSERT_FALSE(simulation.ok());
+  EXPECT_NE(simulation.errors()[0].message.find("cannot place robot"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace swarmsim::simulation

@@ -1,0 +1,73 @@
+#include "simulation/prey_handling.h"
+
+#include <gtest/gtest.h>
+
+namespace swarmsim::simulation {
+namespace {
+
+using world::Polygon;
+
+struct Floor {
+  world::World world;
+  std::vector<robots::Signals> signals;
+  Floor() : world(definition()) {}
+  static world::WorldDefinition definition() {
+    world::WorldDefinition d;
+    d.arena.outline = Polygon::rectangle({0, 0}, {3, 1});
+    d.zones.push_back({"source", world::ZoneRole::source, 0, Polygon::rectangle({0, 0}, {0.5, 1})});
+    d.zones.push_back({"nest", world::ZoneRole::nest, 0.25, Polygon::rectangle({2.5, 0}, {3, 1})});
+    return d;
+  }
+  world::BodyId add(double x, double y, bool carrying, PreyIntent intent) {
+    world::WheeledBodySpec spec;
+    spec.radius = 0.058;
+    signals.push_back({});
+    signals.back().carrying_prey = carrying;
+    signals.back().prey_intent = intent;
+    return world.addWheeledRobot(spec, {x, y, 0});
+  }
+  PreyEvents handle() { return handlePrey(world, signals, 0.02); }
+};
+
+TEST(PreyHandling, GrabbingOverTheSourcePicksUpAndReleasingOverTheNestDelivers) {
+  Floor f;
+  const auto picker = f.add(0.2, 0.5, false, PreyIntent::grab);
+  const auto deliverer = f.add(2.8, 0.5, true, PreyIntent::release);
+  const auto holder = f.add(2.8, 0.2, true, PreyIntent::hold);
+  const PreyEvents e = f.handle();
+  EXPECT_EQ(e.picked, 1);
+  EXPECT_EQ(e.delivered, 1);
+  EXPECT_TRUE(f.signals[picker].carrying_prey);
+  EXPECT_FALSE(f.signals[deliverer].carrying_prey);
+  EXPECT_TRUE(f.signals[holder].carrying_prey);
+}
+
+TEST(PreyHandling, TouchingRobotsThatAgreeHandOver) {
+  Floor f;
+  const auto giver = f.add(1.5, 0.5, true, PreyIntent::release);
+  const auto taker = f.add(1.5 + 0.116 + 0.01, 0.5, false, PreyIntent::grab);
+  EXPECT_EQ(f.handle().passed, 1);
+  EXPECT_FALSE(f.signals[giver].carrying_prey);
+  EXPECT_TRUE(f.signals[taker].carrying_prey);
+}
+
+TEST(PreyHandling, NoHandOverWithoutContactOrAgreement) {
+  Floor f;
+  f.add(1.5, 0.5, true, PreyIntent::release);
+  f.add(1.5 + 0.116 + 0.05, 0.5, false, PreyIntent::grab);   // 5 cm gap: too far
+  f.add(1.5, 0.5 + 0.116, false, PreyIntent::hold);          // touching, not grabbing
+  EXPECT_EQ(f.handle().passed, 0);
+}
+
+TEST(PreyHandling, TheNearestOfTwoTakersGetsThePrey) {
+  Floor f;
+  f.add(1.5, 0.5, true, PreyIntent::release);
+  const auto far = f.add(1.5 - 0.116 - 0.015, 0.5, false, PreyIntent::grab);
+  const auto near = f.add(1.5 + 0.116 + 0.005, 0.5, false, PreyIntent::grab);
+  EXPECT_EQ(f.handle().passed, 1);
+  EXPECT_TRUE(f.signals[near].carrying_prey);
+  EXPECT_FALSE(f.signals[far].carrying_prey);
+}
+
+}  // namespace
+}  // namespace swarmsim::simulation

@@ -1,0 +1,97 @@
+#pragma once
+// Runs inline scenarios: load text, prepare with the test controllers plus
+// the built-in ones, simulate a number of steps. Any load error fails the
+// test with every diagnostic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "control/controller.h"
+#include "scenario/scenario_loader.h"
+#include "simulation/prepared_scenario.h"
+#include "simulation/simulation.h"
+
+namespace swarmsim::simulation::testing {
+
+// Turns towards the brightest light sensor and drives; always grabs when
+// empty and releases when carrying, so it picks up at a source and delivers
+// at a nest on its way.
+class Homing : public Controller {
+ public:
+  struct Params {
+    double speed = 0.1;
+  };
+  Homing(const Params& p, const ControllerContext&) : p_(p) {}
+  void step(const Readings& in, Commands& out) override {
+    std::size_t brightest = 0;
+    for (std::size_t k = 0; k < in.light.size(); ++k)
+      if (in.light[k].value > in.light[brightest].value) brightest = k;
+    const double bearing = in.light.empty() ? 0 : in.light[brightest].angle;
+    const double turn = bearing > 0.1 && bearing < M_PI ? 1 : (bearing > 0.1 ? -1 : 0);
+    out.left_wheel_speed = p_.speed * (turn == 0 ? 1 : -turn);
+    out.right_wheel_speed = p_.speed * (turn == 0 ? 1 : turn);
+    out.prey = in.carrying_prey ? PreyIntent::release : PreyIntent::grab;
+    obstacle_ = false;
+    for (const auto& r : in.proximity) obstacle_ |= r.value > 0;
+  }
+  ControllerStatus status() const override { return {"homing", obstacle_, false}; }
+
+ private:
+  Params p_;
+  bool obstacle_ = false;
+};
+
+inline const ControllerRegistry& testControllers() {
+  static const ControllerRegistry registry = [] {
+    ControllerRegistry r = behaviours::builtinControllers();
+    r.add<Homing, Homing::Params>(
+        "homing", "test: drive to the light",
+        ParamSchema<Homing::Params>().number("speed", &Homing::Params::speed, "m/s", 0, 1));
+    return r;
+  }();
+  return registry;
+}
+
+inline std::shared_ptr<const PreparedScenario> prepareText(
+    const std::string& text, const std::map<std::string, std::string>& parameters = {}) {
+  scenario::LoadOptions options;
+  options.controllers = &testControllers();
+  options.parameters = parameters;
+  auto definition =
+      scenario::loadScenarioText(text, SWARMSIM_TEST_DATA "/simulation/inline.yaml", options);
+  EXPECT_TRUE(definition.ok()) << formatAll(definition.errors());
+  if (!definition) return nullptr;
+  auto prepared = prepare(std::move(*definition), testControllers());
+  EXPECT_TRUE(prepared.ok()) << formatAll(prepared.errors());
+  return prepared ? *prepared : nullptr;
+}
+
+inline std::shared_ptr<const PreparedScenario> prepareFile(
+    const std::string& file, const std::map<std::string, std::string>& parameters,
+    std::uint64_t seed, long control_steps) {
+  scenario::LoadOptions options;
+  options.parameters = parameters;
+  options.seed = seed;
+  auto definition = scenario::loadScenario(file, options);
+  EXPECT_TRUE(definition.ok()) << formatAll(definition.errors());
+  if (!definition) return nullptr;
+  definition->control_steps = control_steps;
+  auto prepared = prepare(std::move(*definition));
+  EXPECT_TRUE(prepared.ok()) << formatAll(prepared.errors());
+  return prepared ? *prepared : nullptr;
+}
+
+inline std::unique_ptr<Simulation> runToEnd(std::shared_ptr<const PreparedScenario> scenario) {
+  auto simulation = Simulation::create(std::move(scenario));
+  EXPECT_TRUE(simulation.ok()) << formatAll(simulation.errors());
+  if (!simulation) return nullptr;
+  while (!(*simulation)->finished()) (*simulation)->step();
+  return std::move(*simulation);
+}
+
+inline std::string e1(const std::string& arena) {
+  return SWARMSIM_SOURCE_DIR "/scenarios/interference/" + arena + ".yaml";
+}
+
+}  // namespace swarmsim::simulation::testing
