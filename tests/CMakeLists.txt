@@ -16,3 +16,8 @@ swarmsim_test(robots swarmsim_robots)
 swarmsim_test(behaviours swarmsim_behaviours)
 swarmsim_test(scenario swarmsim_scenario)
 swarmsim_test(simulation swarmsim_simulation)
+
+# The command-line program, run as a user would.
+swarmsim_test(tools swarmsim_common)
+target_compile_definitions(tools_tests PRIVATE SWARMSIM_CLI="$<TARGET_FILE:swarmsim>")
+add_dependencies(tools_tests swarmsim)

@@ -1,0 +1,104 @@
+// The swarmsim program end to end: exit status, messages and files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+Outcome swarmsim(const std::string& arguments) {
+  const std::string command = std::string(SWARMSIM_CLI) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+const std::string kNarrow = SWARMSIM_SOURCE_DIR "/scenarios/interference/narrow_nest.yaml";
+
+fs::path freshDirectory(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("swarmsim-cli-" + name + "-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(Cli, AMalformedScenarioGivesALocatedErrorAndStatusTwo) {
+  const auto result = swarmsim("validate " SWARMSIM_TEST_DATA "/cli/unknown_key.yaml");
+  EXPECT_EQ(result.status, 2);
+  EXPECT_NE(result.output.find("unknown_key.yaml:4:3: arena.wall_hieght:"), std::string::npos)
+      << result.output;
+}
+
+TEST(Cli, AnUndeclaredParameterIsRefusedAndNothingIsWritten) {
+  const fs::path out = freshDirectory("bad-param");
+  const auto result = swarmsim("run " + kNarrow + " --param robts=3 --out " + out.string());
+  EXPECT_EQ(result.status, 2);
+  EXPECT_NE(result.output.find("robts"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, BadCommandLinesAreRefusedWithUsage) {
+  EXPECT_EQ(swarmsim("fly").status, 2);
+  EXPECT_EQ(swarmsim("run").status, 2);
+  EXPECT_EQ(swarmsim("run " + kNarrow + " --seed minus-one").status, 2);
+  const auto help = swarmsim("run --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.output.find("--param NAME=VALUE"), std::string::npos);
+}
+
+TEST(Cli, ListShowsModelsDevicesAndControllersWithParameters) {
+  const auto result = swarmsim("list");
+  EXPECT_EQ(result.status, 0);
+  for (const char* item : {"sbot", "footbot_study", "proximity_ring", "omnidirectional_camera",
+                           "differential_drive", "harvester_storer", "theta_max"})
+    EXPECT_NE(result.output.find(item), std::string::npos) << item;
+}
+
+TEST(Cli, TheSameRunTwiceWritesIdenticalResults) {
+  const fs::path a = freshDirectory("a"), b = freshDirectory("b"), c = freshDirectory("c");
+  const std::string run = "run " + kNarrow + " --param robots=20 --quiet --seed ";
+  ASSERT_EQ(swarmsim(run + "3 --out " + a.string()).status, 0);
+  ASSERT_EQ(swarmsim(run + "3 --out " + b.string()).status, 0);
+  ASSERT_EQ(swarmsim(run + "4 --out " + c.string()).status, 0);
+  for (const char* file : {"metrics.json", "timeseries.csv", "interference_map.csv",
+                           "scenario.resolved.yaml"}) {
+    ASSERT_TRUE(fs::exists(a / file)) << file;
+    EXPECT_EQ(slurp(a / file), slurp(b / file)) << file;
+  }
+  EXPECT_NE(slurp(a / "metrics.json"), slurp(c / "metrics.json"));
+  EXPECT_NE(slurp(a / "metrics.json").find("\"robots\": 20"), std::string::npos);
+  EXPECT_EQ(slurp(a / "metrics.json").find("\"prey_delivered\": 0,"), std::string::npos);
+  for (const auto& dir : {a, b, c}) fs::remove_all(dir);
+}
+
+TEST(Cli, TheResolvedScenarioRepeatsTheRun) {
+  const fs::path a = freshDirectory("first"), b = freshDirectory("again");
+  ASSERT_EQ(swarmsim("run " + kNarrow + " --param robots=5 --param strategy=non_partitioned --seed 9 --quiet --out " + a.string()).status, 0);
+  ASSERT_EQ(swarmsim("run " + (a / "scenario.resolved.yaml").string() + " --quiet --out " + b.string()).status, 0);
+  EXPECT_EQ(slurp(a / "timeseries.csv"), slurp(b / "timeseries.csv"));
+  EXPECT_NE(slurp(a / "metrics.json").find("\"strategy\": \"non_partitioned\""), std::string::npos);
+  for (const auto& dir : {a, b}) fs::remove_all(dir);
+}
+
+}  // namespace
