@@ -55,6 +55,27 @@ inline double relativeAngle(const world::Vec2& heading, const world::Vec2& offse
   return std::atan2(heading.x() * offset.y() - heading.y() * offset.x(), heading.dot(offset));
 }
 
+// Calls seen(other, distance, angle) for every robot whose centre is within
+// `range` of this robot's centre with no wall in between, in BodyId order,
+// if wanted(other) says it emits what the sensor detects.
+template <class Wanted, class Seen>
+void forEachRobotInSight(const SensingContext& context, double range, ReadingBuffers& scratch,
+                         Wanted&& wanted, Seen&& seen) {
+  const world::Vec2 self(context.pose.x, context.pose.y);
+  const world::Vec2 heading(std::cos(context.pose.yaw), std::sin(context.pose.yaw));
+  auto& near = scratch.scratch_bodies;
+  near.clear();
+  context.world.bodiesNear(self, range, context.body, near);
+  for (world::BodyId other : near) {
+    if (!wanted(other)) continue;
+    const world::Pose2 p = context.world.pose(other);
+    const world::Vec2 offset = world::Vec2(p.x, p.y) - self;
+    const double distance = offset.norm();
+    if (distance > range || context.world.wallsBlock(self, {p.x, p.y})) continue;
+    seen(other, distance, relativeAngle(heading, offset));
+  }
+}
+
 class Sensor {
  public:
   virtual ~Sensor() = default;

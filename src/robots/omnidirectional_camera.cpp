@@ -17,22 +17,12 @@ class OmnidirectionalCamera : public Sensor {
   explicit OmnidirectionalCamera(const OmnidirectionalCameraParams& p) : p_(p) {}
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    const world::Vec2 self(context.pose.x, context.pose.y);
-    const world::Vec2 heading(std::cos(context.pose.yaw), std::sin(context.pose.yaw));
-    auto& near = out.scratch_bodies;
-    near.clear();
-    context.world.bodiesNear(self, p_.range, context.body, near);
     out.camera.clear();
-    for (world::BodyId other : near) {
-      const Colour leds = context.signals[other].leds;
-      if (leds.isOff()) continue;
-      const world::Pose2 p = context.world.pose(other);
-      const world::Vec2 offset = world::Vec2(p.x, p.y) - self;
-      const double distance = offset.norm();
-      if (distance > p_.range || context.world.wallsBlock(self, {p.x, p.y})) continue;
-      const double angle = relativeAngle(heading, offset);
-      out.camera.push_back({leds, angle, withNoise(distance, context)});
-    }
+    forEachRobotInSight(
+        context, p_.range, out, [&](world::BodyId other) { return !context.signals[other].leds.isOff(); },
+        [&](world::BodyId other, double distance, double angle) {
+          out.camera.push_back({context.signals[other].leds, angle, withNoise(distance, context)});
+        });
   }
 
   double range() const override { return p_.range; }

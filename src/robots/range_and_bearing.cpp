@@ -17,22 +17,13 @@ class RangeAndBearingReceiver : public Sensor {
   explicit RangeAndBearingReceiver(const ReceiverParams& p) : p_(p) {}
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    const world::Vec2 self(context.pose.x, context.pose.y);
-    const world::Vec2 heading(std::cos(context.pose.yaw), std::sin(context.pose.yaw));
-    auto& near = out.scratch_bodies;
-    near.clear();
-    context.world.bodiesNear(self, p_.range, context.body, near);
     out.range_and_bearing.clear();
-    for (world::BodyId other : near) {
-      const Signals& emitter = context.signals[other];
-      if (!emitter.broadcasting) continue;
-      const world::Pose2 p = context.world.pose(other);
-      const world::Vec2 offset = world::Vec2(p.x, p.y) - self;
-      const double range = offset.norm();
-      if (range > p_.range || context.world.wallsBlock(self, {p.x, p.y})) continue;
-      const double bearing = relativeAngle(heading, offset);
-      out.range_and_bearing.push_back({withNoise(range, context), bearing, emitter.message});
-    }
+    forEachRobotInSight(
+        context, p_.range, out, [&](world::BodyId other) { return context.signals[other].broadcasting; },
+        [&](world::BodyId other, double range, double bearing) {
+          out.range_and_bearing.push_back(
+              {withNoise(range, context), bearing, context.signals[other].message});
+        });
   }
 
   double range() const override { return p_.range; }
