@@ -10,11 +10,14 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 }  // namespace
 
-double wrapBearing(double bearing) { return std::remainder(bearing, 2 * kPi); }
+double wrapBearing(double bearing) {
+  return std::abs(bearing) <= kPi ? bearing : std::remainder(bearing, 2 * kPi);
+}
 
 std::optional<double> lightBearing(std::span<const LightReading> light) {
   double x = 0, y = 0;
   for (const LightReading& r : light) {
+    if (r.value == 0) continue;  // most of the ring faces away: skip its trigonometry
     x += r.value * std::cos(r.angle);
     y += r.value * std::sin(r.angle);
   }

@@ -31,7 +31,7 @@ struct ReadingBuffers {
   std::vector<GroundReading> ground;
   std::vector<CameraBlob> camera;
   std::vector<RangeAndBearingPacket> range_and_bearing;
-  std::vector<world::BodyId> scratch_bodies;
+  std::vector<world::BodyId> nearby;  // see SensingContext::nearby
   std::vector<double> scratch_distances;
   Readings view(bool carrying_prey) const;
 };
@@ -40,39 +40,46 @@ struct SensingContext {
   const world::World& world;
   world::BodyId body;
   world::Pose2 pose;
+  world::Vec2 heading;               // unit vector along pose.yaw
   std::span<const Signals> signals;  // every robot's, indexed by BodyId
+  // Every body within the robot's sensing reach (its radius plus its
+  // sensors' longest bodyReach), found once per step.
+  std::span<const world::BodyId> nearby;
   RandomStream& random;              // the robot's own stream
   double noise;                      // relative uniform noise: reading *= 1 + U(-noise, noise)
 };
 
-// A reading with the scenario's uniform multiplicative noise.
+// A reading with the scenario's uniform multiplicative noise. Zero stays
+// zero without a draw (most of a ring reads nothing most of the time).
 inline double withNoise(double value, const SensingContext& context) {
+  if (value == 0) return 0;
   return value * (1.0 + context.random.uniform(-context.noise, context.noise));
+}
+
+// Rotates a body-frame vector into the world frame.
+inline world::Vec2 toWorld(const world::Vec2& heading, const world::Vec2& v) {
+  return {heading.x() * v.x() - heading.y() * v.y(), heading.y() * v.x() + heading.x() * v.y()};
 }
 
 // The angle of `offset` seen from a robot facing unit `heading`, in (-pi, pi].
 inline double relativeAngle(const world::Vec2& heading, const world::Vec2& offset) {
-  return std::atan2(heading.x() * offset.y() - heading.y() * offset.x(), heading.dot(offset));
+  return world::fastAtan2(heading.x() * offset.y() - heading.y() * offset.x(), heading.dot(offset));
 }
 
 // Calls seen(other, distance, angle) for every robot whose centre is within
-// `range` of this robot's centre with no wall in between, in BodyId order,
-// if wanted(other) says it emits what the sensor detects.
+// `range` of this robot's centre with no wall in between, if wanted(other)
+// says it emits what the sensor detects.
 template <class Wanted, class Seen>
-void forEachRobotInSight(const SensingContext& context, double range, ReadingBuffers& scratch,
-                         Wanted&& wanted, Seen&& seen) {
+void forEachRobotInSight(const SensingContext& context, double range, Wanted&& wanted,
+                         Seen&& seen) {
   const world::Vec2 self(context.pose.x, context.pose.y);
-  const world::Vec2 heading(std::cos(context.pose.yaw), std::sin(context.pose.yaw));
-  auto& near = scratch.scratch_bodies;
-  near.clear();
-  context.world.bodiesNear(self, range, context.body, near);
-  for (world::BodyId other : near) {
+  for (world::BodyId other : context.nearby) {
     if (!wanted(other)) continue;
     const world::Pose2 p = context.world.pose(other);
     const world::Vec2 offset = world::Vec2(p.x, p.y) - self;
     const double distance = offset.norm();
-    if (distance > range || context.world.wallsBlock(self, {p.x, p.y})) continue;
-    seen(other, distance, relativeAngle(heading, offset));
+    if (distance > range || !context.world.inLineOfSight(context.body, other)) continue;
+    seen(other, distance, relativeAngle(context.heading, offset));
   }
 }
 
@@ -80,8 +87,9 @@ class Sensor {
  public:
   virtual ~Sensor() = default;
   virtual void read(const SensingContext& context, ReadingBuffers& out) const = 0;
-  // How far this sensor looks (m), for bookkeeping and documentation.
-  virtual double range() const = 0;
+  // How far from the rim this sensor detects other bodies (m); 0 for
+  // sensors that do not. Sets SensingContext::nearby's reach.
+  virtual double bodyReach() const = 0;
 };
 
 struct ActuationContext {

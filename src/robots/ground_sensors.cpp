@@ -1,8 +1,6 @@
 // Ground sensors under the base, reading the floor's grey level.
 #include <cmath>
 
-#include <Eigen/Geometry>
-
 #include "robots/device.h"
 
 namespace swarmsim::robots {
@@ -25,14 +23,13 @@ class GroundSensors : public Sensor {
   }
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    const Eigen::Rotation2Dd to_world(context.pose.yaw);
     const world::Vec2 centre(context.pose.x, context.pose.y);
     out.ground.resize(offsets_.size());
     for (std::size_t k = 0; k < offsets_.size(); ++k)
-      out.ground[k] = {withNoise(context.world.groundAt(centre + to_world * offsets_[k]), context)};
+      out.ground[k] = {withNoise(context.world.groundAt(centre + toWorld(context.heading, offsets_[k])), context)};
   }
 
-  double range() const override { return p_.offset; }
+  double bodyReach() const override { return 0; }
 
  private:
   GroundSensorsParams p_;

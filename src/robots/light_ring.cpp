@@ -2,8 +2,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Geometry>
-
 #include "robots/device.h"
 
 namespace swarmsim::robots {
@@ -39,10 +37,9 @@ class LightRing : public Sensor {
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     const auto& lights = context.world.definition().lights;
     const double rim = context.world.spec(context.body).radius;
-    const Eigen::Rotation2Dd to_world(context.pose.yaw);
     out.light.resize(angles_.size());
     for (std::size_t k = 0; k < angles_.size(); ++k) {
-      const world::Vec2 d = to_world * directions_[k];
+      const world::Vec2 d = toWorld(context.heading, directions_[k]);
       const world::Vec3 facing(d.x(), d.y(), 0);
       const world::Vec3 sensor =
           world::Vec3(context.pose.x, context.pose.y, p_.height) + facing * rim;
@@ -52,7 +49,7 @@ class LightRing : public Sensor {
     }
   }
 
-  double range() const override { return p_.range; }
+  double bodyReach() const override { return 0; }
 
  private:
   LightRingParams p_;

@@ -19,13 +19,13 @@ class OmnidirectionalCamera : public Sensor {
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     out.camera.clear();
     forEachRobotInSight(
-        context, p_.range, out, [&](world::BodyId other) { return !context.signals[other].leds.isOff(); },
+        context, p_.range, [&](world::BodyId other) { return !context.signals[other].leds.isOff(); },
         [&](world::BodyId other, double distance, double angle) {
           out.camera.push_back({context.signals[other].leds, angle, withNoise(distance, context)});
         });
   }
 
-  double range() const override { return p_.range; }
+  double bodyReach() const override { return p_.range; }
 
  private:
   OmnidirectionalCameraParams p_;

@@ -27,7 +27,8 @@ class ProximityRing : public Sensor {
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     auto& distances = out.scratch_distances;
     distances.resize(angles_.size());
-    context.world.rimRayDistances(context.body, p_.height, directions_, p_.range, distances);
+    context.world.rimRayDistances(context.body, p_.height, directions_, p_.range, context.nearby,
+                                  distances);
     out.proximity.resize(angles_.size());
     for (std::size_t k = 0; k < angles_.size(); ++k) {
       const double ideal = distances[k] >= p_.range ? 0.0 : 1.0 - distances[k] / p_.range;
@@ -35,7 +36,7 @@ class ProximityRing : public Sensor {
     }
   }
 
-  double range() const override { return p_.range; }
+  double bodyReach() const override { return p_.range; }
 
  private:
   ProximityRingParams p_;

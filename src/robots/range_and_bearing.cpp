@@ -19,14 +19,14 @@ class RangeAndBearingReceiver : public Sensor {
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     out.range_and_bearing.clear();
     forEachRobotInSight(
-        context, p_.range, out, [&](world::BodyId other) { return context.signals[other].broadcasting; },
+        context, p_.range, [&](world::BodyId other) { return context.signals[other].broadcasting; },
         [&](world::BodyId other, double range, double bearing) {
           out.range_and_bearing.push_back(
               {withNoise(range, context), bearing, context.signals[other].message});
         });
   }
 
-  double range() const override { return p_.range; }
+  double bodyReach() const override { return p_.range; }
 
  private:
   ReceiverParams p_;

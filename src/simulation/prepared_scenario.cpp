@@ -1,5 +1,6 @@
 #include "simulation/prepared_scenario.h"
 
+#include <algorithm>
 #include <map>
 
 #include "robots/model_loader.h"
@@ -19,8 +20,11 @@ Result<std::shared_ptr<const RobotHardware>> buildHardware(const std::string& fi
   }
   auto hardware = std::make_shared<RobotHardware>();
   hardware->model = std::make_shared<const robots::RobotModel>(std::move(model.value()));
-  for (const auto& d : hardware->model->sensors)
+  for (const auto& d : hardware->model->sensors) {
     hardware->sensors.push_back(devices.sensors.find(d.type)->create(d.params));
+    hardware->sensing_reach = std::max(hardware->sensing_reach, hardware->sensors.back()->bodyReach());
+  }
+  hardware->sensing_reach += hardware->model->body.radius;
   for (const auto& d : hardware->model->actuators)
     hardware->actuators.push_back(devices.actuators.find(d.type)->create(d.params));
   return std::shared_ptr<const RobotHardware>(std::move(hardware));

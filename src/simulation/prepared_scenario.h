@@ -20,6 +20,7 @@ struct RobotHardware {
   std::shared_ptr<const robots::RobotModel> model;
   std::vector<std::unique_ptr<robots::Sensor>> sensors;
   std::vector<std::unique_ptr<robots::Actuator>> actuators;
+  double sensing_reach = 0;  // m from the centre: radius + the longest body reach
 };
 
 struct PreparedGroup {

@@ -82,8 +82,13 @@ Result<bool> Simulation::placeRobots() {
 void Simulation::sense() {
   const double noise = scenario_->definition.sensor_noise;
   for (Robot& robot : robots_) {
-    const robots::SensingContext context{world_, robot.body, world_.pose(robot.body), signals_,
-                                         robot.sensor_noise, noise};
+    const world::Pose2 pose = world_.pose(robot.body);
+    auto& nearby = robot.buffers.nearby;
+    nearby.clear();
+    world_.bodiesNear({pose.x, pose.y}, robot.group->hardware->sensing_reach, robot.body, nearby);
+    const world::Vec2 heading(std::cos(pose.yaw), std::sin(pose.yaw));
+    const robots::SensingContext context{world_,  robot.body, pose,  heading, signals_,
+                                         nearby,  robot.sensor_noise, noise};
     for (const auto& sensor : robot.group->hardware->sensors) sensor->read(context, robot.buffers);
   }
 }

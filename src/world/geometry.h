@@ -49,9 +49,12 @@ inline double raySegment(const Vec2& origin, const Vec2& dir, const Vec2& a, con
   const double denom = cross(dir, edge);
   if (std::abs(denom) < 1e-15) return -1;
   const Vec2 offset = a - origin;
-  const double t = cross(offset, edge) / denom;
-  const double u = cross(offset, dir) / denom;
-  return (t >= 0 && u >= 0 && u <= 1) ? t : -1;
+  // t = cross(offset, edge) / denom must be >= 0 and u = cross(offset, dir) /
+  // denom in [0, 1]: tested before dividing, since most rays miss.
+  const double t_num = cross(offset, edge), u_num = cross(offset, dir);
+  const bool hits = denom > 0 ? (t_num >= 0 && u_num >= 0 && u_num <= denom)
+                              : (t_num <= 0 && u_num <= 0 && u_num >= denom);
+  return hits ? t_num / denom : -1;
 }
 
 // The first t >= 0 where the ray meets the circle; negative when it misses
@@ -76,5 +79,32 @@ inline Vec2 closestOnSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
 }
 
 bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+
+// atan2(y, x) in (-pi, pi], within a few ulp of std::atan2 at a third of its
+// cost (Cephes' rational approximation). Sensors compute one per robot seen.
+inline double fastAtan2(double y, double x) {
+  constexpr double kPi = 3.14159265358979323846, kTan3PiOver8 = 2.41421356237309504880;
+  const double ax = std::abs(x), ay = std::abs(y);
+  if (ax == 0 && ay == 0) return std::signbit(x) ? std::copysign(kPi, y) : std::copysign(0.0, y);
+  // atan(t) for t = ay / ax in [0, inf]
+  double t = ay / ax, offset = 0;
+  if (ay > kTan3PiOver8 * ax) {
+    offset = kPi / 2;
+    t = -ax / ay;
+  } else if (ay > 0.66 * ax) {
+    offset = kPi / 4;
+    t = (ay - ax) / (ay + ax);
+  }
+  const double z = t * t;
+  const double p = (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z -
+                     7.500855792314704667340e1) * z - 1.228866684490136173410e2) * z -
+                   6.485021904942025371773e1;
+  const double q = ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z +
+                     4.328810604912902668951e2) * z + 4.853903996359136964868e2) * z +
+                   1.945506571482613964425e2;
+  double angle = offset + (t * z * p / q + t);
+  if (std::signbit(x)) angle = kPi - angle;
+  return std::copysign(angle, y);
+}
 
 }  // namespace swarmsim::world

@@ -31,6 +31,19 @@ constexpr double kOverlapTolerance = 1e-4;  // m
 constexpr double kPairMargin = 0.02;        // m, AABB inflation for the passes
 constexpr double kGridCell = 0.5;           // m, about the camera's range
 
+bool isConvex(const Polygon& polygon) {
+  const auto& p = polygon.points;
+  const std::size_t n = p.size();
+  int sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double turn = cross(p[(i + 1) % n] - p[i], p[(i + 2) % n] - p[(i + 1) % n]);
+    const int s = (turn > 0) - (turn < 0);
+    if (s != 0 && sign != 0 && s != sign) return false;
+    if (s != 0) sign = s;
+  }
+  return true;
+}
+
 
 struct Wall {
   Vec2 a, b;
@@ -59,7 +72,9 @@ Pose2 integrateDifferentialDrive(const Pose2& p, double left, double right, doub
     next.x += v / w * (std::sin(next.yaw) - std::sin(p.yaw));
     next.y -= v / w * (std::cos(next.yaw) - std::cos(p.yaw));
   }
-  next.yaw = std::remainder(next.yaw, 2 * M_PI);
+  // One step turns far less than a full turn: one correction wraps it.
+  if (next.yaw > M_PI) next.yaw -= 2 * M_PI;
+  if (next.yaw < -M_PI) next.yaw += 2 * M_PI;
   return next;
 }
 
@@ -73,6 +88,7 @@ struct World::Impl {
   WorldDefinition definition;
   std::vector<Wall> walls;
   std::vector<Box2> zone_bounds;  // one per zone, a cheap first test
+  bool convex = false;
   long steps = 0;
   std::vector<Body> bodies;
   bool has_dynamic = false;
@@ -100,6 +116,7 @@ struct World::Impl {
     buildWalls();
     buildFloor();
     for (const auto& zone : definition.zones) zone_bounds.push_back(zone.area.bounds());
+    convex = isConvex(definition.arena.outline);
   }
 
   ~Impl() {
@@ -156,9 +173,9 @@ struct World::Impl {
   }
 
   void syncKinematic(Body& b) {
-    btTransform t(btQuaternion(btVector3(0, 0, 1), b.pose.yaw),
-                  btVector3(b.pose.x, b.pose.y, b.spec.height / 2));
-    b.object->setWorldTransform(t);
+    // A Z cylinder looks the same at every yaw: only its position matters.
+    b.object->setWorldTransform(
+        btTransform(btQuaternion::getIdentity(), btVector3(b.pose.x, b.pose.y, b.spec.height / 2)));
     // Inflated so that the pairs found once per step still cover the small
     // moves of the resolution passes.
     const double reach = b.spec.radius + kPairMargin;
@@ -363,17 +380,16 @@ const WheeledBodySpec& World::spec(BodyId id) const { return impl_->bodies.at(id
 void World::bodiesNear(const Vec2& centre, double radius, BodyId exclude,
                        std::vector<BodyId>& out) const {
   const auto& impl = *impl_;
-  const std::size_t first = out.size();
   impl.grid().forEachNear(centre, radius + impl.max_radius, [&](std::uint32_t id) {
     const double reach = radius + impl.bodies[id].spec.radius;
     if (id != exclude && (impl.grid_centres[id] - centre).squaredNorm() <= reach * reach)
       out.push_back(id);
   });
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 
 void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> directions,
-                            double max_range, std::span<double> out) const {
+                            double max_range, std::span<const BodyId> candidates,
+                            std::span<double> out) const {
   assert(out.size() == directions.size());
   const auto& impl = *impl_;
   const Pose2 p = pose(from);
@@ -382,12 +398,21 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
   const double reach = rim + max_range;
   auto& near = impl.scratch;
   near.clear();
-  bodiesNear(c, reach, from, near);
+  for (BodyId other : candidates) {
+    const double touch = reach + impl.bodies[other].spec.radius;
+    if (other != from && height <= impl.bodies[other].spec.height &&
+        (impl.centre(other) - c).squaredNorm() <= touch * touch)
+      near.push_back(other);
+  }
   auto& walls = impl.scratch_walls;
   walls.clear();
   if (height <= impl.definition.arena.wall_height)
     for (const Wall& w : impl.walls)
       if ((closestOnSegment(c, w.a, w.b) - c).squaredNorm() <= reach * reach) walls.push_back(&w);
+  if (near.empty() && walls.empty()) {  // in the open: the usual case
+    std::fill(out.begin(), out.end(), max_range);
+    return;
+  }
   const Eigen::Rotation2Dd to_world(p.yaw);
   for (std::size_t k = 0; k < directions.size(); ++k) {
     const Vec2 dir = to_world * directions[k];
@@ -398,13 +423,17 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
       if (t >= 0 && t < best) best = t;
     }
     for (BodyId other : near) {
-      const Body& b = impl.bodies[other];
-      if (height > b.spec.height) continue;
-      const double t = rayCircle(origin, dir, impl.centre(other), b.spec.radius);
+      const double t = rayCircle(origin, dir, impl.centre(other), impl.bodies[other].spec.radius);
       if (t >= 0 && t < best) best = t;
     }
     out[k] = best;
   }
+}
+
+bool World::inLineOfSight(BodyId a, BodyId b) const {
+  // Body centres never leave the arena, and no wall of a convex arena can
+  // come between two points inside it.
+  return impl_->convex || !wallsBlock(impl_->centre(a), impl_->centre(b));
 }
 
 bool World::wallsBlock(const Vec2& a, const Vec2& b) const {

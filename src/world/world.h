@@ -66,17 +66,20 @@ class World {
   // --- Queries for sensors. All are read-only and exact (analytic). ---
 
   // Bodies whose footprint comes within `radius` of `centre`, `exclude`
-  // left out; appends to `out` in increasing BodyId order.
+  // left out; appends to `out` in an order fixed by the bodies' positions.
   void bodiesNear(const Vec2& centre, double radius, BodyId exclude,
                   std::vector<BodyId>& out) const;
   // Horizontal rays from the rim of `from` at `height` above the floor,
   // along body-frame unit `directions`: distance from the rim to the first
-  // wall or body, or `max_range` when none is closer.
-  // out.size() == directions.size().
+  // wall or body among `candidates` (e.g. from bodiesNear), or `max_range`
+  // when none is closer. out.size() == directions.size().
   void rimRayDistances(BodyId from, double height, std::span<const Vec2> directions,
-                       double max_range, std::span<double> out) const;
+                       double max_range, std::span<const BodyId> candidates,
+                       std::span<double> out) const;
   // True when an arena wall crosses the straight line a-b.
   bool wallsBlock(const Vec2& a, const Vec2& b) const;
+  // True when no arena wall crosses the line between two bodies' centres.
+  bool inLineOfSight(BodyId a, BodyId b) const;
   // The grey level of the floor at p: the topmost zone containing p, or the
   // arena floor.
   double groundAt(const Vec2& p) const;

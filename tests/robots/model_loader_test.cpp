@@ -32,7 +32,7 @@ class NullSensor : public Sensor {
   template <class P>
   explicit NullSensor(const P&) {}
   void read(const SensingContext&, ReadingBuffers&) const override {}
-  double range() const override { return 0; }
+  double bodyReach() const override { return 0; }
 };
 
 class NullActuator : public Actuator {

@@ -40,7 +40,10 @@ struct Bench {
   }
   ReadingBuffers read(const Sensor& sensor, BodyId who) {
     ReadingBuffers out;
-    const SensingContext context{world, who, world.pose(who), signals, random, noise};
+    const world::Pose2 p = world.pose(who);
+    world.bodiesNear({p.x, p.y}, 10, who, out.nearby);
+    const world::Vec2 heading(std::cos(p.yaw), std::sin(p.yaw));
+    const SensingContext context{world, who, p, heading, signals, out.nearby, random, noise};
     sensor.read(context, out);
     return out;
   }

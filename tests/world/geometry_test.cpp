@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "world/bullet_check.h"
 
 namespace swarmsim::world {
@@ -27,6 +29,19 @@ TEST(Geometry, RayAgainstSegmentAndCircle) {
   EXPECT_LT(raySegment({0, 0}, {-1, 0}, {2, -1}, {2, 1}), 0);  // behind
   EXPECT_NEAR(rayCircle({0, 0}, {1, 0}, {1, 0}, 0.25), 0.75, 1e-12);
   EXPECT_LT(rayCircle({0, 0}, {0, 1}, {1, 0}, 0.25), 0);  // misses
+}
+
+TEST(Geometry, FastAtan2AgreesWithTheStandardOneEverywhere) {
+  double worst = 0;
+  for (int i = -200; i <= 200; ++i)
+    for (int j = -200; j <= 200; ++j) {
+      const double y = i * 0.013, x = j * 0.0071;
+      worst = std::max(worst, std::abs(fastAtan2(y, x) - std::atan2(y, x)));
+    }
+  EXPECT_LT(worst, 1e-15);
+  EXPECT_EQ(fastAtan2(0.0, -1.0), std::atan2(0.0, -1.0));
+  EXPECT_EQ(fastAtan2(-0.0, 1.0), std::atan2(-0.0, 1.0));
+  EXPECT_EQ(fastAtan2(1e300, 1e-300), std::atan2(1e300, 1e-300));
 }
 
 TEST(Geometry, BulletPrecisionMatchesTheLinkedLibrary) { EXPECT_TRUE(bulletPrecisionMatches()); }

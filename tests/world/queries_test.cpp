@@ -18,7 +18,7 @@ TEST(Queries, RimRaysMeasureTheDistanceToAWall) {
   const BodyId robot = world.addWheeledRobot(sbotBody(), {1.9, 1, 0});
   const Vec2 directions[] = {{1, 0}, {0, 1}, {-1, 0}};  // front, left, back
   double out[3];
-  world.rimRayDistances(robot, 0.05, directions, 0.15, out);
+  world.rimRayDistances(robot, 0.05, directions, 0.15, {}, out);
   EXPECT_NEAR(out[0], 2 - 1.9 - 0.058, 1e-12);  // wall ahead
   EXPECT_EQ(out[1], 0.15);                       // nothing within range
   EXPECT_EQ(out[2], 0.15);
@@ -27,16 +27,17 @@ TEST(Queries, RimRaysMeasureTheDistanceToAWall) {
 TEST(Queries, RimRaysSeeOtherRobotsButNotAboveThem) {
   World world(squareArena(2));
   const BodyId robot = world.addWheeledRobot(sbotBody(), {1, 1, M_PI / 2});
-  world.addWheeledRobot(sbotBody(), {1, 1.2, 0});
+  const BodyId other = world.addWheeledRobot(sbotBody(), {1, 1.2, 0});
   const Vec2 front[] = {{1, 0}};
+  const BodyId candidates[] = {robot, other};  // the ray's own body is skipped
   double out[1];
-  world.rimRayDistances(robot, 0.05, front, 0.15, out);
+  world.rimRayDistances(robot, 0.05, front, 0.15, candidates, out);
   EXPECT_NEAR(out[0], 0.2 - 2 * 0.058, 1e-12);
-  world.rimRayDistances(robot, 0.15, front, 0.15, out);  // above the 0.1 m body
+  world.rimRayDistances(robot, 0.15, front, 0.15, candidates, out);  // above the 0.1 m body
   EXPECT_EQ(out[0], 0.15);
 }
 
-TEST(Queries, BodiesNearAreSortedAndExcludeTheAsker) {
+TEST(Queries, BodiesNearFindsTheNeighboursAndExcludesTheAsker) {
   World world(squareArena(4));
   const BodyId a = world.addWheeledRobot(sbotBody(), {1, 1, 0});
   const BodyId b = world.addWheeledRobot(sbotBody(), {1.5, 1, 0});
@@ -44,6 +45,7 @@ TEST(Queries, BodiesNearAreSortedAndExcludeTheAsker) {
   const BodyId d = world.addWheeledRobot(sbotBody(), {1, 1.3, 0});
   std::vector<BodyId> near;
   world.bodiesNear({1, 1}, 0.6, a, near);
+  std::sort(near.begin(), near.end());
   EXPECT_EQ(near, (std::vector<BodyId>{b, d}));
 }
 
@@ -54,6 +56,22 @@ TEST(Queries, WallsBlockLineOfSight) {
   EXPECT_FALSE(world.wallsBlock({0.5, 0.5}, {1.5, 0.5}));
   EXPECT_FALSE(world.wallsBlock({1.5, 0.5}, {1.5, 1.5}));
   EXPECT_TRUE(world.wallsBlock({0.5, 0.8}, {1.5, 1.5}));  // around the inner corner
+}
+
+TEST(Queries, LineOfSightBetweenBodiesInConvexAndConcaveArenas) {
+  World box(squareArena(2));
+  const BodyId a = box.addWheeledRobot(sbotBody(), {0.2, 0.2, 0});
+  const BodyId b = box.addWheeledRobot(sbotBody(), {1.8, 1.8, 0});
+  EXPECT_TRUE(box.inLineOfSight(a, b));
+  WorldDefinition d;
+  d.arena.outline = Polygon{{{0, 0}, {2, 0}, {2, 2}, {1, 2}, {1, 1}, {0, 1}}};  // an L
+  World l(d);
+  const BodyId c = l.addWheeledRobot(sbotBody(), {0.5, 0.8, 0});
+  const BodyId e = l.addWheeledRobot(sbotBody(), {1.5, 1.5, 0});
+  const BodyId f = l.addWheeledRobot(sbotBody(), {1.5, 0.5, 0});
+  EXPECT_FALSE(l.inLineOfSight(c, e));
+  EXPECT_TRUE(l.inLineOfSight(c, f));
+  EXPECT_TRUE(l.inLineOfSight(f, e));
 }
 
 TEST(Queries, GroundReadsTheTopmostZoneOrTheFloor) {
