@@ -21,3 +21,6 @@ swarmsim_test(simulation swarmsim_simulation)
 swarmsim_test(tools swarmsim_common)
 target_compile_definitions(tools_tests PRIVATE SWARMSIM_CLI="$<TARGET_FILE:swarmsim>")
 add_dependencies(tools_tests swarmsim)
+
+# The benchmark still runs (its numbers are read by people, never asserted).
+add_test(NAME bench_smoke COMMAND swarmsim_bench --runs 1 --quick)
