@@ -73,10 +73,10 @@ template <class Wanted, class Seen>
 void forEachRobotInSight(const SensingContext& context, double range, Wanted&& wanted,
                          Seen&& seen) {
   const world::Vec2 self(context.pose.x, context.pose.y);
+  const auto centres = context.world.centres();
   for (world::BodyId other : context.nearby) {
     if (!wanted(other)) continue;
-    const world::Pose2 p = context.world.pose(other);
-    const world::Vec2 offset = world::Vec2(p.x, p.y) - self;
+    const world::Vec2 offset = centres[other] - self;
     const double distance = offset.norm();
     if (distance > range || !context.world.inLineOfSight(context.body, other)) continue;
     seen(other, distance, relativeAngle(context.heading, offset));

@@ -107,9 +107,9 @@ struct World::Impl {
   // Scratch space for queries, which run on the world's own thread.
   mutable std::vector<BodyId> scratch;
   mutable std::vector<const Wall*> scratch_walls;
-  mutable BodyGrid grid_cache;
-  mutable std::vector<Vec2> grid_centres;
-  mutable bool grid_stale = true;
+  // Footprint centres as of the last step, and a grid of them, for queries.
+  std::vector<Vec2> centres;
+  BodyGrid grid;
 
   explicit Impl(const WorldDefinition& d) : definition(d) {
     bullet.setGravity(btVector3(0, 0, -definition.physics.gravity));
@@ -117,6 +117,7 @@ struct World::Impl {
     buildFloor();
     for (const auto& zone : definition.zones) zone_bounds.push_back(zone.area.bounds());
     convex = isConvex(definition.arena.outline);
+    refreshQueries();
   }
 
   ~Impl() {
@@ -163,7 +164,7 @@ struct World::Impl {
     }
   }
 
-  Vec2 centre(BodyId id) const {
+  Vec2 liveCentre(BodyId id) const {
     const Body& b = bodies[id];
     if (b.dynamic) {
       const Vec3 p = b.dynamic->position();
@@ -230,7 +231,7 @@ struct World::Impl {
   }
 
   double separate(BodyId i, BodyId j) {
-    const Vec2 delta = centre(j) - centre(i);
+    const Vec2 delta = liveCentre(j) - liveCentre(i);
     const double minimum = bodies[i].spec.radius + bodies[j].spec.radius;
     const double distance2 = delta.squaredNorm();
     if (distance2 >= minimum * minimum) return 0;
@@ -293,14 +294,10 @@ struct World::Impl {
     }
   }
 
-  const BodyGrid& grid() const {
-    if (grid_stale) {
-      grid_centres.resize(bodies.size());
-      for (BodyId id = 0; id < bodies.size(); ++id) grid_centres[id] = centre(id);
-      grid_cache.rebuild(definition.arena.outline.bounds(), kGridCell, grid_centres);
-      grid_stale = false;
-    }
-    return grid_cache;
+  void refreshQueries() {
+    centres.resize(bodies.size());
+    for (BodyId id = 0; id < bodies.size(); ++id) centres[id] = liveCentre(id);
+    grid.rebuild(definition.arena.outline.bounds(), kGridCell, centres);
   }
 };
 
@@ -332,12 +329,14 @@ BodyId World::addWheeledRobot(const WheeledBodySpec& spec, const Pose2& start) {
   }
   impl.max_radius = std::max(impl.max_radius, spec.radius);
   impl.bodies.push_back(std::move(body));
-  impl.grid_stale = true;
+  impl.refreshQueries();
   if (!impl.bodies.back().dynamic) impl.syncKinematic(impl.bodies.back());
   return id;
 }
 
 std::size_t World::bodyCount() const { return impl_->bodies.size(); }
+
+std::span<const Vec2> World::centres() const { return impl_->centres; }
 
 void World::setWheelSpeeds(BodyId id, double left, double right) {
   Body& b = impl_->bodies.at(id);
@@ -351,7 +350,7 @@ void World::step() {
   const double dt = impl_->definition.physics.control_step;
   if (impl_->has_dynamic) impl_->stepDynamic(dt);
   impl_->stepKinematic(dt);
-  impl_->grid_stale = true;
+  impl_->refreshQueries();
   ++impl_->steps;
 }
 
@@ -380,9 +379,9 @@ const WheeledBodySpec& World::spec(BodyId id) const { return impl_->bodies.at(id
 void World::bodiesNear(const Vec2& centre, double radius, BodyId exclude,
                        std::vector<BodyId>& out) const {
   const auto& impl = *impl_;
-  impl.grid().forEachNear(centre, radius + impl.max_radius, [&](std::uint32_t id) {
+  impl.grid.forEachNear(centre, radius + impl.max_radius, [&](std::uint32_t id) {
     const double reach = radius + impl.bodies[id].spec.radius;
-    if (id != exclude && (impl.grid_centres[id] - centre).squaredNorm() <= reach * reach)
+    if (id != exclude && (impl.centres[id] - centre).squaredNorm() <= reach * reach)
       out.push_back(id);
   });
 }
@@ -401,7 +400,7 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
   for (BodyId other : candidates) {
     const double touch = reach + impl.bodies[other].spec.radius;
     if (other != from && height <= impl.bodies[other].spec.height &&
-        (impl.centre(other) - c).squaredNorm() <= touch * touch)
+        (impl.centres[other] - c).squaredNorm() <= touch * touch)
       near.push_back(other);
   }
   auto& walls = impl.scratch_walls;
@@ -423,7 +422,7 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
       if (t >= 0 && t < best) best = t;
     }
     for (BodyId other : near) {
-      const double t = rayCircle(origin, dir, impl.centre(other), impl.bodies[other].spec.radius);
+      const double t = rayCircle(origin, dir, impl.centres[other], impl.bodies[other].spec.radius);
       if (t >= 0 && t < best) best = t;
     }
     out[k] = best;
@@ -433,7 +432,7 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
 bool World::inLineOfSight(BodyId a, BodyId b) const {
   // Body centres never leave the arena, and no wall of a convex arena can
   // come between two points inside it.
-  return impl_->convex || !wallsBlock(impl_->centre(a), impl_->centre(b));
+  return impl_->convex || !wallsBlock(impl_->centres[a], impl_->centres[b]);
 }
 
 bool World::wallsBlock(const Vec2& a, const Vec2& b) const {

@@ -86,6 +86,12 @@ TEST(Queries, GroundReadsTheTopmostZoneOrTheFloor) {
   EXPECT_EQ(world.zoneAt({1.5, 1}), nullptr);
 }
 
+TEST(Queries, AnEmptyWorldAnswersQueries) {
+  World world(squareArena(2));
+  EXPECT_TRUE(world.isFree({1, 1}, 0.058));
+  EXPECT_TRUE(world.centres().empty());
+}
+
 TEST(Queries, FreePlacesAreInsideClearOfWallsAndBodies) {
   World world(squareArena(2));
   world.addWheeledRobot(sbotBody(), {1, 1, 0});
