@@ -240,6 +240,7 @@ struct World::Impl {
     const Vec2 normal = distance > 1e-12 ? Vec2(delta / distance) : Vec2(1, 0);
     const double overlap = minimum - distance;
     const bool i_moves = !bodies[i].dynamic, j_moves = !bodies[j].dynamic;
+    if (!i_moves && !j_moves) return 0;  // Bullet's contacts handle these
     const double share = (i_moves && j_moves) ? 0.5 : 1.0;
     if (i_moves) displacement[i] -= normal * overlap * share;
     if (j_moves) displacement[j] += normal * overlap * share;
