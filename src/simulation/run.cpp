@@ -6,9 +6,9 @@
 namespace swarmsim::simulation {
 
 Result<bool> runScenario(std::shared_ptr<const PreparedScenario> scenario, const RunOptions& options) {
-  if (auto ready = prepareOutputDirectory(options.output_directory); !ready) return ready;
   auto simulation = Simulation::create(std::move(scenario));
   if (!simulation) return simulation.errors();
+  if (auto ready = prepareOutputDirectory(options.output_directory); !ready) return ready;
   Simulation& run = **simulation;
   const long total = run.scenario().definition.control_steps;
   while (!run.finished()) {
