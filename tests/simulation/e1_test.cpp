@@ -38,6 +38,17 @@ TEST_P(E1Smoke, NonPartitionedRobotsDeliverWithoutHandOvers) {
 
 INSTANTIATE_TEST_SUITE_P(BothArenas, E1Smoke, ::testing::Values("narrow_nest", "wide_nest"));
 
+TEST(LevelsOfDetail, KinematicAndDynamicRobotsForageAlike) {
+  auto delivered = [](const char* lod) {
+    const auto run = runToEnd(prepareFile(
+        e1("wide_nest"), {{"robots", "6"}, {"level_of_detail", lod}}, 4, 1500));
+    return run->metrics().preyDelivered();
+  };
+  const long kinematic = delivered("kinematic"), dynamic = delivered("dynamic");
+  EXPECT_GT(kinematic, 5);
+  EXPECT_NEAR(static_cast<double>(dynamic), static_cast<double>(kinematic), 0.3 * kinematic);
+}
+
 TEST(Determinism, SameSeedGivesIdenticalResultsAndAnotherSeedDoesNot) {
   auto once = [](std::uint64_t seed) {
     const auto run = runToEnd(prepareFile(e1("narrow_nest"), {{"robots", "20"}}, seed, 1500));
