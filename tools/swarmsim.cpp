@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,8 +53,9 @@ Runs SCENARIO to its end and writes into DIR (default results/NAME-seedN):
 
 const char* kValidateUsage = R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
 
-Loads SCENARIO, its robot models and controllers, reports every error with
-file, line, column and key, and exits 2 if there is any; runs nothing.
+Loads SCENARIO, its robot models and controllers, and places its robots;
+reports every error with file, line, column and key, and exits 2 if there is
+any; runs nothing.
 )";
 
 const char* kListUsage = R"(usage: swarmsim list
@@ -144,7 +146,9 @@ std::vector<std::string> modelPath() {
   return path;
 }
 
-std::optional<std::shared_ptr<const simulation::PreparedScenario>> load(const Arguments& a) {
+// Loads, checks and builds the run (models, controllers, robot placement):
+// everything that can fail because of the input.
+std::unique_ptr<simulation::Simulation> build(const Arguments& a) {
   scenario::LoadOptions options;
   options.parameters = a.parameters;
   options.seed = a.seed;
@@ -152,14 +156,19 @@ std::optional<std::shared_ptr<const simulation::PreparedScenario>> load(const Ar
   auto definition = scenario::loadScenario(a.scenario, options);
   if (!definition) {
     std::cerr << formatAll(definition.errors());
-    return std::nullopt;
+    return nullptr;
   }
   auto prepared = simulation::prepare(std::move(definition.value()));
   if (!prepared) {
     std::cerr << formatAll(prepared.errors());
-    return std::nullopt;
+    return nullptr;
   }
-  return prepared.value();
+  auto built = simulation::Simulation::create(prepared.value());
+  if (!built) {
+    std::cerr << formatAll(built.errors());
+    return nullptr;
+  }
+  return std::move(built.value());
 }
 
 class Progress {
@@ -189,9 +198,9 @@ class Progress {
 };
 
 int run(const Arguments& a) {
-  const auto prepared = load(a);
-  if (!prepared) return kBadInput;
-  const auto& definition = (*prepared)->definition;
+  const auto simulation = build(a);
+  if (!simulation) return kBadInput;
+  const auto& definition = simulation->scenario().definition;
   const std::string out = a.out.empty() ? "results/" + definition.name + "-seed" +
                                               std::to_string(definition.seed)
                                         : a.out;
@@ -199,7 +208,7 @@ int run(const Arguments& a) {
   simulation::RunOptions options;
   options.output_directory = out;
   options.progress = std::ref(progress);
-  const auto result = simulation::runScenario(*prepared, options);
+  const auto result = simulation::runToEnd(*simulation, options);
   if (!result) {
     std::cerr << formatAll(result.errors());
     return kRunFailed;
@@ -212,9 +221,9 @@ int run(const Arguments& a) {
 }
 
 int validate(const Arguments& a) {
-  const auto prepared = load(a);
-  if (!prepared) return kBadInput;
-  const auto& d = (*prepared)->definition;
+  const auto simulation = build(a);
+  if (!simulation) return kBadInput;
+  const auto& d = simulation->scenario().definition;
   std::cout << a.scenario << ": ok (" << d.name << ", " << d.robotCount() << " robots, "
             << d.control_steps << " control steps)\n";
   return kOk;

@@ -505,6 +505,24 @@ class Loader {
       body.max_wheel_speed = *max_speed;
     else
       error(attribute(drive, "max_speed"), "differential_drive needs max_speed (m/s)");
+    checkBody(drive);
+  }
+
+  // What both levels of detail need of a wheeled body to be physical.
+  void checkBody(const DeviceDeclaration& drive) {
+    const world::WheeledBodySpec& b = model_.body;
+    if (b.wheel_separation < 1e-3)
+      return error(attribute(drive, "right_joint"),
+                   "differential_drive: the wheels are " + formatNumber(b.wheel_separation) +
+                       " m apart; they need to be apart to steer");
+    if (b.wheel_separation / 2 + b.wheel_width / 2 > b.radius)
+      error(attribute(drive, "right_joint"),
+            "differential_drive: the wheels reach " +
+                formatNumber(b.wheel_separation / 2 + b.wheel_width / 2) +
+                " m from the centre, outside the body's " + formatNumber(b.radius) + " m radius");
+    if (b.height <= b.wheel_radius)
+      error(attribute(drive, "right_joint"),
+            "differential_drive: the body is no taller than its wheels' radius");
   }
 
   std::optional<Wheel> wheel(const DeviceDeclaration& drive, const std::string& key_name) {

@@ -27,6 +27,7 @@ struct RobotGroupDefinition {
   SourceLocation model_where;
   long count = 0;
   world::Polygon placement;  // where robots start, uniformly at random, non-overlapping
+  SourceLocation placement_where;
   world::LevelOfDetail level_of_detail = world::LevelOfDetail::kinematic;
   ControllerDefinition controller;
 };

@@ -159,6 +159,7 @@ void readGroups(Reader& r, const Field& f, const GroupContext& context,
     readName(r, item["group"], group.name, taken);
     readModel(r, item["model"], context, group);
     r.read(item["count"], group.count, {0, 100000});
+    group.placement_where = r.where(item["placement"]);
     if (r.map(item["placement"], regionKeys(), {}))
       if (auto placement = readRegion(r, item["placement"], context.arena))
         group.placement = *placement;

@@ -47,10 +47,7 @@ void Metrics::observe(const Simulation& simulation) {
     ++current_[subtaskIndex(status.subtask)];
     if (status.perceives_obstacle) {
       ++interference_steps_;
-      if (keep_map_) {
-        const world::Pose2 p = simulation.world().pose(robot.body);
-        bin({p.x, p.y});
-      }
+      if (keep_map_) bin({robot.sensed_at.x, robot.sensed_at.y});
     }
     if (status.in_partition_manoeuvre) ++partition_steps_;
     if (simulation.signals()[robot.body].carrying_prey) ++carrying;

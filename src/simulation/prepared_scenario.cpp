@@ -1,7 +1,10 @@
 #include "simulation/prepared_scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <optional>
+#include <string>
 
 #include "robots/model_loader.h"
 
@@ -28,6 +31,41 @@ Result<std::shared_ptr<const RobotHardware>> buildHardware(const std::string& fi
   for (const auto& d : hardware->model->actuators)
     hardware->actuators.push_back(devices.actuators.find(d.type)->create(d.params));
   return std::shared_ptr<const RobotHardware>(std::move(hardware));
+}
+
+// Bullet rigid bodies need a heavier chassis than its wheels, wheels big
+// enough for casters below the chassis, and sub-steps short enough to keep
+// contacts stable (measured: 10 ms works, 1 s sub-steps blow robots apart).
+constexpr double kMaxDynamicSubstep = 0.02;  // s
+constexpr double kMinDynamicWheelRadius = 0.005;  // m
+
+std::optional<std::string> dynamicProblem(const world::WheeledBodySpec& body,
+                                          const world::PhysicsSettings& physics) {
+  if (body.mass <= 2 * body.wheel_mass)
+    return "the model's wheels weigh as much as the whole robot";
+  if (body.wheel_radius < kMinDynamicWheelRadius)
+    return "wheels under " + formatNumber(kMinDynamicWheelRadius) + " m radius";
+  const double substep = physics.control_step / physics.substeps;
+  if (substep > kMaxDynamicSubstep)
+    return "physics sub-steps of " + formatNumber(substep) + " s are too long (at most " +
+           formatNumber(kMaxDynamicSubstep) + " s: raise physics.substeps)";
+  return std::nullopt;
+}
+
+// The interference map is dense: bound its memory (8 bytes a cell with the
+// counts and the CSV line they become).
+constexpr double kMaxMapCells = 5e7;
+
+std::optional<Diagnostic> mapProblem(const scenario::ScenarioDefinition& d) {
+  if (!d.outputs.interference_map) return std::nullopt;
+  const world::Box2 box = d.world.arena.outline.bounds();
+  const double cells = std::ceil((box.max.x() - box.min.x()) / d.outputs.interference_cell) *
+                       std::ceil((box.max.y() - box.min.y()) / d.outputs.interference_cell);
+  if (cells <= kMaxMapCells) return std::nullopt;
+  return Diagnostic{SourceLocation{d.file, 0, 0, "outputs.interference_cell"},
+                    "the interference map over this arena would need " + formatNumber(cells) +
+                        " cells (at most " + formatNumber(kMaxMapCells) +
+                        "): use larger cells or interference_map: false"};
 }
 
 }  // namespace
@@ -57,8 +95,14 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
     }
     world::WheeledBodySpec body = hardware->model->body;
     body.level_of_detail = group.level_of_detail;
+    if (body.level_of_detail == world::LevelOfDetail::dynamic)
+      if (auto problem = dynamicProblem(body, prepared->definition.world.physics)) {
+        errors.push_back({group.model_where, "level_of_detail dynamic: " + *problem});
+        continue;
+      }
     prepared->groups.push_back({&group, hardware, controller, body});
   }
+  if (auto problem = mapProblem(prepared->definition)) errors.push_back(*problem);
   if (!errors.empty()) return errors;
   return std::shared_ptr<const PreparedScenario>(std::move(prepared));
 }

@@ -31,6 +31,10 @@ struct PreparedGroup {
 };
 
 struct PreparedScenario {
+  PreparedScenario() = default;
+  PreparedScenario(const PreparedScenario&) = delete;  // groups point into definition
+  PreparedScenario& operator=(const PreparedScenario&) = delete;
+
   scenario::ScenarioDefinition definition;
   std::vector<PreparedGroup> groups;
 };

@@ -1,6 +1,7 @@
 #include "simulation/prey_handling.h"
 
-#include <limits>
+#include <algorithm>
+#include <tuple>
 #include <vector>
 
 namespace swarmsim::simulation {
@@ -43,6 +44,13 @@ PreyEvents handlePrey(const world::World& world, std::span<robots::Signals> sign
     }
   }
 
+  // Every possible hand-over, closest first: the closest pairs pass, each
+  // robot in one pass at most, whatever the robots' order.
+  struct Offer {
+    double gap;
+    world::BodyId giver, taker;
+  };
+  std::vector<Offer> offers;
   std::vector<world::BodyId> near;
   for (world::BodyId giver = 0; giver < n; ++giver) {
     if (busy[giver] || !was_carrying[giver] || signals[giver].prey_intent != PreyIntent::release)
@@ -50,21 +58,21 @@ PreyEvents handlePrey(const world::World& world, std::span<robots::Signals> sign
     const world::Pose2 p = world.pose(giver);
     near.clear();
     world.bodiesNear({p.x, p.y}, world.spec(giver).radius + handover_distance, giver, near);
-    world::BodyId best = n;
-    double best_gap = std::numeric_limits<double>::infinity();
     for (world::BodyId taker : near) {
       if (busy[taker] || was_carrying[taker] || signals[taker].prey_intent != PreyIntent::grab)
         continue;
       const double g = gap(world, giver, taker);
-      if (g <= handover_distance && g < best_gap) {
-        best = taker;
-        best_gap = g;
-      }
+      if (g <= handover_distance) offers.push_back({g, giver, taker});
     }
-    if (best == n) continue;
-    signals[giver].carrying_prey = false;
-    signals[best].carrying_prey = true;
-    busy[giver] = busy[best] = true;
+  }
+  std::sort(offers.begin(), offers.end(), [](const Offer& x, const Offer& y) {
+    return std::tie(x.gap, x.giver, x.taker) < std::tie(y.gap, y.giver, y.taker);
+  });
+  for (const Offer& o : offers) {
+    if (busy[o.giver] || busy[o.taker]) continue;
+    signals[o.giver].carrying_prey = false;
+    signals[o.taker].carrying_prey = true;
+    busy[o.giver] = busy[o.taker] = true;
     ++events.passed;
   }
   return events;

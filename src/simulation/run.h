@@ -1,11 +1,10 @@
 #pragma once
-// A whole run: build, step to the end, write the result files.
+// A whole run: step a built simulation to the end, write the result files.
 #include <functional>
-#include <memory>
 #include <string>
 
 #include "common/result.h"
-#include "simulation/prepared_scenario.h"
+#include "simulation/simulation.h"
 
 namespace swarmsim::simulation {
 
@@ -16,6 +15,6 @@ struct RunOptions {
   long progress_every = 100;
 };
 
-Result<bool> runScenario(std::shared_ptr<const PreparedScenario> scenario, const RunOptions& options);
+Result<bool> runToEnd(Simulation& simulation, const RunOptions& options);
 
 }  // namespace swarmsim::simulation

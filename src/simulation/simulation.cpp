@@ -47,11 +47,11 @@ Result<bool> Simulation::placeRobots() {
       world::Vec2 at;
       do {
         if (++attempt > kPlacementAttempts)
-          return Diagnostic{group.definition->model_where,
+          return Diagnostic{group.definition->placement_where,
                             "cannot place robot " + std::to_string(k + 1) + " of " +
                                 std::to_string(group.definition->count) + " of group '" +
                                 group.definition->name +
-                                "': its placement region is too small or full"};
+                                "': the region is too small, full, or outside the arena"};
         at = {placement.uniform(box.min.x(), box.max.x()), placement.uniform(box.min.y(), box.max.y())};
       } while (!region.contains(at) || !world_.isFree(at, group.body.radius));
       const double yaw = placement.uniform(-M_PI, M_PI);
@@ -62,6 +62,7 @@ Result<bool> Simulation::placeRobots() {
                   RandomStream(streamSeed(definition.seed, Stream::sensor_noise, index)),
                   RandomStream(streamSeed(definition.seed, Stream::controller, index)),
                   nullptr,
+                  {},
                   {},
                   {},
                   {}};
@@ -82,7 +83,7 @@ Result<bool> Simulation::placeRobots() {
 void Simulation::sense() {
   const double noise = scenario_->definition.sensor_noise;
   for (Robot& robot : robots_) {
-    const world::Pose2 pose = world_.pose(robot.body);
+    const world::Pose2 pose = robot.sensed_at = world_.pose(robot.body);
     auto& nearby = robot.buffers.nearby;
     nearby.clear();
     world_.bodiesNear({pose.x, pose.y}, robot.group->hardware->sensing_reach, robot.body, nearby);

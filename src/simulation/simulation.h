@@ -27,6 +27,7 @@ struct Robot {
   RandomStream controller_random;
   std::unique_ptr<Controller> controller;
   robots::ReadingBuffers buffers;
+  world::Pose2 sensed_at;  // where this step's readings were taken
   Commands commands;
   ControllerStatus status;
 };

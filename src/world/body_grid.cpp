@@ -5,31 +5,36 @@
 
 namespace swarmsim::world {
 
-int BodyGrid::column(double x) const {
-  return std::clamp(static_cast<int>(std::floor((x - origin_.x()) * inverse_cell_)), 0, columns_ - 1);
-}
+namespace {
+constexpr double kMaxCellsPerSide = 4096;
 
-int BodyGrid::row(double y) const {
-  return std::clamp(static_cast<int>(std::floor((y - origin_.y()) * inverse_cell_)), 0, rows_ - 1);
+// floor((v - origin) * inverse), clamped to [0, count - 1]; NaN goes to 0.
+std::size_t index(double v, double origin, double inverse, std::size_t count) {
+  const double i = std::floor((v - origin) * inverse);
+  if (!(i > 0)) return 0;
+  return i >= static_cast<double>(count - 1) ? count - 1 : static_cast<std::size_t>(i);
 }
+}  // namespace
 
-void BodyGrid::rebuild(const Box2& area, double cell, std::span<const Vec2> centres) {
+std::size_t BodyGrid::column(double x) const { return index(x, origin_.x(), inverse_cell_, columns_); }
+std::size_t BodyGrid::row(double y) const { return index(y, origin_.y(), inverse_cell_, rows_); }
+
+void BodyGrid::reset(const Box2& area, double cell) {
+  const Vec2 extent = (area.max - area.min).cwiseMax(Vec2(cell, cell));
+  cell = std::max(cell, extent.maxCoeff() / kMaxCellsPerSide);
   origin_ = area.min;
   inverse_cell_ = 1 / cell;
-  columns_ = std::max(1, static_cast<int>(std::ceil((area.max.x() - area.min.x()) / cell)));
-  rows_ = std::max(1, static_cast<int>(std::ceil((area.max.y() - area.min.y()) / cell)));
-  // Counting sort by cell keeps bodies in ascending order within each cell.
-  starts_.assign(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
-  cell_of_.resize(centres.size());
-  for (std::size_t i = 0; i < centres.size(); ++i) {
-    cell_of_[i] = static_cast<std::uint32_t>(row(centres[i].y()) * columns_ + column(centres[i].x()));
-    ++starts_[cell_of_[i] + 1];
-  }
-  for (std::size_t c = 1; c < starts_.size(); ++c) starts_[c] += starts_[c - 1];
-  bodies_.resize(centres.size());
-  std::vector<std::uint32_t> next(starts_.begin(), starts_.end() - 1);
-  for (std::size_t i = 0; i < centres.size(); ++i)
-    bodies_[next[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  columns_ = static_cast<std::size_t>(std::ceil(extent.x() / cell));
+  rows_ = static_cast<std::size_t>(std::ceil(extent.y() / cell));
+  cells_.assign(columns_ * rows_, {});
+}
+
+void BodyGrid::clear() {
+  for (auto& c : cells_) c.clear();
+}
+
+void BodyGrid::insert(std::uint32_t body, const Vec2& centre) {
+  cells_[row(centre.y()) * columns_ + column(centre.x())].push_back(body);
 }
 
 }  // namespace swarmsim::world

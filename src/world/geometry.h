@@ -57,13 +57,14 @@ inline double raySegment(const Vec2& origin, const Vec2& dir, const Vec2& a, con
   return hits ? t_num / denom : -1;
 }
 
-// The first t >= 0 where the ray meets the circle; negative when it misses
-// or starts inside.
+// The first t >= 0 where the ray meets the circle (0 when it starts inside);
+// negative when it misses.
 inline double rayCircle(const Vec2& origin, const Vec2& dir, const Vec2& centre, double radius) {
   const Vec2 offset = origin - centre;
   const double b = offset.dot(dir);
   const double c = offset.squaredNorm() - radius * radius;
-  if (c < 0 || b > 0) return -1;  // starts inside, or points away
+  if (c < 0) return 0;
+  if (b > 0) return -1;  // points away
   const double disc = b * b - c;
   if (disc < 0) return -1;
   return -b - std::sqrt(disc);

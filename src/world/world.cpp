@@ -51,6 +51,16 @@ struct Wall {
   Box2 bounds;
 };
 
+// True when a rim point lies just behind a wall (a body pressed into it, as
+// dynamic contacts allow): the sensor there touches the wall.
+bool pokesThrough(const Vec2& rim_point, const Wall& w, double depth_limit) {
+  const double behind = -w.inward.dot(rim_point - w.a);
+  if (behind <= 0 || behind > depth_limit) return false;
+  const Vec2 along = w.b - w.a;
+  const double u = along.dot(rim_point - w.a) / along.squaredNorm();
+  return u >= 0 && u <= 1;
+}
+
 struct Body {
   WheeledBodySpec spec;
   double left = 0, right = 0;
@@ -117,10 +127,12 @@ struct World::Impl {
     buildFloor();
     for (const auto& zone : definition.zones) zone_bounds.push_back(zone.area.bounds());
     convex = isConvex(definition.arena.outline);
-    refreshQueries();
+    grid.reset(definition.arena.outline.bounds(), kGridCell);
   }
 
   ~Impl() {
+    for (auto& b : bodies)
+      if (b.object) bullet.removeCollisionObject(b.object.get());
     bodies.clear();  // dynamic robots remove themselves from `bullet`
     for (auto& b : static_bodies) bullet.removeRigidBody(b.get());
   }
@@ -296,9 +308,11 @@ struct World::Impl {
   }
 
   void refreshQueries() {
-    centres.resize(bodies.size());
-    for (BodyId id = 0; id < bodies.size(); ++id) centres[id] = liveCentre(id);
-    grid.rebuild(definition.arena.outline.bounds(), kGridCell, centres);
+    grid.clear();
+    for (BodyId id = 0; id < bodies.size(); ++id) {
+      centres[id] = liveCentre(id);
+      grid.insert(id, centres[id]);
+    }
   }
 };
 
@@ -330,7 +344,8 @@ BodyId World::addWheeledRobot(const WheeledBodySpec& spec, const Pose2& start) {
   }
   impl.max_radius = std::max(impl.max_radius, spec.radius);
   impl.bodies.push_back(std::move(body));
-  impl.refreshQueries();
+  impl.centres.push_back(impl.liveCentre(id));
+  impl.grid.insert(id, impl.centres.back());
   if (!impl.bodies.back().dynamic) impl.syncKinematic(impl.bodies.back());
   return id;
 }
@@ -342,8 +357,9 @@ std::span<const Vec2> World::centres() const { return impl_->centres; }
 void World::setWheelSpeeds(BodyId id, double left, double right) {
   Body& b = impl_->bodies.at(id);
   const double cap = b.spec.max_wheel_speed;
-  b.left = std::clamp(left, -cap, cap);
-  b.right = std::clamp(right, -cap, cap);
+  // A controller's NaN or infinity stops the wheel rather than the world.
+  b.left = std::isfinite(left) ? std::clamp(left, -cap, cap) : 0.0;
+  b.right = std::isfinite(right) ? std::clamp(right, -cap, cap) : 0.0;
   if (b.dynamic) b.dynamic->setWheelSpeeds(b.left, b.right);
 }
 
@@ -419,7 +435,7 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
     const Vec2 origin = c + dir * rim;
     double best = max_range;
     for (const Wall* w : walls) {
-      const double t = raySegment(origin, dir, w->a, w->b);
+      const double t = pokesThrough(origin, *w, rim) ? 0 : raySegment(origin, dir, w->a, w->b);
       if (t >= 0 && t < best) best = t;
     }
     for (BodyId other : near) {

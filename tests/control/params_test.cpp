@@ -52,7 +52,8 @@ TEST(ParamSchema, RejectsARepeatedKeyAndNonFiniteNumbers) {
 }
 
 TEST(ParamSchema, DescribesItselfForListing) {
-  const auto& info = knobsSchema().info();
+  const auto schema = knobsSchema();
+  const auto& info = schema.info();
   ASSERT_EQ(info.size(), 4u);
   EXPECT_EQ(info[0].default_text, "0.5");
   EXPECT_EQ(info[0].range_text, "[0, 1]");

@@ -485,6 +485,22 @@ TEST_F(InlineModel, DriveNamingAMissingJoint) {
   EXPECT_EQ(error.message, "differential_drive: no joint named 'left_axle'");
 }
 
+TEST_F(InlineModel, WheelsThatCannotSteerOrStickOutAreRefused) {
+  std::string same_place = wheeledRobot(R"(  <swarmsim>
+    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+  </swarmsim>
+)");
+  std::string outside = same_place;
+  replaceAll(same_place, "0 -0.04 0.02", "0 0.04 0.02");
+  EXPECT_NE(onlyError(load(same_place)).message.find("they need to be apart to steer"),
+            std::string::npos);
+  replaceAll(outside, "0 -0.04 0.02", "0 -0.2 0.02");
+  replaceAll(outside, "0 0.04 0.02", "0 0.2 0.02");
+  const auto error = onlyError(load(outside));
+  EXPECT_EQ(error.where.line, 8);
+  EXPECT_NE(error.message.find("outside the body's 0.05 m radius"), std::string::npos);
+}
+
 TEST_F(InlineModel, WheelLinkWithoutACylinder) {
   const auto result = load(wheeledRobot(R"(  <swarmsim>
     <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>

@@ -41,12 +41,12 @@ INSTANTIATE_TEST_SUITE_P(BothArenas, E1Smoke, ::testing::Values("narrow_nest", "
 TEST(LevelsOfDetail, KinematicAndDynamicRobotsForageAlike) {
   auto delivered = [](const char* lod) {
     const auto run = runToEnd(prepareFile(
-        e1("wide_nest"), {{"robots", "6"}, {"level_of_detail", lod}}, 4, 1500));
+        e1("wide_nest"), {{"robots", "8"}, {"level_of_detail", lod}}, 4, 2500));
     return run->metrics().preyDelivered();
   };
   const long kinematic = delivered("kinematic"), dynamic = delivered("dynamic");
-  EXPECT_GT(kinematic, 5);
-  EXPECT_NEAR(static_cast<double>(dynamic), static_cast<double>(kinematic), 0.3 * kinematic);
+  EXPECT_GT(kinematic, 15);
+  EXPECT_NEAR(static_cast<double>(dynamic), static_cast<double>(kinematic), 0.25 * kinematic);
 }
 
 TEST(Determinism, SameSeedGivesIdenticalResultsAndAnotherSeedDoesNot) {

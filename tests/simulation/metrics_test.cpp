@@ -63,6 +63,20 @@ TEST(Metrics, JsonHasEveryRequiredKey) {
   EXPECT_EQ(timeseriesCsv(*run).rfind("step,time,homing,carrying,delivered\n1,0.2", 0), 0u);
 }
 
+TEST(Prepare, DynamicRobotsRefuseLongPhysicsSubsteps) {
+  std::string coarse = kCorridor;
+  coarse.replace(coarse.find("arena:"), 6, "physics: {control_step: 0.2, substeps: 1}\narena:");
+  coarse.replace(coarse.find("controller:"), 11, "level_of_detail: dynamic\n    controller:");
+  scenario::LoadOptions options;
+  options.controllers = &testing::testControllers();
+  auto definition = scenario::loadScenarioText(coarse, "coarse.yaml", options);
+  ASSERT_TRUE(definition.ok()) << formatAll(definition.errors());
+  const auto prepared = prepare(std::move(*definition), testing::testControllers());
+  ASSERT_FALSE(prepared.ok());
+  EXPECT_NE(prepared.errors()[0].message.find("sub-steps of 0.2 s are too long"), std::string::npos)
+      << formatAll(prepared.errors());
+}
+
 TEST(Placement, ARegionTooSmallForTheRobotsIsAnError) {
   std::string crowded = kCorridor;
   crowded.replace(crowded.find("count: 2"), 8, "count: 40");

@@ -69,5 +69,20 @@ TEST(PreyHandling, TheNearestOfTwoTakersGetsThePrey) {
   EXPECT_FALSE(f.signals[far].carrying_prey);
 }
 
+TEST(PreyHandling, TheClosestGiverWinsWhateverTheOrder) {
+  for (const bool closest_first : {true, false}) {
+    Floor f;
+    const double taker_x = 1.5;
+    const double near_x = taker_x + 0.116 + 0.005, far_x = taker_x - 0.116 - 0.015;
+    const auto first = f.add(closest_first ? near_x : far_x, 0.5, true, PreyIntent::release);
+    const auto taker = f.add(taker_x, 0.5, false, PreyIntent::grab);
+    const auto second = f.add(closest_first ? far_x : near_x, 0.5, true, PreyIntent::release);
+    EXPECT_EQ(f.handle().passed, 1);
+    EXPECT_TRUE(f.signals[taker].carrying_prey);
+    EXPECT_EQ(f.signals[closest_first ? first : second].carrying_prey, false);
+    EXPECT_EQ(f.signals[closest_first ? second : first].carrying_prey, true);
+  }
+}
+
 }  // namespace
 }  // namespace swarmsim::simulation

@@ -58,6 +58,14 @@ TEST(Cli, AnUndeclaredParameterIsRefusedAndNothingIsWritten) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Cli, RobotsThatDoNotFitAreBadInputLocatedAtThePlacement) {
+  const auto result = swarmsim("validate " + kNarrow + " --param robots=5000");
+  EXPECT_EQ(result.status, 2);
+  EXPECT_NE(result.output.find("narrow_nest.yaml:29:16: robots[0].placement: cannot place robot"),
+            std::string::npos)
+      << result.output;
+}
+
 TEST(Cli, BadCommandLinesAreRefusedWithUsage) {
   EXPECT_EQ(swarmsim("fly").status, 2);
   EXPECT_EQ(swarmsim("run").status, 2);

@@ -42,6 +42,15 @@ TEST(KinematicDrive, WheelSpeedsAreCappedAtTheModelMaximum) {
   EXPECT_NEAR(world.pose(robot).x, 1.1, 1e-9);
 }
 
+TEST(KinematicDrive, NonFiniteWheelSpeedsStopTheWheels) {
+  World world(squareArena(4));
+  const BodyId robot = world.addWheeledRobot(sbotBody(), {1, 2, 0});
+  world.setWheelSpeeds(robot, std::nan(""), INFINITY);
+  stepFor(world, 1);
+  EXPECT_EQ(world.pose(robot).x, 1.0);
+  EXPECT_EQ(world.pose(robot).yaw, 0.0);
+}
+
 TEST(KinematicDrive, ARobotPushedAgainstAWallDoesNotEnterIt) {
   World world(squareArena(2));
   const BodyId robot = world.addWheeledRobot(sbotBody(), {1.5, 1, 0.3});

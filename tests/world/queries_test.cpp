@@ -86,6 +86,30 @@ TEST(Queries, GroundReadsTheTopmostZoneOrTheFloor) {
   EXPECT_EQ(world.zoneAt({1.5, 1}), nullptr);
 }
 
+TEST(Queries, ARayStartingInsideABodyOrPastAWallReadsContact) {
+  World world(squareArena(2));
+  const BodyId robot = world.addWheeledRobot(sbotBody(), {1, 1, 0});
+  const BodyId touching = world.addWheeledRobot(sbotBody(), {1 + 2 * 0.058 - 1e-5, 1, 0});
+  const Vec2 front[] = {{1, 0}}, back[] = {{-1, 0}};
+  const BodyId candidates[] = {touching};
+  double out[1];
+  world.rimRayDistances(robot, 0.05, front, 0.15, candidates, out);
+  EXPECT_EQ(out[0], 0);
+  World walled(squareArena(2));
+  const BodyId pressed = walled.addWheeledRobot(sbotBody(), {0.058 - 5e-4, 1, 0});
+  walled.rimRayDistances(pressed, 0.05, back, 0.15, {}, out);
+  EXPECT_EQ(out[0], 0);
+}
+
+TEST(Queries, AHugeArenaStillAnswersNeighbourQueries) {
+  World world(squareArena(1e6));
+  const BodyId a = world.addWheeledRobot(sbotBody(), {5e5, 5e5, 0});
+  const BodyId b = world.addWheeledRobot(sbotBody(), {5e5 + 0.2, 5e5, 0});
+  std::vector<BodyId> near;
+  world.bodiesNear({5e5, 5e5}, 0.3, a, near);
+  EXPECT_EQ(near, std::vector<BodyId>{b});
+}
+
 TEST(Queries, AnEmptyWorldAnswersQueries) {
   World world(squareArena(2));
   EXPECT_TRUE(world.isFree({1, 1}, 0.058));
