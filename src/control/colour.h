@@ -1,7 +1,5 @@
 #pragma once
 #include <cstdint>
-#include <string_view>
-#include <optional>
 
 namespace swarmsim {
 
@@ -20,9 +18,5 @@ inline constexpr Colour blue{0, 0, 255};
 inline constexpr Colour yellow{255, 255, 0};
 inline constexpr Colour white{255, 255, 255};
 }  // namespace colours
-
-// Parses a colour name ("red", "green", "blue", "yellow", "white", "off").
-std::optional<Colour> colourFromName(std::string_view name);
-std::string_view colourName(Colour c);  // "rgb" triple name if not a named colour
 
 }  // namespace swarmsim

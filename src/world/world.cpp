@@ -350,8 +350,6 @@ BodyId World::addWheeledRobot(const WheeledBodySpec& spec, const Pose2& start) {
   return id;
 }
 
-std::size_t World::bodyCount() const { return impl_->bodies.size(); }
-
 std::span<const Vec2> World::centres() const { return impl_->centres; }
 
 void World::setWheelSpeeds(BodyId id, double left, double right) {

@@ -49,7 +49,6 @@ class World {
 
   // Adds a robot body standing on the floor at `start`.
   BodyId addWheeledRobot(const WheeledBodySpec& spec, const Pose2& start);
-  std::size_t bodyCount() const;
   // Every body's footprint centre on the floor, by BodyId, as of the last
   // step; valid until the next step() or addWheeledRobot().
   std::span<const Vec2> centres() const;

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "control/colour.h"
 #include "control/random.h"
 #include "control/registry.h"
 
@@ -100,12 +99,6 @@ TEST(RandomStream, IsReproducibleAndUniform) {
     ASSERT_GE(k, 0);
     ASSERT_LE(k, 3);
   }
-}
-
-TEST(Colour, NamesRoundTrip) {
-  EXPECT_EQ(colourFromName("red"), colours::red);
-  EXPECT_EQ(colourName(colours::blue), "blue");
-  EXPECT_FALSE(colourFromName("mauve").has_value());
 }
 
 }  // namespace

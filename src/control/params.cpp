@@ -2,32 +2,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "control/colour.h"
 #include "control/params.h"
 
 namespace swarmsim {
-
-namespace {
-struct NamedColour {
-  std::string_view name;
-  Colour colour;
-};
-constexpr NamedColour kNamedColours[] = {{"off", colours::off},       {"red", colours::red},
-                                         {"green", colours::green},   {"blue", colours::blue},
-                                         {"yellow", colours::yellow}, {"white", colours::white}};
-}  // namespace
-
-std::optional<Colour> colourFromName(std::string_view name) {
-  for (const auto& n : kNamedColours)
-    if (n.name == name) return n.colour;
-  return std::nullopt;
-}
-
-std::string_view colourName(Colour c) {
-  for (const auto& n : kNamedColours)
-    if (n.colour == c) return n.name;
-  return "custom";
-}
 
 std::optional<double> parseNumber(std::string_view text) {
   double v = 0;
