@@ -56,6 +56,19 @@ inline double withNoise(double value, const SensingContext& context) {
   return value * (1.0 + context.random.uniform(-context.noise, context.noise));
 }
 
+// `count` sensors evenly spaced counter-clockwise from `first_angle` (rad):
+// their angles and body-frame unit directions.
+struct SensorRing {
+  SensorRing(long count, double first_angle) {
+    for (long k = 0; k < count; ++k) {
+      angles.push_back(first_angle + 2 * M_PI * static_cast<double>(k) / static_cast<double>(count));
+      directions.emplace_back(std::cos(angles.back()), std::sin(angles.back()));
+    }
+  }
+  std::vector<double> angles;
+  std::vector<world::Vec2> directions;
+};
+
 // Rotates a body-frame vector into the world frame.
 inline world::Vec2 toWorld(const world::Vec2& heading, const world::Vec2& v) {
   return {heading.x() * v.x() - heading.y() * v.y(), heading.y() * v.x() + heading.x() * v.y()};

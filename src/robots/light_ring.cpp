@@ -27,25 +27,20 @@ double lightReading(const world::Vec3& sensor, const world::Vec3& facing,
 
 class LightRing : public Sensor {
  public:
-  explicit LightRing(const LightRingParams& p) : p_(p) {
-    for (long k = 0; k < p.count; ++k) {
-      angles_.push_back(2 * M_PI * k / p.count);
-      directions_.emplace_back(std::cos(angles_.back()), std::sin(angles_.back()));
-    }
-  }
+  explicit LightRing(const LightRingParams& p) : p_(p), ring_(p.count, 0) {}
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     const auto& lights = context.world.definition().lights;
     const double rim = context.world.spec(context.body).radius;
-    out.light.resize(angles_.size());
-    for (std::size_t k = 0; k < angles_.size(); ++k) {
-      const world::Vec2 d = toWorld(context.heading, directions_[k]);
+    out.light.resize(ring_.angles.size());
+    for (std::size_t k = 0; k < ring_.angles.size(); ++k) {
+      const world::Vec2 d = toWorld(context.heading, ring_.directions[k]);
       const world::Vec3 facing(d.x(), d.y(), 0);
       const world::Vec3 sensor =
           world::Vec3(context.pose.x, context.pose.y, p_.height) + facing * rim;
       double value = 0;
       for (const auto& light : lights) value += lightReading(sensor, facing, light, p_.range);
-      out.light[k] = {angles_[k], std::max(0.0, withNoise(value, context))};
+      out.light[k] = {ring_.angles[k], std::max(0.0, withNoise(value, context))};
     }
   }
 
@@ -53,8 +48,7 @@ class LightRing : public Sensor {
 
  private:
   LightRingParams p_;
-  std::vector<double> angles_;
-  std::vector<world::Vec2> directions_;  // body frame, unit
+  SensorRing ring_;
 };
 
 }  // namespace

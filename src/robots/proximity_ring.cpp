@@ -17,22 +17,17 @@ struct ProximityRingParams {
 
 class ProximityRing : public Sensor {
  public:
-  explicit ProximityRing(const ProximityRingParams& p) : p_(p) {
-    for (long k = 0; k < p.count; ++k) {
-      angles_.push_back(p.first_angle + 2 * M_PI * k / p.count);
-      directions_.emplace_back(std::cos(angles_.back()), std::sin(angles_.back()));
-    }
-  }
+  explicit ProximityRing(const ProximityRingParams& p) : p_(p), ring_(p.count, p.first_angle) {}
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     auto& distances = out.scratch_distances;
-    distances.resize(angles_.size());
-    context.world.rimRayDistances(context.body, p_.height, directions_, p_.range, context.nearby,
+    distances.resize(ring_.angles.size());
+    context.world.rimRayDistances(context.body, p_.height, ring_.directions, p_.range, context.nearby,
                                   distances);
-    out.proximity.resize(angles_.size());
-    for (std::size_t k = 0; k < angles_.size(); ++k) {
+    out.proximity.resize(ring_.angles.size());
+    for (std::size_t k = 0; k < ring_.angles.size(); ++k) {
       const double ideal = distances[k] >= p_.range ? 0.0 : 1.0 - distances[k] / p_.range;
-      out.proximity[k] = {angles_[k], std::clamp(withNoise(ideal, context), 0.0, 1.0)};
+      out.proximity[k] = {ring_.angles[k], std::clamp(withNoise(ideal, context), 0.0, 1.0)};
     }
   }
 
@@ -40,8 +35,7 @@ class ProximityRing : public Sensor {
 
  private:
   ProximityRingParams p_;
-  std::vector<double> angles_;
-  std::vector<world::Vec2> directions_;  // body frame, unit
+  SensorRing ring_;
 };
 
 }  // namespace
