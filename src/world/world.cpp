@@ -9,7 +9,6 @@
 #include <limits>
 
 #include "world/body_grid.h"
-#include "world/bullet_conversions.h"
 #include "world/dynamic_robot.h"
 
 namespace swarmsim::world {
