@@ -22,6 +22,9 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
 configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/swarmsim/version.h)
 
@@ -34,6 +37,8 @@ add_subdirectory(src/robots)
 add_subdirectory(src/behaviours)
 add_subdirectory(src/scenario)
 add_subdirectory(src/simulation)
+add_subdirectory(src/recording)
+add_subdirectory(src/rendering)
 add_subdirectory(tools)
 
 include(CTest)

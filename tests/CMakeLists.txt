@@ -16,6 +16,8 @@ swarmsim_test(robots swarmsim_robots)
 swarmsim_test(behaviours swarmsim_behaviours)
 swarmsim_test(scenario swarmsim_scenario)
 swarmsim_test(simulation swarmsim_simulation)
+swarmsim_test(recording swarmsim_recording)
+swarmsim_test(rendering swarmsim_rendering)
 
 # The command-line program, run as a user would.
 swarmsim_test(tools swarmsim_common)

@@ -4,6 +4,7 @@
 // it.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,10 +33,46 @@ struct RobotGroupDefinition {
   ControllerDefinition controller;
 };
 
+// A view of the run for videos and stills (docs/rendering.md).
+struct CameraDefinition {
+  enum class Kind { top_down, perspective, follow, orbit };
+  std::string name;
+  Kind kind = Kind::top_down;
+  world::Vec3 position{0, 0, 2};  // m, perspective
+  world::Vec3 target{0, 0, 0};    // m, perspective and orbit (its centre)
+  double fov = 50;                // degrees, vertical; all but top_down
+  long robot = 0;                 // follow: the robot's id
+  double distance = 1.0;          // m, follow: behind the robot; orbit: radius
+  double height = 0.8;            // m, follow and orbit: above the floor
+  double period = 120;            // s of simulated time per orbit turn
+  double margin = 0.05;           // top_down: share of the arena size kept around it
+  SourceLocation where;
+};
+
+// A number drawn on every frame, e.g. "harvesters: 7".
+struct OverlayCounter {
+  enum class Value { delivered, carrying, robots, subtask };
+  std::string label;
+  Value value = Value::delivered;
+  std::string subtask;  // Value::subtask: robots working on it
+};
+
+struct VideoDefinition {
+  std::string file = "video.mp4";  // relative to the output folder
+  std::string camera = "top";
+  long width = 1280, height = 720;  // pixels
+  double fps = 25;
+  double speed = 10;   // simulated seconds per video second
+  double from = 0;     // s of simulated time
+  double to = -1;      // s, -1 = the end of the run
+  SourceLocation where;
+};
+
 struct OutputsDefinition {
   long timeseries_every = 1;    // control steps between two timeseries rows
   bool interference_map = true;
   double interference_cell = 0.01;  // m
+  std::optional<VideoDefinition> video;
 };
 
 struct ScenarioDefinition {
@@ -49,6 +86,8 @@ struct ScenarioDefinition {
   world::WorldDefinition world;
   std::vector<RobotGroupDefinition> groups;
   OutputsDefinition outputs;
+  std::vector<CameraDefinition> cameras;  // named in the file; built-in ones are not listed
+  std::vector<OverlayCounter> overlay;
   std::map<std::string, std::string> parameters;  // final values, after --param
   std::string resolved_yaml;  // the file with every ${name} substituted
   std::uint64_t hash = 0;     // of resolved_yaml and the seed (FNV-1a 64)

@@ -1,6 +1,7 @@
 #pragma once
 // What a world is built from: validated, immutable, shared by every run of a
 // scenario. Each run builds its own World from it.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct ZoneDefinition {
   ZoneRole role = ZoneRole::plain;
   double ground = 0.5;  // grey level the ground sensors read, [0, 1]
   Polygon area;
+  std::optional<Vec3> colour;  // RGB in [0, 1] for videos; none: the ground grey level
 };
 
 struct LightDefinition {

@@ -1,0 +1,42 @@
+#pragma once
+// What changes during a run, at one control step. Stored already quantised
+// (0.1 mm, 2^16 steps per turn), so that a frame read back from a recording
+// is identical to the one captured during the run and both render the same.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "control/colour.h"
+
+namespace swarmsim::recording {
+
+inline constexpr double kPositionUnit = 1e-4;  // m per position step
+
+struct RobotState {
+  std::int32_t x = 0, y = 0, z = 0;           // position, kPositionUnit
+  std::uint16_t yaw = 0, pitch = 0, roll = 0;  // Z-Y-X Euler angles, 2^16 per turn
+  Colour leds;
+  bool carrying = false;
+  std::int16_t subtask = -1;  // index into Frame::subtasks, -1 = none reported
+
+  Eigen::Vector3f position() const {
+    return Eigen::Vector3f(x, y, z) * static_cast<float>(kPositionUnit);
+  }
+  Eigen::Quaternionf orientation() const;
+  friend bool operator==(const RobotState&, const RobotState&) = default;
+};
+
+// Rounds a pose to the units above.
+RobotState quantise(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation);
+
+struct Frame {
+  long step = 0;  // control steps done; time = step * Scene::control_step
+  long delivered = 0;  // prey delivered so far
+  std::vector<std::string> subtasks;  // names seen so far, in order of first appearance
+  std::vector<RobotState> robots;     // indexed by robot id
+  friend bool operator==(const Frame&, const Frame&) = default;
+};
+
+}  // namespace swarmsim::recording
