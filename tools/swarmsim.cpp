@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,6 +17,11 @@
 #include "behaviours/builtin_controllers.h"
 #include "robots/device.h"
 #include "scenario/scenario_loader.h"
+#include "recording/capture.h"
+#include "recording/recording.h"
+#include "rendering/frame_outputs.h"
+#include "rendering/media_request.h"
+#include "simulation/outputs.h"
 #include "simulation/prepared_scenario.h"
 #include "simulation/run.h"
 #include "swarmsim/version.h"
@@ -26,10 +32,11 @@ using namespace swarmsim;
 
 constexpr int kOk = 0, kRunFailed = 1, kBadInput = 2;
 
-const char* kUsage = R"(usage: swarmsim COMMAND [ARGS]
+const std::string kUsage = R"(usage: swarmsim COMMAND [ARGS]
 
 commands:
-  run SCENARIO       run a scenario headless and write its results
+  run SCENARIO       run a scenario headless and write its results (and videos)
+  render RECORDING   render a recorded run again: video or stills
   validate SCENARIO  check a scenario (and its models) without running it
   list               robot models, sensors, actuators and controllers
   help [COMMAND]     this text, or a command's
@@ -37,28 +44,51 @@ commands:
 swarmsim COMMAND --help gives a command's options.
 )";
 
-const char* kRunUsage = R"(usage: swarmsim run SCENARIO [--param NAME=VALUE]... [--seed N] [--out DIR] [--quiet]
+const char* kVideoOptions = R"(
+video options (default: the scenario's outputs.video block, else as shown):
+  --camera NAME       top (default), perspective, orbit, follow:ID, or a camera
+                      the scenario names under `cameras`
+  --size WxH          pixels, even for videos (default 1280x720)
+  --fps N             video frames per second (default 25)
+  --speed S           simulated seconds per video second (default 10)
+  --from T, --to T    the part of the run to show, in simulated seconds
+)";
+
+const std::string kRunUsage = std::string(R"(usage: swarmsim run SCENARIO [--param NAME=VALUE]... [--seed N] [--out DIR]
+                    [--video FILE | --no-video] [--record FILE] [--snapshot TIME:FILE]...
+                    [VIDEO OPTIONS] [--quiet]
 
 Runs SCENARIO to its end and writes into DIR (default results/NAME-seedN):
   metrics.json            P, P/N, T_int, T_part, C, seed, scenario hash, version
   timeseries.csv          robots per subtask, carrying, delivered, per step
   interference_map.csv    obstacle perceptions in cells (docs/outputs.md)
   scenario.resolved.yaml  the scenario with every parameter substituted
+  video.mp4               when the scenario has an outputs.video block
 
   --param NAME=VALUE  override a parameter the scenario declares (repeatable)
   --seed N            override the scenario's seed
   --out DIR           output folder
+  --video FILE        write an H.264 MP4 of the run to FILE
+  --no-video          skip the scenario's outputs.video block
+  --record FILE       keep a recording of every step, for swarmsim render
+  --snapshot T:FILE   write a PNG still at simulated time T s (repeatable)
   --quiet             no progress display
-)";
+)") + kVideoOptions;
 
-const char* kValidateUsage = R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
+const std::string kRenderUsage = std::string(R"(usage: swarmsim render RECORDING [--video FILE] [--snapshot TIME:FILE]...
+                       [VIDEO OPTIONS] [--quiet]
+
+Renders a recording made with `swarmsim run --record` again, with any
+camera, size, speed or time window, without simulating.
+)") + kVideoOptions;
+const std::string kValidateUsage = R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
 
 Loads SCENARIO, its robot models and controllers, and places its robots;
 reports every error with file, line, column and key, and exits 2 if there is
 any; runs nothing.
 )";
 
-const char* kListUsage = R"(usage: swarmsim list
+const std::string kListUsage = R"(usage: swarmsim list
 
 Lists robot models found in the model path, and every sensor, actuator and
 controller type with its parameters and a one-line description.
@@ -70,20 +100,67 @@ struct Arguments {
   std::map<std::string, std::string> parameters;
   std::optional<std::uint64_t> seed;
   std::string out;
+  std::optional<std::string> record;
+  rendering::MediaChoices media;
   bool quiet = false;
   bool help = false;
 };
 
-[[noreturn]] void badUsage(const std::string& message, const char* usage) {
+[[noreturn]] void badUsage(const std::string& message, const std::string& usage) {
   std::cerr << "swarmsim: " << message << "\n\n" << usage;
   std::exit(kBadInput);
 }
 
-const char* usageOf(const std::string& command) {
+const std::string& usageOf(const std::string& command) {
   if (command == "run") return kRunUsage;
+  if (command == "render") return kRenderUsage;
   if (command == "validate") return kValidateUsage;
   if (command == "list") return kListUsage;
   return kUsage;
+}
+
+double numberOption(const std::string& option, const std::string& text, const std::string& usage) {
+  const auto number = parseNumber(text);
+  if (!number) badUsage(option + " expects a number, got '" + text + "'", usage);
+  return *number;
+}
+
+// The options `run` and `render` share; false when `arg` is none of them.
+template <class Value>
+bool parseMediaOption(const std::string& arg, Value&& value, rendering::MediaChoices& media,
+                      const std::string& usage) {
+  if (arg == "--video") {
+    media.video = value();
+  } else if (arg == "--camera") {
+    media.camera = value();
+  } else if (arg == "--size") {
+    const std::string text = value();
+    const auto x = text.find('x');
+    const auto w = x == std::string::npos ? std::nullopt : parseInteger(text.substr(0, x));
+    const auto h = x == std::string::npos ? std::nullopt : parseInteger(text.substr(x + 1));
+    if (!w || !h || *w <= 0 || *h <= 0 || *w > 100000 || *h > 100000)
+      badUsage("--size expects WIDTHxHEIGHT in pixels, e.g. 1280x720, got '" + text + "'", usage);
+    media.width = static_cast<int>(*w);
+    media.height = static_cast<int>(*h);
+  } else if (arg == "--fps") {
+    media.fps = numberOption(arg, value(), usage);
+  } else if (arg == "--speed") {
+    media.speed = numberOption(arg, value(), usage);
+  } else if (arg == "--from") {
+    media.from = numberOption(arg, value(), usage);
+  } else if (arg == "--to") {
+    media.to = numberOption(arg, value(), usage);
+  } else if (arg == "--snapshot") {
+    const std::string text = value();
+    const auto colon = text.find(':');
+    const auto time = colon == std::string::npos ? std::nullopt : parseNumber(text.substr(0, colon));
+    if (!time || colon + 1 >= text.size())
+      badUsage("--snapshot expects TIME:FILE, e.g. 600:still.png, got '" + text + "'", usage);
+    media.snapshots.push_back({*time, text.substr(colon + 1)});
+  } else {
+    return false;
+  }
+  return true;
 }
 
 Arguments parseArguments(int argc, char** argv) {
@@ -96,10 +173,12 @@ Arguments parseArguments(int argc, char** argv) {
     return a;
   }
   if (a.command == "--version") return a;
-  if (a.command != "run" && a.command != "validate" && a.command != "list")
+  if (a.command != "run" && a.command != "render" && a.command != "validate" &&
+      a.command != "list")
     badUsage("unknown command '" + a.command + "'", kUsage);
-  const char* usage = usageOf(a.command);
-  const bool takes_scenario = a.command != "list";
+  const std::string& usage = usageOf(a.command);
+  const bool takes_scenario = a.command == "run" || a.command == "validate";
+  const bool makes_media = a.command == "run" || a.command == "render";
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -121,14 +200,23 @@ Arguments parseArguments(int argc, char** argv) {
       a.seed = static_cast<std::uint64_t>(*seed);
     } else if (a.command == "run" && arg == "--out") {
       a.out = value();
-    } else if (a.command == "run" && arg == "--quiet") {
+    } else if (a.command == "run" && arg == "--record") {
+      a.record = value();
+    } else if (a.command == "run" && arg == "--no-video") {
+      a.media.no_video = true;
+    } else if (makes_media && arg == "--quiet") {
       a.quiet = true;
-    } else if (takes_scenario && !arg.starts_with("-") && a.scenario.empty()) {
+    } else if ((takes_scenario || a.command == "render") && !arg.starts_with("-") &&
+               a.scenario.empty()) {
       a.scenario = arg;
-    } else {
+    } else if (!makes_media || !parseMediaOption(arg, value, a.media, usage)) {
       badUsage("unexpected argument '" + arg + "'", usage);
     }
   }
+  if (a.command == "render" && a.scenario.empty() && !a.help)
+    badUsage("no recording file given", usage);
+  if (a.command == "render" && !a.help && !a.media.video && a.media.snapshots.empty())
+    badUsage("nothing to render: give --video FILE or --snapshot TIME:FILE", usage);
   if (takes_scenario && a.scenario.empty() && !a.help) badUsage("no scenario file given", usage);
   return a;
 }
@@ -197,6 +285,54 @@ class Progress {
   double last_ = -1;
 };
 
+// The video, stills and recording a run was asked for; all files are opened
+// before the run starts, so that a bad path costs no simulation time.
+struct RunMedia {
+  std::unique_ptr<rendering::FrameOutputs> frames;
+  std::unique_ptr<recording::RecordingWriter> recording;
+  std::unique_ptr<recording::CaptureObserver> capture;
+};
+
+std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulation& simulation,
+                                 const std::string& out) {
+  const auto& definition = simulation.scenario().definition;
+  RunMedia media;
+  std::vector<recording::FrameSink*> sinks;
+  const auto scene = recording::captureScene(simulation);
+  const double length = definition.control_steps * definition.world.physics.control_step;
+  auto request = rendering::resolveMedia(scene, definition.outputs.video, out, a.media, 0, length);
+  if (!request) {
+    std::cerr << formatAll(request.errors());
+    return std::nullopt;
+  }
+  if (request->video) {
+    if (auto ready = simulation::prepareOutputDirectory(out); !ready) {
+      std::cerr << formatAll(ready.errors());
+      return std::nullopt;
+    }
+  }
+  if (!request->empty()) {
+    auto frames = rendering::FrameOutputs::create(scene, request->video, request->snapshots);
+    if (!frames) {
+      std::cerr << formatAll(frames.errors());
+      return std::nullopt;
+    }
+    media.frames = std::move(frames.value());
+    sinks.push_back(media.frames.get());
+  }
+  if (a.record) {
+    auto writer = recording::RecordingWriter::create(*a.record, scene);
+    if (!writer) {
+      std::cerr << formatAll(writer.errors());
+      return std::nullopt;
+    }
+    media.recording = std::move(writer.value());
+    sinks.push_back(media.recording.get());
+  }
+  if (!sinks.empty()) media.capture = std::make_unique<recording::CaptureObserver>(sinks);
+  return media;
+}
+
 int run(const Arguments& a) {
   const auto simulation = build(a);
   if (!simulation) return kBadInput;
@@ -204,19 +340,77 @@ int run(const Arguments& a) {
   const std::string out = a.out.empty() ? "results/" + definition.name + "-seed" +
                                               std::to_string(definition.seed)
                                         : a.out;
+  auto media = runMedia(a, *simulation, out);
+  if (!media) return kBadInput;
   Progress progress(!a.quiet && isatty(STDERR_FILENO));
   simulation::RunOptions options;
   options.output_directory = out;
   options.progress = std::ref(progress);
+  if (media->capture) options.observers.push_back(media->capture.get());
   const auto result = simulation::runToEnd(*simulation, options);
   if (!result) {
     std::cerr << formatAll(result.errors());
     return kRunFailed;
   }
-  if (!a.quiet)
+  if (!a.quiet) {
     std::fprintf(stderr, "%s: %ld robots, %ld steps in %.2f s, results in %s\n",
                  definition.name.c_str(), definition.robotCount(), definition.control_steps,
                  progress.seconds(), out.c_str());
+    if (media->frames && media->frames->videoFramesWritten() > 0)
+      std::fprintf(stderr, "video: %ld frames\n", media->frames->videoFramesWritten());
+  }
+  return kOk;
+}
+
+int render(const Arguments& a) {
+  auto opened = recording::Recording::open(a.scenario);
+  if (!opened) {
+    std::cerr << formatAll(opened.errors());
+    return kBadInput;
+  }
+  const auto& recording = opened.value();
+  const auto& scene = recording.scene();
+  const double first = recording.firstStep() * scene.control_step;
+  const double last = recording.lastStep() * scene.control_step;
+  auto request = rendering::resolveMedia(scene, std::nullopt, "", a.media, first, last);
+  if (!request) {
+    std::cerr << formatAll(request.errors());
+    return kBadInput;
+  }
+  auto frames = rendering::FrameOutputs::create(scene, request->video, request->snapshots);
+  if (!frames) {
+    std::cerr << formatAll(frames.errors());
+    return kBadInput;
+  }
+  // Decode only the part of the recording that something shows.
+  double from = last, to = first;
+  if (const auto& video = request->video) {
+    from = video->from;
+    to = video->to >= 0 ? video->to : last;
+  }
+  for (const auto& still : request->snapshots) {
+    from = std::min(from, still.time);
+    to = std::max(to, still.time);
+  }
+  Progress progress(!a.quiet && isatty(STDERR_FILENO));
+  const long total = std::max(1L, frames.value()->videoFramesUpTo(to));
+  auto cursor = recording.cursor();
+  cursor.seek(static_cast<long>(std::floor(from / scene.control_step + 1e-9)));
+  do {
+    if (auto added = frames.value()->add(cursor.frame()); !added) {
+      std::cerr << formatAll(added.errors());
+      return kRunFailed;
+    }
+    progress(std::min(total, frames.value()->videoFramesWritten()), total);
+  } while (cursor.frame().step * scene.control_step < to - 1e-9 && cursor.next());
+  if (auto finished = frames.value()->finish(); !finished) {
+    std::cerr << formatAll(finished.errors());
+    return kRunFailed;
+  }
+  progress(total, total);
+  if (!a.quiet && request->video)
+    std::fprintf(stderr, "%s: %ld frames in %.2f s\n", request->video->path.c_str(),
+                 frames.value()->videoFramesWritten(), progress.seconds());
   return kOk;
 }
 
@@ -273,6 +467,7 @@ int main(int argc, char** argv) {
     return kOk;
   }
   if (a.command == "run") return run(a);
+  if (a.command == "render") return render(a);
   if (a.command == "validate") return validate(a);
   return list();
 }

@@ -5,6 +5,7 @@
 <robot name="sbot">
   <material name="chassis"><color rgba="0.75 0.75 0.78 1"/></material>
   <material name="tyre"><color rgba="0.1 0.1 0.1 1"/></material>
+  <material name="led_ring"><color rgba="0.95 0.95 0.95 1"/></material>
   <material name="camera_tube"><color rgba="0.8 0.9 1 0.4"/></material>
 
   <!-- 0.66 kg in all: 0.56 kg body, 0.05 kg per wheel. -->
@@ -19,6 +20,12 @@
       <origin xyz="0 0 0.0525"/>
       <geometry><cylinder radius="0.058" length="0.095"/></geometry>
       <material name="chassis"/>
+    </visual>
+    <!-- The LED ring around the top of the body, seen by cameras and videos. -->
+    <visual>
+      <origin xyz="0 0 0.1"/>
+      <geometry><cylinder radius="0.06" length="0.012"/></geometry>
+      <material name="led_ring"/>
     </visual>
     <visual>
       <origin xyz="0 0 0.14"/>

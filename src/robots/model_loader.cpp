@@ -417,16 +417,21 @@ class Loader {
           inertial->ixz, inertial->iyz, inertial->izz;
     }
     for (const auto& visual : in.visual_array) {
-      Geometry& g =
-          out.visuals.emplace_back(Geometry{toShape(*visual->geometry), toPose(visual->origin)});
+      Geometry& g = out.visuals.emplace_back();
+      g.shape = toShape(*visual->geometry);
+      g.origin = toPose(visual->origin);
       if (visual->material) {
+        g.material = visual->material->name;
         const auto& c = visual->material->color;
         const float rgba[4] = {c.r, c.g, c.b, c.a};
         std::copy_n(rgba, 4, g.rgba);
       }
     }
-    for (const auto& collision : in.collision_array)
-      out.collisions.push_back(Geometry{toShape(*collision->geometry), toPose(collision->origin)});
+    for (const auto& collision : in.collision_array) {
+      Geometry& g = out.collisions.emplace_back();
+      g.shape = toShape(*collision->geometry);
+      g.origin = toPose(collision->origin);
+    }
     return out;
   }
 

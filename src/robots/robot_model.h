@@ -44,6 +44,7 @@ struct Geometry {
   Shape shape;
   Pose3 origin;  // in the link frame
   float rgba[4] = {0.7f, 0.7f, 0.7f, 1.0f};
+  std::string material;  // "led_ring": videos show the robot's LED colour here
 };
 
 struct Link {

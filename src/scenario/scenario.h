@@ -39,19 +39,22 @@ struct CameraDefinition {
   std::string name;
   Kind kind = Kind::top_down;
   world::Vec3 position{0, 0, 2};  // m, perspective
-  world::Vec3 target{0, 0, 0};    // m, perspective and orbit (its centre)
+  world::Vec3 target{0, 0, 0};    // m, perspective; orbit: its centre
   double fov = 50;                // degrees, vertical; all but top_down
   long robot = 0;                 // follow: the robot's id
   double distance = 1.0;          // m, follow: behind the robot; orbit: radius
   double height = 0.8;            // m, follow and orbit: above the floor
-  double period = 120;            // s of simulated time per orbit turn
+  double period = 120;            // s of simulated time per orbit turn; 0 = still
+  double azimuth = -60;           // degrees, orbit: where it starts, from +x
+  bool fit_arena = false;         // orbit: target, distance and height frame the arena
   double margin = 0.05;           // top_down: share of the arena size kept around it
   SourceLocation where;
 };
 
 // A number drawn on every frame, e.g. "harvesters: 7".
 struct OverlayCounter {
-  enum class Value { delivered, carrying, robots, subtask };
+  // each_subtask: one line per subtask seen so far, labelled with its name.
+  enum class Value { delivered, carrying, robots, subtask, each_subtask };
   std::string label;
   Value value = Value::delivered;
   std::string subtask;  // Value::subtask: robots working on it
@@ -87,7 +90,7 @@ struct ScenarioDefinition {
   std::vector<RobotGroupDefinition> groups;
   OutputsDefinition outputs;
   std::vector<CameraDefinition> cameras;  // named in the file; built-in ones are not listed
-  std::vector<OverlayCounter> overlay;
+  std::vector<OverlayCounter> overlay;  // default: each subtask, then prey delivered
   std::map<std::string, std::string> parameters;  // final values, after --param
   std::string resolved_yaml;  // the file with every ${name} substituted
   std::uint64_t hash = 0;     // of resolved_yaml and the seed (FNV-1a 64)

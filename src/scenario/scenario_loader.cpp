@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "behaviours/builtin_controllers.h"
+#include "scenario/cameras.h"
 #include "scenario/parameters.h"
 #include "scenario/regions.h"
 #include "scenario/yaml_reader.h"
@@ -67,7 +68,7 @@ void readArena(Reader& r, const Field& f, world::ArenaDefinition& arena) {
 void readZones(Reader& r, const Field& f, const world::Polygon& arena,
                std::vector<world::ZoneDefinition>& zones) {
   if (!r.list(f)) return;
-  static const Keys keys = concat({"name", "role", "ground"}, regionKeys());
+  static const Keys keys = concat({"name", "role", "ground", "colour"}, regionKeys());
   TakenNames taken;
   for (const auto& item : f.items()) {
     if (!r.map(item, keys, {"name", "ground"})) continue;
@@ -77,6 +78,7 @@ void readZones(Reader& r, const Field& f, const world::Polygon& arena,
              {{"source", world::ZoneRole::source}, {"exchange", world::ZoneRole::exchange},
               {"nest", world::ZoneRole::nest}, {"plain", world::ZoneRole::plain}});
     r.read(item["ground"], zone.ground, {0, 1});
+    if (world::Vec3 colour; r.read(item["colour"], colour, {0, 1})) zone.colour = colour;
     if (auto area = readRegion(r, item, arena)) zone.area = *area;
     zones.push_back(std::move(zone));
   }
@@ -171,11 +173,112 @@ void readGroups(Reader& r, const Field& f, const GroupContext& context,
   }
 }
 
-void readOutputs(Reader& r, const Field& f, OutputsDefinition& outputs) {
-  if (!r.map(f, {"timeseries_every", "interference_map", "interference_cell"}, {})) return;
+void readCameras(Reader& r, const Field& f, long robot_count,
+                 std::vector<CameraDefinition>& cameras) {
+  using Kind = CameraDefinition::Kind;
+  if (!r.map(f)) return;
+  for (const auto& [key, item] : f.entries()) {
+    CameraDefinition c;
+    if (!r.read(key, c.name)) continue;
+    if (isBuiltinCameraName(c.name))
+      r.error(key, "'" + c.name + "' is a built-in camera name; choose another");
+    if (!r.map(item, {"type", "position", "target", "fov", "robot", "distance", "height",
+                      "period", "azimuth", "margin"},
+               {"type"}))
+      continue;
+    c.where = r.where(key);
+    r.choice(item["type"], c.kind,
+             {{"top_down", Kind::top_down}, {"perspective", Kind::perspective},
+              {"follow", Kind::follow}, {"orbit", Kind::orbit}});
+    const auto only = [&](const char* name, std::initializer_list<Kind> kinds) {
+      if (item[name].present() && std::find(kinds.begin(), kinds.end(), c.kind) == kinds.end())
+        r.error(item[name], std::string("'") + name + "' does not apply to this camera type");
+    };
+    only("position", {Kind::perspective});
+    only("target", {Kind::perspective, Kind::orbit});
+    only("fov", {Kind::perspective, Kind::follow, Kind::orbit});
+    only("robot", {Kind::follow});
+    only("distance", {Kind::follow, Kind::orbit});
+    only("height", {Kind::follow, Kind::orbit});
+    only("period", {Kind::orbit});
+    only("azimuth", {Kind::orbit});
+    only("margin", {Kind::top_down});
+    if (c.kind == Kind::perspective && !item["position"].present())
+      r.error(item, "a perspective camera needs 'position'");
+    if (c.kind == Kind::follow && !item["robot"].present())
+      r.error(item, "a follow camera needs 'robot'");
+    c.fit_arena = c.kind == Kind::orbit && !item["target"].present() &&
+                  !item["distance"].present() && !item["height"].present();
+    r.read(item["position"], c.position);
+    r.read(item["target"], c.target);
+    r.read(item["fov"], c.fov, {1, 170});
+    r.read(item["robot"], c.robot, {0, static_cast<double>(std::max(0L, robot_count - 1))});
+    r.read(item["distance"], c.distance, Range::positive(1000));
+    r.read(item["height"], c.height, {0, 1000});
+    r.read(item["period"], c.period, Range::atLeast(0));
+    r.read(item["azimuth"], c.azimuth, {-360, 360});
+    r.read(item["margin"], c.margin, {0, 1});
+    if (c.kind == Kind::perspective && (c.position - c.target).norm() < 1e-6)
+      r.error(item["target"], "a camera cannot look at its own position");
+    cameras.push_back(std::move(c));
+  }
+}
+
+void readOverlay(Reader& r, const Field& f, std::vector<OverlayCounter>& overlay) {
+  using Value = OverlayCounter::Value;
+  if (!f.present()) {
+    overlay = {{"", Value::each_subtask, ""}, {"prey delivered", Value::delivered, ""}};
+    return;
+  }
+  if (!r.list(f)) return;
+  for (const auto& item : f.items()) {
+    if (!r.map(item, {"label", "count", "subtask"}, {})) continue;
+    OverlayCounter counter;
+    const auto what = r.oneOf(item, {"count", "subtask"});
+    std::string unlabelled;  // what a counter without a label is called
+    if (what == "count" &&
+        r.choice(item["count"], counter.value,
+                 {{"delivered", Value::delivered}, {"carrying", Value::carrying},
+                  {"robots", Value::robots}, {"each_subtask", Value::each_subtask}})) {
+      r.read(item["count"], unlabelled);
+    } else if (what == "subtask") {
+      counter.value = Value::subtask;
+      r.read(item["subtask"], counter.subtask);
+      unlabelled = counter.subtask;
+    }
+    if (!r.read(item["label"], counter.label) && counter.value != Value::each_subtask)
+      counter.label = unlabelled;
+    overlay.push_back(std::move(counter));
+  }
+}
+
+void readVideo(Reader& r, const Field& f, const ScenarioDefinition& s, VideoDefinition& video) {
+  if (!r.map(f, {"file", "camera", "width", "height", "fps", "speed", "from", "to"}, {})) return;
+  video.where = r.where(f);
+  r.read(f["file"], video.file);
+  for (const auto& [key, value] : {std::pair{"width", &video.width}, {"height", &video.height}})
+    if (r.read(f[key], *value, {16, 7680}) && *value % 2)
+      r.error(f[key], "must be even (H.264 halves the colour resolution)");
+  r.read(f["fps"], video.fps, Range::positive(240));
+  r.read(f["speed"], video.speed, Range::positive(1e6));
+  const double length = s.control_steps * s.world.physics.control_step;
+  r.read(f["from"], video.from, {0, length});
+  if (r.read(f["to"], video.to, Range::positive(length)) && video.to <= video.from)
+    r.error(f["to"], "must be after 'from'");
+  if (r.read(f["camera"], video.camera)) {
+    const auto found = findCamera(s.cameras, video.camera, s.robotCount());
+    if (const auto* problem = std::get_if<std::string>(&found)) r.error(f["camera"], *problem);
+  }
+}
+
+void readOutputs(Reader& r, const Field& f, ScenarioDefinition& s) {
+  auto& outputs = s.outputs;
+  if (!r.map(f, {"timeseries_every", "interference_map", "interference_cell", "video"}, {}))
+    return;
   r.read(f["timeseries_every"], outputs.timeseries_every, Range::atLeast(1));
   r.read(f["interference_map"], outputs.interference_map);
   r.read(f["interference_cell"], outputs.interference_cell, Range::positive(1));
+  if (f["video"].present()) readVideo(r, f["video"], s, outputs.video.emplace());
 }
 
 void readScenario(Reader& r, const Field& doc, const LoadOptions& options, ScenarioDefinition& s) {
@@ -195,7 +298,9 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
       s.world.arena.outline, fs::path(s.file).parent_path(), options.model_path,
       options.controllers ? *options.controllers : behaviours::builtinControllers()};
   readGroups(r, doc["robots"], context, s.groups);
-  readOutputs(r, doc["outputs"], s.outputs);
+  readCameras(r, doc["cameras"], s.robotCount(), s.cameras);
+  readOverlay(r, doc["overlay"], s.overlay);
+  readOutputs(r, doc["outputs"], s);
 }
 
 // The document as it was run: final parameter values and seed written in,
@@ -231,7 +336,7 @@ Result<ScenarioDefinition> load(const std::string& text, const std::string& file
   if (r.failed()) return r.diagnostics();
   r.map(doc,
         {"name", "description", "parameters", "seed", "control_steps", "sensor_noise", "physics",
-         "prey", "arena", "zones", "lights", "robots", "outputs"},
+         "prey", "arena", "zones", "lights", "robots", "cameras", "overlay", "outputs"},
         {"name", "arena", "robots"});
   readScenario(r, doc, options, s);
   if (r.failed()) return r.diagnostics();

@@ -2,14 +2,26 @@
 // A whole run: step a built simulation to the end, write the result files.
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
 #include "simulation/simulation.h"
 
 namespace swarmsim::simulation {
 
+// Sees the run before its first step and after every step (videos,
+// recordings); an error stops the run.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual Result<bool> observe(const Simulation& simulation) = 0;
+  // After the last step, before the result files are written.
+  virtual Result<bool> finish() = 0;
+};
+
 struct RunOptions {
   std::string output_directory;
+  std::vector<RunObserver*> observers;
   // Called every `progress_every` steps with (steps done, total steps).
   std::function<void(long, long)> progress;
   long progress_every = 100;

@@ -1,0 +1,175 @@
+#include "recording/capture.h"
+
+#include <algorithm>
+#include <map>
+
+namespace swarmsim::recording {
+
+namespace {
+
+Eigen::Vector2f toFloat(const world::Vec2& p) { return p.cast<float>(); }
+
+Rgb zoneColour(const world::ZoneDefinition& zone) {
+  const world::Vec3 c = zone.colour.value_or(world::Vec3::Constant(zone.ground));
+  return {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())};
+}
+
+// Each link's pose in the root link's frame, moving joints at zero.
+std::map<std::string, Eigen::Isometry3d> linkPoses(const robots::RobotModel& model) {
+  const auto toIsometry = [](const robots::Pose3& p) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translate(p.position);
+    t.rotate(p.orientation);
+    return t;
+  };
+  std::map<std::string, Eigen::Isometry3d> poses{{model.root_link, Eigen::Isometry3d::Identity()}};
+  // Joints may be listed in any order; a URDF tree has at most links - 1 of them.
+  for (std::size_t pass = 0; pass < model.joints.size(); ++pass)
+    for (const auto& joint : model.joints)
+      if (const auto parent = poses.find(joint.parent);
+          parent != poses.end() && !poses.contains(joint.child))
+        poses[joint.child] = parent->second * toIsometry(joint.origin);
+  return poses;
+}
+
+float topOf(const VisualPart& part, const Scene& scene) {
+  if (part.kind != VisualPart::Kind::mesh) {
+    const Eigen::Vector3f half = part.size / 2;
+    float top = -1e30f;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3f c((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
+                              (corner & 4 ? 1 : -1) * half.z());
+      top = std::max(top, (part.position + part.orientation * c).z());
+    }
+    return top;
+  }
+  float top = -1e30f;
+  for (const auto& v : scene.meshes[part.mesh].vertices)
+    top = std::max(top, (part.position + part.orientation * v).z());
+  return top;
+}
+
+BodyKind bodyKind(const robots::RobotModel& model, Scene& scene,
+                  std::map<const robots::Mesh*, std::uint32_t>& mesh_index) {
+  BodyKind kind;
+  kind.name = model.name;
+  kind.radius = static_cast<float>(model.body.radius);
+  const auto poses = linkPoses(model);
+  for (const auto& link : model.links) {
+    const auto pose = poses.find(link.name);
+    if (pose == poses.end()) continue;
+    for (const auto& visual : link.visuals) {
+      Eigen::Isometry3d t = pose->second;
+      t.translate(visual.origin.position);
+      t.rotate(visual.origin.orientation);
+      VisualPart part;
+      part.position = t.translation().cast<float>();
+      part.orientation = Eigen::Quaternionf(t.rotation().cast<float>());
+      std::copy_n(visual.rgba, 4, part.rgba.begin());
+      part.shows_leds = visual.material == "led_ring";
+      const auto& shape = visual.shape;
+      using Kind = robots::Shape::Kind;
+      switch (shape.kind) {
+        case Kind::box:
+          part.kind = VisualPart::Kind::box;
+          part.size = shape.box_size.cast<float>();
+          break;
+        case Kind::cylinder:
+          part.kind = VisualPart::Kind::cylinder;
+          part.size = Eigen::Vector3d(2 * shape.radius, 2 * shape.radius, shape.length).cast<float>();
+          break;
+        case Kind::sphere:
+          part.kind = VisualPart::Kind::sphere;
+          part.size = Eigen::Vector3f::Constant(static_cast<float>(2 * shape.radius));
+          break;
+        case Kind::mesh: {
+          if (!shape.mesh) continue;
+          part.kind = VisualPart::Kind::mesh;
+          part.size = Eigen::Vector3f::Ones();
+          const auto [at, fresh] = mesh_index.emplace(
+              shape.mesh.get(), static_cast<std::uint32_t>(scene.meshes.size()));
+          if (fresh) scene.meshes.push_back({shape.mesh->vertices, shape.mesh->indices});
+          part.mesh = at->second;
+          break;
+        }
+      }
+      kind.height = std::max(kind.height, topOf(part, scene));
+      kind.parts.push_back(std::move(part));
+    }
+  }
+  return kind;
+}
+
+}  // namespace
+
+Scene captureScene(const simulation::Simulation& simulation) {
+  const auto& definition = simulation.scenario().definition;
+  const auto& world = definition.world;
+  Scene scene;
+  scene.scenario = definition.name;
+  scene.scenario_hash = definition.hash;
+  scene.seed = definition.seed;
+  scene.control_step = world.physics.control_step;
+  scene.control_steps = definition.control_steps;
+  for (const auto& p : world.arena.outline.points) scene.arena.push_back(toFloat(p));
+  scene.wall_height = static_cast<float>(world.arena.wall_height);
+  scene.wall_thickness = static_cast<float>(world.arena.wall_thickness);
+  const float floor = static_cast<float>(world.arena.floor_ground);
+  scene.floor_colour = {floor, floor, floor};
+  for (const auto& zone : world.zones) {
+    Zone z{zone.name, {}, zoneColour(zone)};
+    for (const auto& p : zone.area.points) z.outline.push_back(toFloat(p));
+    scene.zones.push_back(std::move(z));
+  }
+  for (const auto& light : world.lights)
+    scene.lights.push_back({light.position.cast<float>(), static_cast<float>(light.intensity)});
+  std::map<const robots::RobotModel*, std::uint32_t> kind_index;
+  std::map<const robots::Mesh*, std::uint32_t> mesh_index;
+  for (const auto& robot : simulation.robots()) {
+    const auto& model = *robot.group->hardware->model;
+    const auto [at, fresh] =
+        kind_index.emplace(&model, static_cast<std::uint32_t>(scene.kinds.size()));
+    if (fresh) scene.kinds.push_back(bodyKind(model, scene, mesh_index));
+    scene.robots.push_back({at->second, robot.group->definition->name});
+  }
+  scene.cameras = definition.cameras;
+  scene.overlay = definition.overlay;
+  return scene;
+}
+
+void captureFrame(const simulation::Simulation& simulation, Frame& frame) {
+  const auto& world = simulation.world();
+  const auto& robots = simulation.robots();
+  const auto& signals = simulation.signals();
+  frame.step = simulation.stepsDone();
+  frame.delivered = simulation.metrics().preyDelivered();
+  frame.robots.resize(robots.size());
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const auto& robot = robots[i];
+    RobotState& state = frame.robots[i];
+    state = quantise(world.position(robot.body), world.orientation(robot.body));
+    state.leds = signals[i].leds;
+    state.carrying = signals[i].carrying_prey;
+    state.subtask = -1;
+    const auto subtask = robot.status.subtask;
+    if (subtask.empty()) continue;
+    auto known = std::find(frame.subtasks.begin(), frame.subtasks.end(), subtask);
+    if (known == frame.subtasks.end()) known = frame.subtasks.emplace(frame.subtasks.end(), subtask);
+    state.subtask = static_cast<std::int16_t>(known - frame.subtasks.begin());
+  }
+}
+
+Result<bool> CaptureObserver::observe(const simulation::Simulation& simulation) {
+  captureFrame(simulation, frame_);
+  for (auto* sink : sinks_)
+    if (auto added = sink->add(frame_); !added) return added;
+  return true;
+}
+
+Result<bool> CaptureObserver::finish() {
+  for (auto* sink : sinks_)
+    if (auto finished = sink->finish(); !finished) return finished;
+  return true;
+}
+
+}  // namespace swarmsim::recording

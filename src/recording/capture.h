@@ -1,0 +1,31 @@
+#pragma once
+// Taking a Scene and Frames from a running simulation: the only place that
+// reads the live world for videos and recordings.
+#include "recording/frame.h"
+#include "recording/frame_sink.h"
+#include "recording/scene.h"
+#include "simulation/run.h"
+#include "simulation/simulation.h"
+
+namespace swarmsim::recording {
+
+Scene captureScene(const simulation::Simulation& simulation);
+
+// Fills `frame` with the simulation's state now. Pass the same Frame every
+// step: its subtask table only grows, so indices stay valid across frames.
+void captureFrame(const simulation::Simulation& simulation, Frame& frame);
+
+// Captures one frame before the first step and after every step, and hands
+// it to every sink.
+class CaptureObserver : public simulation::RunObserver {
+ public:
+  explicit CaptureObserver(std::vector<FrameSink*> sinks) : sinks_(std::move(sinks)) {}
+  Result<bool> observe(const simulation::Simulation& simulation) override;
+  Result<bool> finish() override;
+
+ private:
+  std::vector<FrameSink*> sinks_;
+  Frame frame_;
+};
+
+}  // namespace swarmsim::recording

@@ -1,0 +1,88 @@
+#include "rendering/media_request.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <variant>
+
+#include "scenario/cameras.h"
+
+namespace swarmsim::rendering {
+
+namespace {
+
+Diagnostic optionError(const std::string& option, const std::string& message) {
+  return Diagnostic{{"command line", 0, 0, option}, message};
+}
+
+std::string seconds(double s) {
+  std::ostringstream out;
+  out << s << " s";
+  return out.str();
+}
+
+}  // namespace
+
+Result<MediaRequest> resolveMedia(const recording::Scene& scene,
+                                  const std::optional<scenario::VideoDefinition>& scenario_video,
+                                  const std::string& output_directory, const MediaChoices& choices,
+                                  double first, double last) {
+  Diagnostics errors;
+  scenario::VideoDefinition settings = scenario_video.value_or(scenario::VideoDefinition{});
+  const bool wanted = choices.video || (scenario_video && !choices.no_video);
+  const std::string path =
+      choices.video ? *choices.video
+                    : (std::filesystem::path(output_directory) / settings.file).string();
+  if (choices.camera) settings.camera = *choices.camera;
+  if (choices.width) settings.width = *choices.width;
+  if (choices.height) settings.height = *choices.height;
+  if (choices.fps) settings.fps = *choices.fps;
+  if (choices.speed) settings.speed = *choices.speed;
+  if (choices.from) settings.from = *choices.from;
+  if (choices.to) settings.to = *choices.to;
+
+  const auto camera = scenario::findCamera(scene.cameras, settings.camera,
+                                           static_cast<long>(scene.robots.size()));
+  if (const auto* problem = std::get_if<std::string>(&camera))
+    errors.push_back(optionError("--camera", *problem));
+  const auto size_ok = [&](const char* option, long value, long max, bool even) {
+    if (value < kMinImageSize || value > max)
+      errors.push_back(optionError(option, std::to_string(value) + " pixels is out of range (" +
+                                               std::to_string(kMinImageSize) + " to " +
+                                               std::to_string(max) + ")"));
+    else if (even && value % 2)
+      errors.push_back(optionError(option, "a video needs an even size, got " + std::to_string(value)));
+  };
+  size_ok("--width", settings.width, kMaxImageWidth, wanted);
+  size_ok("--height", settings.height, kMaxImageHeight, wanted);
+  const std::string window = "frames exist from " + seconds(first) + " to " + seconds(last);
+  const auto time_ok = [&](const char* option, double t) {
+    if (!std::isfinite(t) || t < first - 1e-9 || t > last + 1e-9)
+      errors.push_back(optionError(option, "time " + seconds(t) + " is outside the run: " + window));
+  };
+  if (wanted) {
+    if (!(settings.fps > 0 && settings.fps <= 240))
+      errors.push_back(optionError("--fps", "must be in (0, 240]"));
+    if (!(settings.speed > 0 && std::isfinite(settings.speed)))
+      errors.push_back(optionError("--speed", "must be a positive number of simulated seconds per video second"));
+    if (choices.from || settings.from > 0) time_ok("--from", settings.from);
+    if (settings.to >= 0) {
+      time_ok("--to", settings.to);
+      if (settings.to <= settings.from) errors.push_back(optionError("--to", "must be after --from"));
+    }
+  }
+  for (const auto& still : choices.snapshots) time_ok("--snapshot", still.time);
+  if (!errors.empty()) return errors;
+
+  MediaRequest request;
+  const auto& found = std::get<scenario::CameraDefinition>(camera);
+  const int width = static_cast<int>(settings.width), height = static_cast<int>(settings.height);
+  if (wanted)
+    request.video = VideoRequest{path,           found,          width, height, settings.fps,
+                                 settings.speed, settings.from,  settings.to};
+  for (const auto& still : choices.snapshots)
+    request.snapshots.push_back({still.time, still.path, found, width, height});
+  return request;
+}
+
+}  // namespace swarmsim::rendering

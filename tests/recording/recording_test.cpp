@@ -1,0 +1,559 @@
+// Recording files: exact round trips, seeking, size, and clean errors on
+// files that are cut short, corrupted, foreign or hostile.
+#include "recording/recording.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <random>
+
+namespace swarmsim::recording {
+namespace {
+
+namespace fs = std::filesystem;
+using Camera = scenario::CameraDefinition;
+using Counter = scenario::OverlayCounter;
+
+// A field added to CameraDefinition must be stored in recordings too
+// (writeScene, readScene, docs/recording.md); then update this size.
+static_assert(sizeof(Camera) == 224, "store the new CameraDefinition field in recordings");
+
+Scene fullScene() {
+  Scene s;
+  s.scenario = "corridor \xc3\xbc";
+  s.scenario_hash = 0xfedcba9876543210ull;
+  s.seed = 42;
+  s.control_step = 0.1;
+  s.control_steps = 12345;
+  s.arena = {{-2, -1}, {2, -1}, {2, 1}, {-2, 1}};
+  s.wall_height = 0.25f;
+  s.wall_thickness = 0.03f;
+  s.floor_colour = {0.9f, 0.8f, 0.7f};
+  s.zones = {{"nest", {{1, -1}, {2, -1}, {2, 1}, {1, 1}}, {0.2f, 0.3f, 0.4f}},
+             {"source", {{-2, -1}, {-1.5f, -1}, {-1.5f, 1}}, {0.8f, 0.7f, 0.1f}}};
+  s.lights = {{{2.5f, 0, 0.5f}, 3}, {{-1, 0.25f, 1}, 0.5f}};
+  s.meshes = {{{{0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}, {0, 0, 0.1f}}, {0, 1, 2, 0, 1, 3, 1, 2, 3}}};
+  VisualPart body{VisualPart::Kind::cylinder,     {0.12f, 0.12f, 0.05f}, 0,    {0, 0, 0.03f},
+                  Eigen::Quaternionf::Identity(), {0.3f, 0.3f, 0.9f, 1}, false};
+  VisualPart ring{VisualPart::Kind::box,
+                  {0.1f, 0.1f, 0.01f},
+                  0,
+                  {0, 0, 0.06f},
+                  Eigen::Quaternionf(0.9f, 0.1f, 0.3f, 0.2f),
+                  {1, 1, 1, 0.5f},
+                  true};
+  VisualPart gripper{VisualPart::Kind::mesh,
+                     {1, 1, 1},
+                     0,
+                     {0.05f, 0, 0.02f},
+                     Eigen::Quaternionf(0.5f, 0.5f, 0.5f, 0.5f),
+                     {0.1f, 0.1f, 0.1f, 1},
+                     false};
+  VisualPart dome{VisualPart::Kind::sphere,       {0.1f, 0.1f, 0.1f},    0,    {0, 0, 0.1f},
+                  Eigen::Quaternionf::Identity(), {0.5f, 0.5f, 0.5f, 1}, false};
+  s.kinds = {{"sbot", {body, ring, gripper}, 0.06f, 0.1f}, {"footbot", {dome}, 0.058f, 0.15f}};
+  s.robots = {{0, "harvesters"}, {0, "harvesters"}, {1, "storers"}, {1, ""}};
+
+  Camera top;
+  top.name = "top";
+  top.margin = 0.1;
+  Camera side;
+  side.name = "side";
+  side.kind = Camera::Kind::perspective;
+  side.position = {1, -3, 2.5};
+  side.target = {0.5, 0, 0};
+  side.fov = 35;
+  Camera chase;
+  chase.name = "chase";
+  chase.kind = Camera::Kind::follow;
+  chase.robot = 2;
+  chase.distance = 0.7;
+  chase.height = 0.4;
+  Camera orbit;
+  orbit.name = "orbit";
+  orbit.kind = Camera::Kind::orbit;
+  orbit.target = {0, 0.1, 0};
+  orbit.period = 90;
+  orbit.azimuth = 30;
+  orbit.fit_arena = true;
+  s.cameras = {top, side, chase, orbit};
+  s.overlay = {{"", Counter::Value::each_subtask, ""},
+               {"harvesters", Counter::Value::subtask, "harvest"},
+               {"prey delivered", Counter::Value::delivered, ""},
+               {"carrying", Counter::Value::carrying, ""},
+               {"robots", Counter::Value::robots, ""}};
+  return s;
+}
+
+// Scene has no operator==: every field, except the cameras' `where`.
+void expectSameScene(const Scene& a, const Scene& b) {
+  EXPECT_EQ(a.scenario, b.scenario);
+  EXPECT_EQ(a.scenario_hash, b.scenario_hash);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.control_step, b.control_step);
+  EXPECT_EQ(a.control_steps, b.control_steps);
+  EXPECT_EQ(a.arena, b.arena);
+  EXPECT_EQ(a.wall_height, b.wall_height);
+  EXPECT_EQ(a.wall_thickness, b.wall_thickness);
+  EXPECT_EQ(a.floor_colour, b.floor_colour);
+  ASSERT_EQ(a.zones.size(), b.zones.size());
+  for (std::size_t i = 0; i < a.zones.size(); ++i) {
+    EXPECT_EQ(a.zones[i].name, b.zones[i].name);
+    EXPECT_EQ(a.zones[i].outline, b.zones[i].outline);
+    EXPECT_EQ(a.zones[i].colour, b.zones[i].colour);
+  }
+  ASSERT_EQ(a.lights.size(), b.lights.size());
+  for (std::size_t i = 0; i < a.lights.size(); ++i) {
+    EXPECT_EQ(a.lights[i].position, b.lights[i].position);
+    EXPECT_EQ(a.lights[i].intensity, b.lights[i].intensity);
+  }
+  ASSERT_EQ(a.meshes.size(), b.meshes.size());
+  for (std::size_t i = 0; i < a.meshes.size(); ++i) {
+    EXPECT_EQ(a.meshes[i].vertices, b.meshes[i].vertices);
+    EXPECT_EQ(a.meshes[i].indices, b.meshes[i].indices);
+  }
+  ASSERT_EQ(a.kinds.size(), b.kinds.size());
+  for (std::size_t k = 0; k < a.kinds.size(); ++k) {
+    EXPECT_EQ(a.kinds[k].name, b.kinds[k].name);
+    EXPECT_EQ(a.kinds[k].radius, b.kinds[k].radius);
+    EXPECT_EQ(a.kinds[k].height, b.kinds[k].height);
+    ASSERT_EQ(a.kinds[k].parts.size(), b.kinds[k].parts.size());
+    for (std::size_t p = 0; p < a.kinds[k].parts.size(); ++p) {
+      const VisualPart &x = a.kinds[k].parts[p], &y = b.kinds[k].parts[p];
+      EXPECT_EQ(x.kind, y.kind);
+      EXPECT_EQ(x.size, y.size);
+      EXPECT_EQ(x.mesh, y.mesh);
+      EXPECT_EQ(x.position, y.position);
+      EXPECT_EQ(x.orientation.coeffs(), y.orientation.coeffs());
+      EXPECT_EQ(x.rgba, y.rgba);
+      EXPECT_EQ(x.shows_leds, y.shows_leds);
+    }
+  }
+  ASSERT_EQ(a.robots.size(), b.robots.size());
+  for (std::size_t i = 0; i < a.robots.size(); ++i) {
+    EXPECT_EQ(a.robots[i].kind, b.robots[i].kind);
+    EXPECT_EQ(a.robots[i].group, b.robots[i].group);
+  }
+  ASSERT_EQ(a.cameras.size(), b.cameras.size());
+  for (std::size_t i = 0; i < a.cameras.size(); ++i) {
+    const Camera &x = a.cameras[i], &y = b.cameras[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.kind, y.kind);
+    EXPECT_EQ(x.position, y.position);
+    EXPECT_EQ(x.target, y.target);
+    EXPECT_EQ(x.fov, y.fov);
+    EXPECT_EQ(x.robot, y.robot);
+    EXPECT_EQ(x.distance, y.distance);
+    EXPECT_EQ(x.height, y.height);
+    EXPECT_EQ(x.period, y.period);
+    EXPECT_EQ(x.azimuth, y.azimuth);
+    EXPECT_EQ(x.fit_arena, y.fit_arena);
+    EXPECT_EQ(x.margin, y.margin);
+  }
+  ASSERT_EQ(a.overlay.size(), b.overlay.size());
+  for (std::size_t i = 0; i < a.overlay.size(); ++i) {
+    EXPECT_EQ(a.overlay[i].label, b.overlay[i].label);
+    EXPECT_EQ(a.overlay[i].value, b.overlay[i].value);
+    EXPECT_EQ(a.overlay[i].subtask, b.overlay[i].subtask);
+  }
+}
+
+// Robots wandering a 4 m x 2 m arena: each control step turning up to
+// 0.3 rad and moving up to 0.06 m; LEDs, carrying and subtasks change rarely.
+// `tilting` adds the small pitch, roll and height changes of dynamic bodies.
+class RandomWalk {
+ public:
+  RandomWalk(std::size_t robots, std::uint64_t seed, bool tilting = false)
+      : random_(seed), tilting_(tilting), x_(robots), y_(robots), heading_(robots) {
+    frame_.robots.resize(robots);
+    for (std::size_t i = 0; i < robots; ++i) {
+      x_[i] = uniform(-2, 2);
+      y_[i] = uniform(-1, 1);
+      heading_[i] = uniform(-std::numbers::pi, std::numbers::pi);
+    }
+    update();
+  }
+
+  const Frame& frame() const { return frame_; }
+
+  const Frame& next(long steps = 1) {
+    frame_.step += steps;
+    if (chance(0.05)) frame_.delivered += 1;
+    if (frame_.subtasks.size() < 3 && chance(0.01))
+      frame_.subtasks.push_back("subtask " + std::to_string(frame_.subtasks.size()));
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      heading_[i] += uniform(-0.3, 0.3);
+      const double d = uniform(0, 0.06);
+      // Walls turn robots back.
+      x_[i] = std::clamp(x_[i] + d * std::cos(heading_[i]), -2.0, 2.0);
+      y_[i] = std::clamp(y_[i] + d * std::sin(heading_[i]), -1.0, 1.0);
+    }
+    update();
+    return frame_;
+  }
+
+ private:
+  double uniform(double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(random_);
+  }
+  bool chance(double p) { return uniform(0, 1) < p; }
+
+  void update() {
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      const double z = tilting_ ? uniform(0, 0.002) : 0;
+      const double pitch = tilting_ ? uniform(-0.02, 0.02) : 0;
+      const double roll = tilting_ ? uniform(-0.02, 0.02) : 0;
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(heading_[i], Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+      RobotState& s = frame_.robots[i];
+      const RobotState pose = quantise({x_[i], y_[i], z}, q);
+      s.x = pose.x, s.y = pose.y, s.z = pose.z;
+      s.yaw = pose.yaw, s.pitch = pose.pitch, s.roll = pose.roll;
+      if (chance(0.002)) s.leds = chance(0.5) ? colours::red : Colour{0, 40, 255};
+      if (chance(0.002)) s.carrying = !s.carrying;
+      if (!frame_.subtasks.empty() && chance(0.003))
+        s.subtask = static_cast<std::int16_t>(random_() % (frame_.subtasks.size() + 1)) - 1;
+    }
+  }
+
+  std::mt19937_64 random_;
+  bool tilting_;
+  std::vector<double> x_, y_, heading_;
+  Frame frame_;
+};
+
+std::string message(const Diagnostics& errors) { return formatAll(errors); }
+
+std::vector<std::uint8_t> readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeBytes(const fs::path& path, std::span<const std::uint8_t> bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+}
+
+// Stores the checksum of a modified file, so that what follows it is tested.
+void seal(std::vector<std::uint8_t>& bytes) {
+  const std::uint64_t sum = checksum(std::span(bytes).first(bytes.size() - 16));
+  for (int i = 0; i < 8; ++i)
+    bytes[bytes.size() - 16 + i] = static_cast<std::uint8_t>(sum >> (8 * i));
+}
+
+class RecordingFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("swarmsim-recording-" + std::to_string(getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Writes `frames` to `name`, returning its path.
+  std::string record(const std::string& name, const Scene& scene,
+                     const std::vector<Frame>& frames) {
+    auto writer = RecordingWriter::create(path(name), scene);
+    EXPECT_TRUE(writer) << message(writer.errors());
+    for (const Frame& f : frames) {
+      const auto added = (*writer)->add(f);
+      EXPECT_TRUE(added) << message(added.errors());
+    }
+    const auto finished = (*writer)->finish();
+    EXPECT_TRUE(finished) << message(finished.errors());
+    return path(name);
+  }
+
+  // A small recording of fullScene(), for the error cases.
+  std::vector<std::uint8_t> smallRecording() {
+    RandomWalk walk(fullScene().robots.size(), 3);
+    std::vector<Frame> frames{walk.frame()};
+    for (int i = 0; i < 250; ++i) frames.push_back(walk.next());
+    return readBytes(record("small.rec", fullScene(), frames));
+  }
+
+  // The error opening `bytes` as a file: it must name the file.
+  std::string openError(const std::string& name, std::span<const std::uint8_t> bytes) {
+    writeBytes(path(name), bytes);
+    const auto opened = Recording::open(path(name));
+    EXPECT_FALSE(opened) << name;
+    if (opened) return "";
+    const std::string m = message(opened.errors());
+    EXPECT_NE(m.find(path(name)), std::string::npos) << m;
+    return m;
+  }
+
+  fs::path dir_;
+};
+
+std::vector<Frame> walkFrames(std::size_t robots, int count, std::uint64_t seed, bool tilting) {
+  RandomWalk walk(robots, seed, tilting);
+  std::vector<Frame> frames{walk.frame()};
+  for (int i = 1; i < count; ++i) frames.push_back(walk.next(1 + i % 4));
+  return frames;
+}
+
+std::vector<Frame> readAll(const Recording& recording) {
+  std::vector<Frame> frames;
+  auto cursor = recording.cursor();
+  do {
+    EXPECT_EQ(cursor.index(), static_cast<long>(frames.size()));
+    frames.push_back(cursor.frame());
+  } while (cursor.next());
+  return frames;
+}
+
+// The last of `frames` at or before `step`, else the first.
+const Frame& expectedAt(const std::vector<Frame>& frames, long step) {
+  const auto after = std::upper_bound(frames.begin(), frames.end(), step,
+                                      [](long s, const Frame& f) { return s < f.step; });
+  return after == frames.begin() ? frames.front() : *(after - 1);
+}
+
+TEST_F(RecordingFile, RoundTripsTheSceneAndEveryFrameExactly) {
+  const Scene scene = fullScene();
+  std::vector<Frame> frames = walkFrames(scene.robots.size(), 350, 1, true);
+  // Extremes: a jump across the whole position range, angles wrapping, a
+  // robot idle for a stretch, delivered going back, names at a keyframe.
+  frames[10].robots[0].x = std::numeric_limits<std::int32_t>::min();
+  frames[11].robots[0].x = std::numeric_limits<std::int32_t>::max();
+  frames[12].robots[1].yaw = 65535;
+  frames[13].robots[1].yaw = 0;
+  for (int i = 20; i < 40; ++i) frames[i].robots[2] = frames[19].robots[2];
+  frames[30].delivered = -7;
+  frames[31].delivered = std::numeric_limits<long>::max();
+  std::vector<std::string> all_names = frames.back().subtasks;
+  all_names.push_back("late");
+  for (std::size_t i = kKeyframeInterval; i < frames.size(); ++i) frames[i].subtasks = all_names;
+  frames[kKeyframeInterval].robots[3].subtask =
+      static_cast<std::int16_t>(frames[kKeyframeInterval].subtasks.size() - 1);
+
+  const auto recording = Recording::open(record("run.rec", scene, frames));
+  ASSERT_TRUE(recording) << message(recording.errors());
+  EXPECT_FALSE(fs::exists(path("run.rec.partial")));
+  expectSameScene(scene, recording->scene());
+  EXPECT_EQ(recording->file(), path("run.rec"));
+  EXPECT_EQ(recording->frameCount(), static_cast<long>(frames.size()));
+  EXPECT_EQ(recording->firstStep(), frames.front().step);
+  EXPECT_EQ(recording->lastStep(), frames.back().step);
+  EXPECT_TRUE(readAll(*recording) == frames);
+}
+
+TEST_F(RecordingFile, SeeksToTheSameFramesAsReadingInOrder) {
+  // Irregular step gaps; 1,000 frames are ten keyframe stretches.
+  const std::vector<Frame> frames = walkFrames(5, 1000, 2, false);
+  Scene scene = fullScene();
+  scene.robots.resize(5, RobotInfo{0, "harvesters"});
+  const auto recording = Recording::open(record("run.rec", scene, frames));
+  ASSERT_TRUE(recording) << message(recording.errors());
+  ASSERT_TRUE(readAll(*recording) == frames);
+
+  const long first = frames.front().step, last = frames.back().step;
+  for (long step = first - 3; step <= last + 3; ++step)
+    ASSERT_TRUE(recording->frameAt(step) == expectedAt(frames, step)) << "step " << step;
+
+  // One cursor jumping back and forth, across and within keyframe stretches.
+  std::mt19937 random(9);
+  auto cursor = recording->cursor();
+  for (int i = 0; i < 400; ++i) {
+    const long step = first - 2 + static_cast<long>(random() % (last - first + 5));
+    ASSERT_TRUE(cursor.seek(step) == expectedAt(frames, step)) << "step " << step;
+    ASSERT_EQ(cursor.frame().step, frames[cursor.index()].step);
+  }
+  // Rendering a window: seeking forward a little at a time.
+  cursor.seek(frames[350].step);
+  for (long step = frames[350].step; step <= last; step += 3)
+    ASSERT_TRUE(cursor.seek(step) == expectedAt(frames, step)) << "step " << step;
+}
+
+TEST_F(RecordingFile, AnHourOfFortyRobotsTakesAFewMegabytes) {
+  // 18,000 control steps of 0.2 s, every one recorded.
+  constexpr int kFrames = 18000;
+  Scene scene = fullScene();
+  scene.robots.assign(40, RobotInfo{0, "harvesters"});
+  {
+    auto writer = RecordingWriter::create(path("hour.rec"), scene);
+    ASSERT_TRUE(writer) << message(writer.errors());
+    RandomWalk walk(40, 4);
+    ASSERT_TRUE((*writer)->add(walk.frame()));
+    for (int i = 1; i < kFrames; ++i) ASSERT_TRUE((*writer)->add(walk.next()));
+    ASSERT_TRUE((*writer)->finish());
+  }
+  const auto size = fs::file_size(path("hour.rec"));
+  std::cout << "1 hour, 40 robots: " << size << " bytes, "
+            << static_cast<double>(size) / (kFrames * 40.0) << " per robot and frame\n";
+  EXPECT_LT(size, 6'000'000u);
+
+  const auto recording = Recording::open(path("hour.rec"));
+  ASSERT_TRUE(recording) << message(recording.errors());
+  ASSERT_EQ(recording->frameCount(), kFrames);
+  RandomWalk again(40, 4);
+  auto cursor = recording->cursor();
+  ASSERT_TRUE(cursor.frame() == again.frame());
+  for (int i = 1; i < kFrames; ++i) {
+    ASSERT_TRUE(cursor.next());
+    ASSERT_TRUE(cursor.frame() == again.next()) << "frame " << i;
+  }
+  EXPECT_FALSE(cursor.next());
+  EXPECT_TRUE(recording->frameAt(recording->lastStep() - 1) == recording->frameAt(kFrames - 2));
+}
+
+TEST_F(RecordingFile, ACutShortFileSaysWhereItEnds) {
+  const std::vector<std::uint8_t> bytes = smallRecording();
+  const std::size_t size = bytes.size();
+  for (const std::size_t cut :
+       {std::size_t{1}, std::size_t{7}, std::size_t{8}, std::size_t{15}, std::size_t{16},
+        std::size_t{200}, size / 2, size - 25, size - 24, size - 1}) {
+    const std::string m = openError("cut.rec", std::span(bytes).first(cut));
+    EXPECT_NE(m.find("truncated at byte " + std::to_string(cut)), std::string::npos) << m;
+  }
+}
+
+TEST_F(RecordingFile, AFlippedByteFailsTheChecksum) {
+  const std::vector<std::uint8_t> bytes = smallRecording();
+  // In the scene, the frames, the footer and the checksum itself.
+  for (const std::size_t at :
+       {std::size_t{20}, bytes.size() / 2, bytes.size() - 30, bytes.size() - 12}) {
+    std::vector<std::uint8_t> flipped = bytes;
+    flipped[at] ^= 0x10;
+    const std::string m = openError("flipped.rec", flipped);
+    EXPECT_NE(m.find("checksum mismatch"), std::string::npos) << m;
+  }
+}
+
+TEST_F(RecordingFile, AForeignFileIsNotARecording) {
+  const std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',
+                                         0,    0,   0,   13,  'I',  'H',  'D',  'R'};
+  EXPECT_NE(openError("image.png", png).find("not a recording"), std::string::npos);
+  const std::string text = "name: corridor\nseed: 5\n";
+  EXPECT_NE(openError("scenario.yaml",
+                      std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()))
+                .find("not a recording"),
+            std::string::npos);
+  EXPECT_NE(openError("empty.rec", {}).find("empty"), std::string::npos);
+}
+
+TEST_F(RecordingFile, ANewerVersionIsRefusedByNumber) {
+  std::vector<std::uint8_t> bytes = smallRecording();
+  bytes[8] = 2;
+  const std::string m = openError("v2.rec", bytes);
+  EXPECT_NE(m.find("unsupported recording version 2"), std::string::npos) << m;
+}
+
+TEST_F(RecordingFile, AMissingFileIsNamed) {
+  const auto opened = Recording::open(path("absent.rec"));
+  ASSERT_FALSE(opened);
+  EXPECT_NE(message(opened.errors()).find(path("absent.rec")), std::string::npos);
+}
+
+TEST_F(RecordingFile, AnUnfinishedRecordingLeavesNothingBehind) {
+  {
+    auto writer = RecordingWriter::create(path("run.rec"), fullScene());
+    ASSERT_TRUE(writer);
+    RandomWalk walk(fullScene().robots.size(), 5);
+    ASSERT_TRUE((*writer)->add(walk.frame()));
+    ASSERT_TRUE((*writer)->add(walk.next()));
+    EXPECT_TRUE(fs::exists(path("run.rec.partial")));
+    EXPECT_FALSE(fs::exists(path("run.rec")));
+  }
+  EXPECT_FALSE(fs::exists(path("run.rec.partial")));
+  EXPECT_FALSE(fs::exists(path("run.rec")));
+}
+
+TEST_F(RecordingFile, AnUnwritablePathIsACleanError) {
+  const std::string where = path("no-such-folder/run.rec");
+  const auto writer = RecordingWriter::create(where, fullScene());
+  ASSERT_FALSE(writer);
+  EXPECT_NE(message(writer.errors()).find(where), std::string::npos) << message(writer.errors());
+}
+
+TEST_F(RecordingFile, TheWriterRefusesWhatCouldNotBeReadBack) {
+  Scene broken = fullScene();
+  broken.robots[1].kind = 7;
+  const auto refused = RecordingWriter::create(path("broken.rec"), broken);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(message(refused.errors()).find("robot 1"), std::string::npos);
+
+  auto writer = RecordingWriter::create(path("run.rec"), fullScene());
+  ASSERT_TRUE(writer);
+  RecordingWriter& w = **writer;
+  EXPECT_FALSE(w.finish());  // no frames yet
+  RandomWalk walk(fullScene().robots.size(), 6);
+  Frame frame = walk.frame();
+  frame.subtasks = {"harvest"};
+  ASSERT_TRUE(w.add(frame));
+  EXPECT_FALSE(w.add(frame));  // the same step again
+  Frame later = frame;
+  later.step += 1;
+  later.robots.pop_back();
+  EXPECT_FALSE(w.add(later));
+  later = frame;
+  later.step += 1;
+  later.robots[0].subtask = 1;
+  EXPECT_FALSE(w.add(later));
+  later.robots[0].subtask = 0;
+  later.subtasks = {"store"};
+  EXPECT_FALSE(w.add(later));
+  later.subtasks = {"harvest", "store"};
+  ASSERT_TRUE(w.add(later));
+  ASSERT_TRUE(w.finish());
+  EXPECT_FALSE(w.add(later));
+  const auto recording = Recording::open(path("run.rec"));
+  ASSERT_TRUE(recording);
+  EXPECT_EQ(recording->frameCount(), 2);
+}
+
+TEST_F(RecordingFile, HostileBytesWithAValidChecksumNeverCrash) {
+  // Resealed after each change, so that every check behind the checksum is
+  // reached: mutated bytes, removed stretches, lengths made huge.
+  const std::vector<std::uint8_t> bytes = smallRecording();
+  const std::size_t covered = bytes.size() - 16;
+  std::mt19937 random(11);
+  int opened = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<std::uint8_t> hostile = bytes;
+    switch (trial % 3) {
+      case 0:
+        for (int i = 0; i < 1 + trial % 4; ++i)
+          hostile[12 + random() % (covered - 12)] = static_cast<std::uint8_t>(random());
+        break;
+      case 1: {
+        const std::size_t from = 16 + random() % (covered - 40), length = 1 + random() % 16;
+        hostile.erase(hostile.begin() + static_cast<long>(from),
+                      hostile.begin() + static_cast<long>(from + length));
+        break;
+      }
+      case 2:
+        std::fill_n(hostile.begin() + static_cast<long>(16 + random() % (covered - 24)),
+                    1 + trial % 5, std::uint8_t{0xff});
+        break;
+    }
+    seal(hostile);
+    const auto recording = Recording::parse(hostile, "hostile.rec");
+    if (!recording) {
+      EXPECT_NE(message(recording.errors()).find("hostile.rec"), std::string::npos);
+      continue;
+    }
+    ++opened;  // a change the format cannot tell from data: still readable
+    const auto frames = readAll(*recording);
+    EXPECT_EQ(static_cast<long>(frames.size()), recording->frameCount());
+    EXPECT_TRUE(recording->frameAt(recording->lastStep()) == frames.back());
+  }
+  std::cout << opened << " of 3000 hostile variants still read as recordings\n";
+}
+
+}  // namespace
+}  // namespace swarmsim::recording
