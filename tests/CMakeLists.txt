@@ -26,3 +26,4 @@ add_dependencies(tools_tests swarmsim)
 
 # The benchmark still runs (its numbers are read by people, never asserted).
 add_test(NAME bench_smoke COMMAND swarmsim_bench --runs 1 --quick)
+add_test(NAME render_bench_smoke COMMAND swarmsim_render_bench --runs 1 --quick)

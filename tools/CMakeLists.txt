@@ -5,5 +5,9 @@ target_compile_definitions(swarmsim PRIVATE SWARMSIM_MODEL_DIR="${PROJECT_SOURCE
 add_executable(swarmsim_bench bench.cpp)
 target_link_libraries(swarmsim_bench PRIVATE swarmsim_simulation)
 target_compile_definitions(swarmsim_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# `cmake --build build --target bench` runs the benchmark.
-add_custom_target(bench COMMAND swarmsim_bench DEPENDS swarmsim_bench USES_TERMINAL)
+add_executable(swarmsim_render_bench render_bench.cpp)
+target_link_libraries(swarmsim_render_bench PRIVATE swarmsim_rendering)
+target_compile_definitions(swarmsim_render_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# `cmake --build build --target bench` runs the benchmarks.
+add_custom_target(bench COMMAND swarmsim_bench COMMAND swarmsim_render_bench
+  DEPENDS swarmsim_bench swarmsim_render_bench USES_TERMINAL)

@@ -31,7 +31,15 @@ robots:
     controller:
       name: harvester_storer
       params: {strategy: "${strategy}"}
+cameras:                   # besides the built-in top, perspective, orbit, follow:ID
+  store_area: {type: perspective, position: [2.0, -0.9, 1.4], target: [3.2, 0.8, 0], fov: 55}
+overlay:
+  - {label: harvesters, subtask: harvest}
+  - {label: storers, subtask: store}
+  - {label: prey delivered, count: delivered}
 outputs:
   timeseries_every: 1
   interference_map: true
   interference_cell: 0.01
+  # The first ten minutes at 20x: a 30 s video (swarmsim run --no-video skips it).
+  video: {file: video.mp4, camera: top, width: 1280, height: 720, fps: 25, speed: 20, to: 600}

@@ -6,9 +6,14 @@
 #include <GL/osmesa.h>
 #include <malloc.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <map>
 #include <numbers>
 
+#include "rendering/antialias.h"
 #include "rendering/triangulate.h"
 
 namespace swarmsim::rendering {
@@ -24,20 +29,22 @@ using recording::VisualPart;
 const Rgba kWallColour{0.72f, 0.62f, 0.48f, 1};
 const Rgba kPreyColour{1.0f, 0.5f, 0.05f, 1};
 const Rgba kLightColour{1.0f, 0.92f, 0.35f, 1};
-const Rgba kSurroundColour{0.3f, 0.32f, 0.35f, 1};
-constexpr float kBackground[4] = {0.24f, 0.26f, 0.29f, 1};
-constexpr int kSamples = 4;
+// Beyond the walls: the clear colour, so that no horizon shows.
+constexpr float kSurround[4] = {0.3f, 0.32f, 0.35f, 1};
 
-// Triangles with per-vertex normals, uploaded once: x y z nx ny nz per vertex.
-struct GpuMesh {
-  GLuint buffer = 0;
-  GLsizei vertices = 0;
-};
+// Indexed triangles with per-vertex normals, kept on the CPU. Corners with
+// the same position and normal are stored once: llvmpipe lights each stored
+// vertex once per draw, and vertex work is single-threaded there.
+struct Triangles {
+  std::vector<std::array<float, 6>> vertices;  // x y z nx ny nz
+  std::vector<std::uint32_t> indices;
+  std::map<std::array<float, 6>, std::uint32_t> known;  // only while building
 
-struct MeshBuilder {
-  std::vector<float> data;
   void vertex(const Vector3f& p, const Vector3f& n) {
-    data.insert(data.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+    const std::array<float, 6> v{p.x(), p.y(), p.z(), n.x(), n.y(), n.z()};
+    const auto [at, fresh] = known.emplace(v, static_cast<std::uint32_t>(vertices.size()));
+    if (fresh) vertices.push_back(v);
+    indices.push_back(at->second);
   }
   void triangle(const Vector3f& a, const Vector3f& b, const Vector3f& c) {
     const Vector3f n = (b - a).cross(c - a).normalized();
@@ -45,21 +52,61 @@ struct MeshBuilder {
     vertex(b, n);
     vertex(c, n);
   }
-  GpuMesh upload() const {
-    GpuMesh m;
-    glGenBuffers(1, &m.buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, m.buffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
-                 GL_STATIC_DRAW);
-    m.vertices = static_cast<GLsizei>(data.size() / 6);
-    return m;
+  Triangles done() && {
+    known.clear();
+    return std::move(*this);
   }
 };
 
-// Unit shapes, scaled per part: a cube and a cylinder of size 1 centred on
-// the origin (the cylinder along z), a sphere of diameter 1.
-GpuMesh unitBox() {
-  MeshBuilder b;
+struct Vertex {
+  float position[3];
+  float normal[3];
+  std::uint8_t rgba[4];
+};
+
+std::array<std::uint8_t, 4> bytes(const Rgba& c) {
+  const auto byte = [](float v) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255));
+  };
+  return {byte(c[0]), byte(c[1]), byte(c[2]), byte(c[3])};
+}
+
+// Everything drawn in one OpenGL state, gathered in world coordinates: one
+// draw call per batch, since llvmpipe spends ~20 us on each call.
+class Batch {
+ public:
+  void clear() {
+    vertices_.clear();
+    indices_.clear();
+  }
+  void add(const Triangles& shape, const Eigen::Affine3f& model, std::array<std::uint8_t, 4> rgba) {
+    const Eigen::Matrix3f normals = model.linear().inverse().transpose();
+    const auto first = static_cast<std::uint32_t>(vertices_.size());
+    for (const auto& v : shape.vertices) {
+      const Vector3f p = model * Vector3f(v[0], v[1], v[2]);
+      const Vector3f n = normals * Vector3f(v[3], v[4], v[5]);
+      vertices_.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {rgba[0], rgba[1], rgba[2], rgba[3]}});
+    }
+    for (const auto i : shape.indices) indices_.push_back(first + i);
+  }
+  void draw(GLuint buffer) const {
+    if (indices_.empty()) return;
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(Vertex)),
+                 vertices_.data(), GL_STREAM_DRAW);
+    glVertexPointer(3, GL_FLOAT, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, position)));
+    glNormalPointer(GL_FLOAT, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, rgba)));
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices_.size()), GL_UNSIGNED_INT, indices_.data());
+  }
+
+ private:
+  std::vector<Vertex> vertices_;
+  std::vector<std::uint32_t> indices_;
+};
+
+Triangles unitBox() {
+  Triangles b;
   for (int axis = 0; axis < 3; ++axis)
     for (const float side : {-0.5f, 0.5f}) {
       Vector3f n = Vector3f::Zero();
@@ -72,11 +119,11 @@ GpuMesh unitBox() {
       b.triangle(c - u - v, c + u - v, c + u + v);
       b.triangle(c - u - v, c + u + v, c - u + v);
     }
-  return b.upload();
+  return std::move(b).done();
 }
 
-GpuMesh unitCylinder(int segments) {
-  MeshBuilder b;
+Triangles unitCylinder(int segments) {
+  Triangles b;
   const auto rim = [&](int i) {
     const float a = 2 * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(segments);
     return Vector3f(0.5f * std::cos(a), 0.5f * std::sin(a), 0);
@@ -94,11 +141,11 @@ GpuMesh unitCylinder(int segments) {
     b.triangle(top, p + top, q + top);
     b.triangle(bottom, q + bottom, p + bottom);
   }
-  return b.upload();
+  return std::move(b).done();
 }
 
-GpuMesh unitSphere(int slices, int stacks) {
-  MeshBuilder b;
+Triangles unitSphere(int slices, int stacks) {
+  Triangles b;
   const auto at = [&](int slice, int stack) {
     const float theta = std::numbers::pi_v<float> * static_cast<float>(stack) / static_cast<float>(stacks);
     const float phi = 2 * std::numbers::pi_v<float> * static_cast<float>(slice) / static_cast<float>(slices);
@@ -110,11 +157,11 @@ GpuMesh unitSphere(int slices, int stacks) {
       const Vector3f bb = at(slice, stack + 1), d = at(slice + 1, stack);
       for (const Vector3f* p : {&a, &bb, &c, &a, &c, &d}) b.vertex(*p * 0.5f, *p);
     }
-  return b.upload();
+  return std::move(b).done();
 }
 
-GpuMesh sceneMesh(const recording::Mesh& mesh) {
-  MeshBuilder b;
+Triangles sceneMesh(const recording::Mesh& mesh) {
+  Triangles b;
   const auto& v = mesh.vertices;
   for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     const auto ia = mesh.indices[i], ib = mesh.indices[i + 1], ic = mesh.indices[i + 2];
@@ -122,7 +169,7 @@ GpuMesh sceneMesh(const recording::Mesh& mesh) {
     if ((v[ib] - v[ia]).cross(v[ic] - v[ia]).squaredNorm() == 0) continue;
     b.triangle(v[ia], v[ib], v[ic]);
   }
-  return b.upload();
+  return std::move(b).done();
 }
 
 Matrix4f transform(const Vector3f& position, const Eigen::Quaternionf& orientation,
@@ -147,11 +194,11 @@ FlatPolygon flat(const std::vector<Vector2f>& outline, const recording::Rgb& rgb
 
 // The walls: a band of the arena's wall thickness around its outline, outside
 // it, with mitred corners.
-GpuMesh walls(const recording::Scene& scene) {
+Triangles walls(const recording::Scene& scene) {
   const auto& arena = scene.arena;
   const std::size_t n = arena.size();
-  MeshBuilder b;
-  if (n < 3) return b.upload();
+  Triangles b;
+  if (n < 3) return b;
   float area = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& p = arena[i];
@@ -187,7 +234,7 @@ GpuMesh walls(const recording::Scene& scene) {
     b.triangle(at(a_out, 0), at(c_out, 0), at(c_out, h));
     b.triangle(at(a_out, 0), at(c_out, h), at(a_out, h));
   }
-  return b.upload();
+  return std::move(b).done();
 }
 
 }  // namespace
@@ -196,26 +243,20 @@ struct Renderer::Impl {
   const recording::Scene scene;
   Image image;
   OSMesaContext context = nullptr;
-  GLuint framebuffer = 0, colour_buffer = 0, depth_buffer = 0;
-  GpuMesh box, cylinder, sphere;
-  std::vector<GpuMesh> meshes;  // Scene::meshes
-  std::vector<FlatPolygon> floor;  // surround, arena, then zones in order
-  GpuMesh wall_mesh;
-  Matrix4f view_matrix = Matrix4f::Identity();
+  Triangles box = unitBox(), cylinder = unitCylinder(24), sphere = unitSphere(12, 8);
+  std::vector<Triangles> meshes;   // Scene::meshes
+  std::vector<FlatPolygon> floor;  // the arena, then its zones in order
+  Batch fixed_lit, fixed_glowing;  // walls; light sources
+  Batch lit, glowing, translucent;  // robots, this frame
+  enum Buffer { kFixedLit, kFixedGlowing, kLit, kGlowing, kTranslucent, kBuffers };
+  GLuint buffers[kBuffers] = {};
 
   Impl(const recording::Scene& s, int width, int height) : scene(s), image(width, height) {}
 
   ~Impl() {
     if (!context) return;
-    OSMesaMakeCurrent(context, image.rgba.data(), GL_UNSIGNED_BYTE, image.width, image.height);
-    std::vector<GLuint> buffers{box.buffer, cylinder.buffer, sphere.buffer, wall_mesh.buffer};
-    for (const auto& m : meshes) buffers.push_back(m.buffer);
-    glDeleteBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
-    if (framebuffer) {
-      glDeleteFramebuffers(1, &framebuffer);
-      const GLuint renderbuffers[] = {colour_buffer, depth_buffer};
-      glDeleteRenderbuffers(2, renderbuffers);
-    }
+    makeCurrent();
+    glDeleteBuffers(kBuffers, buffers);
     OSMesaDestroyContext(context);
   }
 
@@ -224,49 +265,16 @@ struct Renderer::Impl {
                              image.height);
   }
 
-  void createMultisampleTarget() {
-    GLint max_samples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    if (max_samples < kSamples) return;
-    glGenFramebuffers(1, &framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glGenRenderbuffers(1, &colour_buffer);
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_buffer);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA8, image.width, image.height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_buffer);
-    glGenRenderbuffers(1, &depth_buffer);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_DEPTH_COMPONENT24, image.width,
-                                     image.height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glDeleteFramebuffers(1, &framebuffer);
-      const GLuint renderbuffers[] = {colour_buffer, depth_buffer};
-      glDeleteRenderbuffers(2, renderbuffers);
-      framebuffer = 0;
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
-
   void buildGeometry() {
-    box = unitBox();
-    cylinder = unitCylinder(32);
-    sphere = unitSphere(20, 12);
+    glGenBuffers(kBuffers, buffers);
     for (const auto& m : scene.meshes) meshes.push_back(sceneMesh(m));
-    Vector2f lo(0, 0), hi(0, 0);
-    if (!scene.arena.empty()) lo = hi = scene.arena.front();
-    for (const auto& p : scene.arena) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    const Vector2f pad = Vector2f::Constant(20 * std::max((hi - lo).maxCoeff(), 1.0f));
-    floor.push_back(flat({lo - pad, {hi.x() + pad.x(), lo.y() - pad.y()}, hi + pad,
-                          {lo.x() - pad.x(), hi.y() + pad.y()}},
-                         {kSurroundColour[0], kSurroundColour[1], kSurroundColour[2]}));
     floor.push_back(flat(scene.arena, scene.floor_colour));
     for (const auto& zone : scene.zones) floor.push_back(flat(zone.outline, zone.colour));
-    wall_mesh = walls(scene);
+    fixed_lit.add(walls(scene), Eigen::Affine3f::Identity(), bytes(kWallColour));
+    for (const auto& light : scene.lights)
+      fixed_glowing.add(sphere, Eigen::Affine3f(transform(light.position, Eigen::Quaternionf::Identity(),
+                                                          Vector3f::Constant(0.06f))),
+                        bytes(kLightColour));
   }
 
   void setUpState() {
@@ -290,19 +298,9 @@ struct Renderer::Impl {
     glEnable(GL_LIGHT0);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_NORMAL_ARRAY);
   }
 
-  void drawMesh(const GpuMesh& mesh, const Matrix4f& model) {
-    const Matrix4f modelview = view_matrix * model;
-    glLoadMatrixf(modelview.data());
-    glBindBuffer(GL_ARRAY_BUFFER, mesh.buffer);
-    glVertexPointer(3, GL_FLOAT, 6 * sizeof(float), nullptr);
-    glNormalPointer(GL_FLOAT, 6 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
-    glDrawArrays(GL_TRIANGLES, 0, mesh.vertices);
-  }
-
-  const GpuMesh& meshOf(const VisualPart& part) const {
+  const Triangles& shapeOf(const VisualPart& part) const {
     switch (part.kind) {
       case VisualPart::Kind::box: return box;
       case VisualPart::Kind::cylinder: return cylinder;
@@ -315,67 +313,61 @@ struct Renderer::Impl {
   void drawFloor() {
     glDisable(GL_LIGHTING);
     glDisable(GL_DEPTH_TEST);
-    glDisableClientState(GL_NORMAL_ARRAY);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    glLoadMatrixf(view_matrix.data());
     for (const auto& p : floor) {
       glColor4fv(p.colour.data());
       glVertexPointer(2, GL_FLOAT, 0, p.xy.data());
       glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(p.xy.size() / 2));
     }
-    glEnableClientState(GL_NORMAL_ARRAY);
     glEnable(GL_DEPTH_TEST);
-    glEnable(GL_LIGHTING);
   }
 
-  void drawLights() {
-    glDisable(GL_LIGHTING);
-    glColor4fv(kLightColour.data());
-    for (const auto& light : scene.lights)
-      drawMesh(sphere, transform(light.position, Eigen::Quaternionf::Identity(),
-                                 Vector3f::Constant(0.06f)));
-    glEnable(GL_LIGHTING);
-  }
-
-  // Opaque parts first, then translucent ones without depth writes.
-  void drawRobots(const recording::Frame& frame, bool translucent) {
-    if (translucent) {
-      glEnable(GL_BLEND);
-      glDepthMask(GL_FALSE);
-    }
+  // Sorts this frame's robot parts into the lit, glowing (LEDs that are on)
+  // and translucent batches.
+  void gatherRobots(const recording::Frame& frame) {
+    lit.clear();
+    glowing.clear();
+    translucent.clear();
     const std::size_t count = std::min(frame.robots.size(), scene.robots.size());
     for (std::size_t i = 0; i < count; ++i) {
       const auto& state = frame.robots[i];
       const auto& kind = scene.kinds.at(scene.robots[i].kind);
       const Matrix4f body = transform(state.position(), state.orientation());
       for (const auto& part : kind.parts) {
-        const bool lit_led = part.shows_leds && !state.leds.isOff();
-        if ((part.rgba[3] < 1 && !lit_led) != translucent) continue;
-        if (lit_led) {
-          glDisable(GL_LIGHTING);
-          glColor3ub(state.leds.r, state.leds.g, state.leds.b);
-        } else {
-          glColor4fv(part.rgba.data());
-        }
-        drawMesh(meshOf(part), body * transform(part.position, part.orientation, part.size));
-        if (lit_led) glEnable(GL_LIGHTING);
+        const Eigen::Affine3f model(body * transform(part.position, part.orientation, part.size));
+        if (part.shows_leds && !state.leds.isOff())
+          glowing.add(shapeOf(part), model, {state.leds.r, state.leds.g, state.leds.b, 255});
+        else
+          (part.rgba[3] < 1 ? translucent : lit).add(shapeOf(part), model, bytes(part.rgba));
       }
-      if (state.carrying && !translucent) {
-        glColor4fv(kPreyColour.data());
+      if (state.carrying) {
         const float r = 0.35f * kind.radius;
-        drawMesh(cylinder, body * transform({0, 0, kind.height + 0.012f},
-                                            Eigen::Quaternionf::Identity(), {2 * r, 2 * r, 0.024f}));
+        lit.add(cylinder, Eigen::Affine3f(body * transform({0, 0, kind.height + 0.012f},
+                                                           Eigen::Quaternionf::Identity(),
+                                                           {2 * r, 2 * r, 0.024f})),
+                bytes(kPreyColour));
       }
-    }
-    if (translucent) {
-      glDepthMask(GL_TRUE);
-      glDisable(GL_BLEND);
     }
   }
 
-  void drawWalls() {
-    glColor4fv(kWallColour.data());
-    drawMesh(wall_mesh, Matrix4f::Identity());
+  void drawBatches() {
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnable(GL_LIGHTING);
+    fixed_lit.draw(buffers[kFixedLit]);
+    lit.draw(buffers[kLit]);
+    glDisable(GL_LIGHTING);
+    fixed_glowing.draw(buffers[kFixedGlowing]);
+    glowing.draw(buffers[kGlowing]);
+    glEnable(GL_LIGHTING);
+    // Translucent parts last, without depth writes, over what they cover.
+    glEnable(GL_BLEND);
+    glDepthMask(GL_FALSE);
+    translucent.draw(buffers[kTranslucent]);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
   }
 };
 
@@ -395,13 +387,13 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const recording::Scene& scene
   // heap trimming made that three times slower (shared measured facts).
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
   auto impl = std::make_unique<Impl>(scene, width, height);
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                             OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
   impl->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!impl->context || !impl->makeCurrent())
     return Diagnostic{{}, "cannot create an OSMesa context (is libosmesa6 installed?)"};
-  impl->createMultisampleTarget();
   impl->buildGeometry();
   impl->setUpState();
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
@@ -413,31 +405,22 @@ int Renderer::height() const { return impl_->image.height; }
 Image& Renderer::draw(const recording::Frame& frame, const View& view) {
   Impl& r = *impl_;
   r.makeCurrent();
-  glBindFramebuffer(GL_FRAMEBUFFER, r.framebuffer);
   glViewport(0, 0, r.image.width, r.image.height);
-  glClearColor(kBackground[0], kBackground[1], kBackground[2], kBackground[3]);
+  glClearColor(kSurround[0], kSurround[1], kSurround[2], kSurround[3]);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixf(view.projection.data());
   glMatrixMode(GL_MODELVIEW);
-  r.view_matrix = view.view;
+  // Batches are in world coordinates: the modelview is the camera's view.
+  glLoadMatrixf(view.view.data());
   // A directional light from the south-west, high up, fixed in the world.
-  glLoadMatrixf(r.view_matrix.data());
   const float sun[] = {-0.35f, -0.5f, 1.0f, 0};
   glLightfv(GL_LIGHT0, GL_POSITION, sun);
   r.drawFloor();
-  r.drawWalls();
-  r.drawRobots(frame, false);
-  r.drawLights();
-  r.drawRobots(frame, true);
-  if (r.framebuffer) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.framebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, r.image.width, r.image.height, 0, 0, r.image.width, r.image.height,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
+  r.gatherRobots(frame);
+  r.drawBatches();
   glFinish();
+  smoothEdges(r.image);
   return r.image;
 }
 

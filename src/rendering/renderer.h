@@ -16,7 +16,7 @@ inline constexpr int kMinImageSize = 16, kMaxImageWidth = 7680, kMaxImageHeight 
 
 class Renderer {
  public:
-  // 4x multisampled when the OpenGL implementation offers it.
+  // Edges are anti-aliased after drawing (antialias.h).
   static Result<std::unique_ptr<Renderer>> create(const recording::Scene& scene, int width,
                                                   int height);
   ~Renderer();

@@ -191,7 +191,7 @@ class RandomWalk {
     for (std::size_t i = 0; i < x_.size(); ++i) {
       heading_[i] += uniform(-0.3, 0.3);
       const double d = uniform(0, 0.06);
-      // Walls turn robots back.
+      // Robots stop at the walls.
       x_[i] = std::clamp(x_[i] + d * std::cos(heading_[i]), -2.0, 2.0);
       y_[i] = std::clamp(y_[i] + d * std::sin(heading_[i]), -1.0, 1.0);
     }
@@ -230,8 +230,6 @@ class RandomWalk {
   Frame frame_;
 };
 
-std::string message(const Diagnostics& errors) { return formatAll(errors); }
-
 std::vector<std::uint8_t> readBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -267,13 +265,13 @@ class RecordingFile : public ::testing::Test {
   std::string record(const std::string& name, const Scene& scene,
                      const std::vector<Frame>& frames) {
     auto writer = RecordingWriter::create(path(name), scene);
-    EXPECT_TRUE(writer) << message(writer.errors());
+    EXPECT_TRUE(writer) << formatAll(writer.errors());
     for (const Frame& f : frames) {
       const auto added = (*writer)->add(f);
-      EXPECT_TRUE(added) << message(added.errors());
+      EXPECT_TRUE(added) << formatAll(added.errors());
     }
     const auto finished = (*writer)->finish();
-    EXPECT_TRUE(finished) << message(finished.errors());
+    EXPECT_TRUE(finished) << formatAll(finished.errors());
     return path(name);
   }
 
@@ -291,7 +289,7 @@ class RecordingFile : public ::testing::Test {
     const auto opened = Recording::open(path(name));
     EXPECT_FALSE(opened) << name;
     if (opened) return "";
-    const std::string m = message(opened.errors());
+    const std::string m = formatAll(opened.errors());
     EXPECT_NE(m.find(path(name)), std::string::npos) << m;
     return m;
   }
@@ -342,7 +340,7 @@ TEST_F(RecordingFile, RoundTripsTheSceneAndEveryFrameExactly) {
       static_cast<std::int16_t>(frames[kKeyframeInterval].subtasks.size() - 1);
 
   const auto recording = Recording::open(record("run.rec", scene, frames));
-  ASSERT_TRUE(recording) << message(recording.errors());
+  ASSERT_TRUE(recording) << formatAll(recording.errors());
   EXPECT_FALSE(fs::exists(path("run.rec.partial")));
   expectSameScene(scene, recording->scene());
   EXPECT_EQ(recording->file(), path("run.rec"));
@@ -358,7 +356,7 @@ TEST_F(RecordingFile, SeeksToTheSameFramesAsReadingInOrder) {
   Scene scene = fullScene();
   scene.robots.resize(5, RobotInfo{0, "harvesters"});
   const auto recording = Recording::open(record("run.rec", scene, frames));
-  ASSERT_TRUE(recording) << message(recording.errors());
+  ASSERT_TRUE(recording) << formatAll(recording.errors());
   ASSERT_TRUE(readAll(*recording) == frames);
 
   const long first = frames.front().step, last = frames.back().step;
@@ -386,7 +384,7 @@ TEST_F(RecordingFile, AnHourOfFortyRobotsTakesAFewMegabytes) {
   scene.robots.assign(40, RobotInfo{0, "harvesters"});
   {
     auto writer = RecordingWriter::create(path("hour.rec"), scene);
-    ASSERT_TRUE(writer) << message(writer.errors());
+    ASSERT_TRUE(writer) << formatAll(writer.errors());
     RandomWalk walk(40, 4);
     ASSERT_TRUE((*writer)->add(walk.frame()));
     for (int i = 1; i < kFrames; ++i) ASSERT_TRUE((*writer)->add(walk.next()));
@@ -398,7 +396,7 @@ TEST_F(RecordingFile, AnHourOfFortyRobotsTakesAFewMegabytes) {
   EXPECT_LT(size, 6'000'000u);
 
   const auto recording = Recording::open(path("hour.rec"));
-  ASSERT_TRUE(recording) << message(recording.errors());
+  ASSERT_TRUE(recording) << formatAll(recording.errors());
   ASSERT_EQ(recording->frameCount(), kFrames);
   RandomWalk again(40, 4);
   auto cursor = recording->cursor();
@@ -456,7 +454,7 @@ TEST_F(RecordingFile, ANewerVersionIsRefusedByNumber) {
 TEST_F(RecordingFile, AMissingFileIsNamed) {
   const auto opened = Recording::open(path("absent.rec"));
   ASSERT_FALSE(opened);
-  EXPECT_NE(message(opened.errors()).find(path("absent.rec")), std::string::npos);
+  EXPECT_NE(formatAll(opened.errors()).find(path("absent.rec")), std::string::npos);
 }
 
 TEST_F(RecordingFile, AnUnfinishedRecordingLeavesNothingBehind) {
@@ -477,7 +475,8 @@ TEST_F(RecordingFile, AnUnwritablePathIsACleanError) {
   const std::string where = path("no-such-folder/run.rec");
   const auto writer = RecordingWriter::create(where, fullScene());
   ASSERT_FALSE(writer);
-  EXPECT_NE(message(writer.errors()).find(where), std::string::npos) << message(writer.errors());
+  EXPECT_NE(formatAll(writer.errors()).find(where), std::string::npos)
+      << formatAll(writer.errors());
 }
 
 TEST_F(RecordingFile, TheWriterRefusesWhatCouldNotBeReadBack) {
@@ -485,7 +484,7 @@ TEST_F(RecordingFile, TheWriterRefusesWhatCouldNotBeReadBack) {
   broken.robots[1].kind = 7;
   const auto refused = RecordingWriter::create(path("broken.rec"), broken);
   ASSERT_FALSE(refused);
-  EXPECT_NE(message(refused.errors()).find("robot 1"), std::string::npos);
+  EXPECT_NE(formatAll(refused.errors()).find("robot 1"), std::string::npos);
 
   auto writer = RecordingWriter::create(path("run.rec"), fullScene());
   ASSERT_TRUE(writer);
@@ -544,7 +543,7 @@ TEST_F(RecordingFile, HostileBytesWithAValidChecksumNeverCrash) {
     seal(hostile);
     const auto recording = Recording::parse(hostile, "hostile.rec");
     if (!recording) {
-      EXPECT_NE(message(recording.errors()).find("hostile.rec"), std::string::npos);
+      EXPECT_NE(formatAll(recording.errors()).find("hostile.rec"), std::string::npos);
       continue;
     }
     ++opened;  // a change the format cannot tell from data: still readable

@@ -1,47 +1,11 @@
 // The swarmsim program end to end: exit status, messages and files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <string>
+#include "tools/cli_support.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr
-};
-
-Outcome swarmsim(const std::string& arguments) {
-  const std::string command = std::string(SWARMSIM_CLI) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-const std::string kNarrow = SWARMSIM_SOURCE_DIR "/scenarios/interference/narrow_nest.yaml";
-
-fs::path freshDirectory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("swarmsim-cli-" + name + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+using namespace cli;
 
 TEST(Cli, AMalformedScenarioGivesALocatedErrorAndStatusTwo) {
   const auto result = swarmsim("validate " SWARMSIM_TEST_DATA "/cli/unknown_key.yaml");
@@ -85,7 +49,7 @@ TEST(Cli, ListShowsModelsDevicesAndControllersWithParameters) {
 
 TEST(Cli, TheSameRunTwiceWritesIdenticalResults) {
   const fs::path a = freshDirectory("a"), b = freshDirectory("b"), c = freshDirectory("c");
-  const std::string run = "run " + kNarrow + " --param robots=20 --quiet --seed ";
+  const std::string run = "run " + kNarrow + " --param robots=20 --quiet --no-video --seed ";
   ASSERT_EQ(swarmsim(run + "3 --out " + a.string()).status, 0);
   ASSERT_EQ(swarmsim(run + "3 --out " + b.string()).status, 0);
   ASSERT_EQ(swarmsim(run + "4 --out " + c.string()).status, 0);
@@ -102,8 +66,8 @@ TEST(Cli, TheSameRunTwiceWritesIdenticalResults) {
 
 TEST(Cli, TheResolvedScenarioRepeatsTheRun) {
   const fs::path a = freshDirectory("first"), b = freshDirectory("again");
-  ASSERT_EQ(swarmsim("run " + kNarrow + " --param robots=5 --param strategy=non_partitioned --seed 9 --quiet --out " + a.string()).status, 0);
-  ASSERT_EQ(swarmsim("run " + (a / "scenario.resolved.yaml").string() + " --quiet --out " + b.string()).status, 0);
+  ASSERT_EQ(swarmsim("run " + kNarrow + " --param robots=5 --param strategy=non_partitioned --seed 9 --quiet --no-video --out " + a.string()).status, 0);
+  ASSERT_EQ(swarmsim("run " + (a / "scenario.resolved.yaml").string() + " --quiet --no-video --out " + b.string()).status, 0);
   EXPECT_EQ(slurp(a / "timeseries.csv"), slurp(b / "timeseries.csv"));
   EXPECT_NE(slurp(a / "metrics.json").find("\"strategy\": \"non_partitioned\""), std::string::npos);
   for (const auto& dir : {a, b}) fs::remove_all(dir);
