@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_options.h"
 #include "scenario/scenario_loader.h"
 #include "simulation/prepared_scenario.h"
 #include "simulation/simulation.h"
@@ -65,31 +66,10 @@ double timeRun(const std::string& file, const Case& c, std::uint64_t seed) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string file = SWARMSIM_SOURCE_DIR "/scenarios/interference/narrow_nest.yaml";
-  int runs = 5;
-  bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) {
-      runs = std::max(1, std::atoi(argv[++i]));
-    } else if (!std::strcmp(argv[i], "--quick")) {
-      quick = true;
-    } else if (!std::strcmp(argv[i], "--scenario") && i + 1 < argc) {
-      file = argv[++i];
-    } else {
-      std::fprintf(stderr,
-                   "usage: swarmsim_bench [--runs N] [--quick] [--scenario FILE]\n"
-                   "  --quick  fewer steps per run (a smoke test of the benchmark)\n");
-      return 2;
-    }
-  }
+  const auto [file, runs, quick] = bench::parseOptions(argc, argv, "swarmsim_bench");
   const long k = quick ? 10 : 1;
   const std::vector<Case> cases = {
       {"kinematic", 10, 1, 18000 / k}, {"kinematic", 40, 1, 18000 / k},
@@ -101,7 +81,7 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     std::vector<double> seconds;
     for (int r = 0; r < runs; ++r) seconds.push_back(timeRun(file, c, 1 + r));
-    const double t = median(seconds);
+    const double t = bench::median(seconds);
     const double robot_steps = static_cast<double>(c.robots) * c.steps;
     const double simulated = c.steps * 0.2;
     std::printf("%-10s %6ld %8ld %14.0f %12.2f %12.1f\n", c.level_of_detail, c.robots, c.steps,

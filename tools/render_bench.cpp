@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_options.h"
 #include "recording/capture.h"
 #include "recording/recording.h"
 #include "rendering/frame_outputs.h"
@@ -28,11 +29,6 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 template <class T>
@@ -74,21 +70,7 @@ double timeRun(const std::string& file, long steps, const std::string& recording
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string file = SWARMSIM_SOURCE_DIR "/scenarios/interference/narrow_nest.yaml";
-  int runs = 5;
-  bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) {
-      runs = std::max(1, std::atoi(argv[++i]));
-    } else if (!std::strcmp(argv[i], "--quick")) {
-      quick = true;
-    } else {
-      std::fprintf(stderr,
-                   "usage: swarmsim_render_bench [--runs N] [--quick]\n"
-                   "  --quick  fewer frames and steps (a smoke test of the benchmark)\n");
-      return 2;
-    }
-  }
+  const auto [file, runs, quick] = bench::parseOptions(argc, argv, "swarmsim_render_bench");
   const long frames = quick ? 20 : 250;
   const long run_steps = quick ? 500 : 18000;
   const auto scratch = std::filesystem::temp_directory_path() /
@@ -130,9 +112,9 @@ int main(int argc, char** argv) {
     }
     const std::string size = std::to_string(w) + "x" + std::to_string(h);
     std::printf("%-10s %-20s %8ld %10.1f\n", size.c_str(), "draw + overlay", frames,
-                frames / median(draw));
+                frames / bench::median(draw));
     std::printf("%-10s %-20s %8ld %10.1f\n", size.c_str(), "draw + H.264 encode", frames,
-                frames / median(encode));
+                frames / bench::median(encode));
     std::fflush(stdout);
   }
 
@@ -142,7 +124,7 @@ int main(int argc, char** argv) {
     plain.push_back(timeRun(file, run_steps, ""));
     recorded.push_back(timeRun(file, run_steps, recording));
   }
-  const double cost = median(recorded) / median(plain) - 1;
+  const double cost = bench::median(recorded) / bench::median(plain) - 1;
   std::printf("recording %ld steps of 40 robots: %.1f %% of run time, %.2f MB\n", run_steps,
               100 * cost, static_cast<double>(std::filesystem::file_size(recording)) / 1e6);
   std::printf("(median of %d runs each)\n", runs);

@@ -199,12 +199,7 @@ Triangles walls(const recording::Scene& scene) {
   const std::size_t n = arena.size();
   Triangles b;
   if (n < 3) return b;
-  float area = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& p = arena[i];
-    const auto& q = arena[(i + 1) % n];
-    area += p.x() * q.y() - q.x() * p.y();
-  }
+  const float area = twiceSignedArea(arena);
   const auto outward = [&](std::size_t i) {  // of the edge from point i to i + 1
     const Vector2f d = (arena[(i + 1) % n] - arena[i]).normalized();
     return area >= 0 ? Vector2f(d.y(), -d.x()) : Vector2f(-d.y(), d.x());

@@ -52,7 +52,7 @@ char32_t nextCodePoint(std::string_view text, std::size_t& i) {
 }
 
 // The colour over the pixel at coverage/255 of its opacity.
-void blend(std::uint8_t* pixel, const Colour& colour, int coverage) {
+void blend(std::uint8_t* pixel, const TextColour& colour, int coverage) {
   const int a = coverage * colour[3];  // 0..255*255
   for (int c = 0; c < 3; ++c)
     pixel[c] = static_cast<std::uint8_t>((colour[c] * a + pixel[c] * (65025 - a) + 32512) / 65025);
@@ -155,7 +155,7 @@ int Font::textWidth(std::string_view utf8) const {
   return layout(utf8, [](const Glyph&, int) {});
 }
 
-void Font::draw(Image& image, int x, int y, std::string_view utf8, const Colour& colour) const {
+void Font::draw(Image& image, int x, int y, std::string_view utf8, const TextColour& colour) const {
   if (colour[3] == 0) return;
   const int baseline = y + ascent_;
   layout(utf8, [&](const Glyph& g, int pen) {
@@ -172,7 +172,7 @@ void Font::draw(Image& image, int x, int y, std::string_view utf8, const Colour&
   });
 }
 
-void drawPanel(Image& image, int x, int y, int width, int height, const Colour& colour) {
+void drawPanel(Image& image, int x, int y, int width, int height, const TextColour& colour) {
   const int first_column = std::max(0, x), end_column = std::min(image.width, x + width);
   const int first_row = std::max(0, y), end_row = std::min(image.height, y + height);
   if (first_column >= end_column || colour[3] == 0) return;

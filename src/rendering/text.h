@@ -13,7 +13,7 @@
 
 namespace swarmsim::rendering {
 
-using Colour = std::array<std::uint8_t, 4>;  // RGBA; alpha is the opacity
+using TextColour = std::array<std::uint8_t, 4>;  // RGBA; alpha is the opacity
 
 class Font {
  public:
@@ -32,7 +32,7 @@ class Font {
   int lineHeight() const { return line_height_; }
   // Blends the text into the image with its box's top-left corner at (x, y),
   // clipped at the image's borders.
-  void draw(Image& image, int x, int y, std::string_view utf8, const Colour& colour) const;
+  void draw(Image& image, int x, int y, std::string_view utf8, const TextColour& colour) const;
 
  private:
   struct Glyph {
@@ -55,6 +55,6 @@ class Font {
 
 // Blends a rectangle of the colour over the image, clipped: a translucent
 // dark panel keeps text readable over any background.
-void drawPanel(Image& image, int x, int y, int width, int height, const Colour& colour);
+void drawPanel(Image& image, int x, int y, int width, int height, const TextColour& colour);
 
 }  // namespace swarmsim::rendering

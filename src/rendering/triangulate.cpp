@@ -16,16 +16,21 @@ bool inside(const Eigen::Vector2f& p, const Eigen::Vector2f& a, const Eigen::Vec
 
 }  // namespace
 
+float twiceSignedArea(const std::vector<Eigen::Vector2f>& polygon) {
+  float area = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const auto& a = polygon[i];
+    const auto& b = polygon[(i + 1) % polygon.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  return area;
+}
+
 std::vector<std::uint32_t> triangulate(const std::vector<Eigen::Vector2f>& polygon) {
   std::vector<std::uint32_t> out;
   const std::size_t n = polygon.size();
   if (n < 3) return out;
-  float area = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& a = polygon[i];
-    const auto& b = polygon[(i + 1) % n];
-    area += a.x() * b.y() - b.x() * a.y();
-  }
+  const float area = twiceSignedArea(polygon);
   std::vector<std::uint32_t> ring;  // counter-clockwise
   for (std::size_t i = 0; i < n; ++i)
     ring.push_back(static_cast<std::uint32_t>(area >= 0 ? i : n - 1 - i));

@@ -35,7 +35,7 @@ inline recording::Scene twoZoneArena(std::size_t robots) {
   return scene;
 }
 
-inline recording::RobotState robotAt(double x, double y, Colour leds) {
+inline recording::RobotState robotAt(double x, double y, swarmsim::Colour leds) {
   recording::RobotState s = recording::quantise({x, y, 0}, Eigen::Quaterniond::Identity());
   s.leds = leds;
   return s;

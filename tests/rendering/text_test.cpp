@@ -20,7 +20,7 @@ Font dejaVuSans(int pixel_height, Font::Weight weight = Font::Weight::regular) {
   return std::move(*font);
 }
 
-constexpr Colour kWhite{255, 255, 255, 255};
+constexpr TextColour kWhite{255, 255, 255, 255};
 
 TEST(Font, InkStaysInsideTheTextBox) {
   const Font font = dejaVuSans(20);

@@ -1,0 +1,89 @@
+// What a video sees of a run: taken from the live simulation.
+#include "recording/capture.h"
+
+#include <gtest/gtest.h>
+
+#include "simulation/simulation_fixture.h"
+
+namespace swarmsim::recording {
+namespace {
+
+using simulation::testing::e1;
+using simulation::testing::prepareFile;
+
+std::unique_ptr<simulation::Simulation> footbots(long steps) {
+  // The narrow-nest E1 scenario with the full-size foot-bot: a mesh mirror.
+  auto prepared = prepareFile(e1("narrow_nest"), {{"robots", "4"}}, 3, steps);
+  auto definition = prepared->definition;
+  definition.groups[0].model = SWARMSIM_SOURCE_DIR "/models/urdf/footbot.urdf";
+  auto with_footbots = simulation::prepare(std::move(definition));
+  EXPECT_TRUE(with_footbots.ok()) << formatAll(with_footbots.errors());
+  auto sim = simulation::Simulation::create(*with_footbots);
+  EXPECT_TRUE(sim.ok()) << formatAll(sim.errors());
+  return std::move(sim.value());
+}
+
+TEST(CaptureScene, TakesTheArenaZonesAndWhatTheRobotsLookLike) {
+  const auto sim = footbots(1);
+  const Scene scene = captureScene(*sim);
+  EXPECT_EQ(scene.scenario, "narrow_nest");
+  EXPECT_EQ(scene.arena.size(), 6u);
+  ASSERT_EQ(scene.zones.size(), 3u);
+  EXPECT_FLOAT_EQ(scene.zones[0].colour[0], 0.0f);  // the source's grey level: black
+  EXPECT_FLOAT_EQ(scene.zones[1].colour[0], 0.5f);
+  ASSERT_EQ(scene.kinds.size(), 1u);
+  ASSERT_EQ(scene.robots.size(), 4u);
+  const BodyKind& footbot = scene.kinds[0];
+  EXPECT_EQ(footbot.name, "footbot");
+  EXPECT_FLOAT_EQ(footbot.radius, 0.085f);
+  // 4 base visuals, mast and mirror, two wheels.
+  EXPECT_EQ(footbot.parts.size(), 8u);
+  const auto leds = std::count_if(footbot.parts.begin(), footbot.parts.end(),
+                                  [](const VisualPart& p) { return p.shows_leds; });
+  EXPECT_EQ(leds, 1);
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  EXPECT_GT(scene.meshes[0].indices.size(), 30u);
+  // The mirror sits on the mast: 0.147 m body + 0.132 m up the mast.
+  const auto mirror = std::find_if(footbot.parts.begin(), footbot.parts.end(),
+                                   [](const VisualPart& p) { return p.kind == VisualPart::Kind::mesh; });
+  ASSERT_NE(mirror, footbot.parts.end());
+  EXPECT_NEAR(mirror->position.z(), 0.279, 1e-6);
+  EXPECT_GT(footbot.height, 0.28f);
+  // The wheels' cylinders lie along y, on their joints at 0.07 m to the side.
+  const auto wheel = std::find_if(footbot.parts.begin(), footbot.parts.end(), [](const VisualPart& p) {
+    return p.kind == VisualPart::Kind::cylinder && std::abs(p.position.y()) > 0.06f;
+  });
+  ASSERT_NE(wheel, footbot.parts.end());
+  EXPECT_NEAR(std::abs((wheel->orientation * Eigen::Vector3f::UnitZ()).y()), 1, 1e-5);
+}
+
+TEST(CaptureFrame, FollowsTheRobotsAndKeepsSubtaskIndicesStable) {
+  auto sim = footbots(200);
+  Frame frame;
+  captureFrame(*sim, frame);
+  EXPECT_EQ(frame.step, 0);
+  EXPECT_TRUE(frame.subtasks.empty());  // no controller has reported yet
+  const auto start = frame.robots;
+  std::vector<std::string> names_before;
+  while (!sim->finished()) {
+    sim->step();
+    names_before = frame.subtasks;
+    captureFrame(*sim, frame);
+    // Names only grow, so an index once given keeps its meaning.
+    ASSERT_GE(frame.subtasks.size(), names_before.size());
+    EXPECT_TRUE(std::equal(names_before.begin(), names_before.end(), frame.subtasks.begin()));
+  }
+  EXPECT_EQ(frame.step, 200);
+  ASSERT_FALSE(frame.subtasks.empty());
+  EXPECT_EQ(frame.subtasks[0], "harvest");
+  for (std::size_t i = 0; i < frame.robots.size(); ++i) {
+    const auto& r = frame.robots[i];
+    EXPECT_NE(r.position(), start[i].position()) << i;
+    EXPECT_NEAR(r.position().x(), sim->world().position(static_cast<world::BodyId>(i)).x(), 1e-4);
+    EXPECT_EQ(r.leds, sim->signals()[i].leds);
+    EXPECT_EQ(r.subtask, 0);  // everyone starts as a harvester
+  }
+}
+
+}  // namespace
+}  // namespace swarmsim::recording
