@@ -147,7 +147,12 @@ void captureFrame(const simulation::Simulation& simulation, Frame& frame) {
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const auto& robot = robots[i];
     RobotState& state = frame.robots[i];
-    state = quantise(world.position(robot.body), world.orientation(robot.body));
+    if (world.spec(robot.body).level_of_detail == world::LevelOfDetail::kinematic) {
+      const world::Pose2 pose = world.pose(robot.body);
+      state = quantisePlanar(pose.x, pose.y, pose.yaw);
+    } else {
+      state = quantise(world.position(robot.body), world.orientation(robot.body));
+    }
     state.leds = signals[i].leds;
     state.carrying = signals[i].carrying_prey;
     state.subtask = -1;

@@ -46,4 +46,12 @@ RobotState quantise(const Eigen::Vector3d& position, const Eigen::Quaterniond& o
   return s;
 }
 
+RobotState quantisePlanar(double x, double y, double yaw) {
+  RobotState s;
+  s.x = quantiseLength(x);
+  s.y = quantiseLength(y);
+  s.yaw = quantiseAngle(yaw);
+  return s;
+}
+
 }  // namespace swarmsim::recording

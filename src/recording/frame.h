@@ -30,6 +30,8 @@ struct RobotState {
 
 // Rounds a pose to the units above.
 RobotState quantise(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation);
+// The same for a body on the floor, level, heading `yaw`: no trigonometry.
+RobotState quantisePlanar(double x, double y, double yaw);
 
 struct Frame {
   long step = 0;  // control steps done; time = step * Scene::control_step

@@ -30,5 +30,14 @@ TEST(Quantise, IsStableOnceQuantised) {
   EXPECT_EQ(s, again);
 }
 
+TEST(QuantisePlanar, AgreesWithTheGeneralCaseForALevelBody) {
+  for (const double yaw : {0.0, 1.0, -2.5, 3.1}) {
+    const RobotState planar = quantisePlanar(0.5, -1.25, yaw);
+    const RobotState general = quantise(
+        {0.5, -1.25, 0}, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
+    EXPECT_EQ(planar, general) << yaw;
+  }
+}
+
 }  // namespace
 }  // namespace swarmsim::recording
