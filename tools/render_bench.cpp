@@ -71,23 +71,25 @@ double timeRun(const std::string& file, long steps, const std::string& recording
 
 int main(int argc, char** argv) {
   const auto [file, runs, quick] = bench::parseOptions(argc, argv, "swarmsim_render_bench");
-  const long frames = quick ? 20 : 250;
+  const long steps = quick ? 20 : 250;  // and one frame more: the start
   const long run_steps = quick ? 500 : 18000;
   const auto scratch = std::filesystem::temp_directory_path() /
                        ("swarmsim_render_bench." + std::to_string(getpid()));
   std::filesystem::create_directories(scratch);
 
-  // The frames of the first `frames` steps, taken once.
-  auto sim = e1WithFortyRobots(file, frames);
+  // The frames of the first steps, taken once.
+  auto sim = e1WithFortyRobots(file, steps);
   const auto scene = recording::captureScene(*sim);
   std::vector<recording::Frame> captured;
   recording::Frame frame;
-  while (!sim->finished()) {
-    sim->step();
+  for (;;) {
     recording::captureFrame(*sim, frame);
     captured.push_back(frame);
+    if (sim->finished()) break;
+    sim->step();
   }
 
+  const long frames = static_cast<long>(captured.size());
   std::printf("%-10s %-20s %8s %10s\n", "size", "stage", "frames", "frames/s");
   for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 480}}) {
     const auto camera = std::get<scenario::CameraDefinition>(scenario::findCamera({}, "top", 40));
@@ -112,9 +114,9 @@ int main(int argc, char** argv) {
     }
     const std::string size = std::to_string(w) + "x" + std::to_string(h);
     std::printf("%-10s %-20s %8ld %10.1f\n", size.c_str(), "draw + overlay", frames,
-                frames / bench::median(draw));
+                static_cast<double>(frames) / bench::median(draw));
     std::printf("%-10s %-20s %8ld %10.1f\n", size.c_str(), "draw + H.264 encode", frames,
-                frames / bench::median(encode));
+                static_cast<double>(frames) / bench::median(encode));
     std::fflush(stdout);
   }
 

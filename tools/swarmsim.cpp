@@ -45,7 +45,8 @@ swarmsim COMMAND --help gives a command's options.
 )";
 
 const char* kVideoOptions = R"(
-video options (default: the scenario's outputs.video block, else as shown):
+video options (`run`: the scenario's outputs.video block gives the defaults,
+else, and for `render`, the ones shown):
   --camera NAME       top (default), perspective, orbit, follow:ID, or a camera
                       the scenario names under `cameras`
   --size WxH          pixels, even for videos (default 1280x720)
@@ -296,36 +297,30 @@ struct RunMedia {
 std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulation& simulation,
                                  const std::string& out) {
   const auto& definition = simulation.scenario().definition;
+  std::error_code ignored;
+  const bool out_existed = std::filesystem::exists(out, ignored);
+  const auto fail = [&](const Diagnostics& errors) -> std::optional<RunMedia> {
+    std::cerr << formatAll(errors);
+    if (!out_existed) std::filesystem::remove(out, ignored);  // only if still empty
+    return std::nullopt;
+  };
   RunMedia media;
   std::vector<recording::FrameSink*> sinks;
   const auto scene = recording::captureScene(simulation);
   const double length = definition.control_steps * definition.world.physics.control_step;
   auto request = rendering::resolveMedia(scene, definition.outputs.video, out, a.media, 0, length);
-  if (!request) {
-    std::cerr << formatAll(request.errors());
-    return std::nullopt;
-  }
-  if (request->video) {
-    if (auto ready = simulation::prepareOutputDirectory(out); !ready) {
-      std::cerr << formatAll(ready.errors());
-      return std::nullopt;
-    }
-  }
+  if (!request) return fail(request.errors());
+  if (request->video)
+    if (auto ready = simulation::prepareOutputDirectory(out); !ready) return fail(ready.errors());
   if (!request->empty()) {
     auto frames = rendering::FrameOutputs::create(scene, request->video, request->snapshots);
-    if (!frames) {
-      std::cerr << formatAll(frames.errors());
-      return std::nullopt;
-    }
+    if (!frames) return fail(frames.errors());
     media.frames = std::move(frames.value());
     sinks.push_back(media.frames.get());
   }
   if (a.record) {
     auto writer = recording::RecordingWriter::create(*a.record, scene);
-    if (!writer) {
-      std::cerr << formatAll(writer.errors());
-      return std::nullopt;
-    }
+    if (!writer) return fail(writer.errors());
     media.recording = std::move(writer.value());
     sinks.push_back(media.recording.get());
   }

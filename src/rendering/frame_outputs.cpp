@@ -30,6 +30,9 @@ Result<std::unique_ptr<FrameOutputs>> FrameOutputs::create(const recording::Scen
     outputs->encoder_ = std::move(encoder.value());
     if (auto ready = outputs->canvas(v->width, v->height); !ready) return ready.errors();
   }
+  // Renderers and fonts now, so that a missing library or font fails early.
+  for (const auto& s : outputs->snapshots_)
+    if (auto ready = outputs->canvas(s.width, s.height); !ready) return ready.errors();
   return outputs;
 }
 

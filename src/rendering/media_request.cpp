@@ -1,6 +1,10 @@
 #include "rendering/media_request.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <variant>
@@ -13,6 +17,15 @@ namespace {
 
 Diagnostic optionError(const std::string& option, const std::string& message) {
   return Diagnostic{{"command line", 0, 0, option}, message};
+}
+
+// Why a file cannot be written at `path`, checked before any simulation.
+std::optional<std::string> unwritable(const std::string& path) {
+  const auto dir = std::filesystem::path(path).parent_path();
+  const std::string folder = dir.empty() ? "." : dir.string();
+  if (access(folder.c_str(), W_OK) != 0)
+    return path + ": cannot write into " + folder + ": " + std::strerror(errno);
+  return std::nullopt;
 }
 
 std::string seconds(double s) {
@@ -53,8 +66,8 @@ Result<MediaRequest> resolveMedia(const recording::Scene& scene,
     else if (even && value % 2)
       errors.push_back(optionError(option, "a video needs an even size, got " + std::to_string(value)));
   };
-  size_ok("--width", settings.width, kMaxImageWidth, wanted);
-  size_ok("--height", settings.height, kMaxImageHeight, wanted);
+  size_ok("--size", settings.width, kMaxImageWidth, wanted);
+  size_ok("--size", settings.height, kMaxImageHeight, wanted);
   const std::string window = "frames exist from " + seconds(first) + " to " + seconds(last);
   const auto time_ok = [&](const char* option, double t) {
     if (!std::isfinite(t) || t < first - 1e-9 || t > last + 1e-9)
@@ -63,15 +76,18 @@ Result<MediaRequest> resolveMedia(const recording::Scene& scene,
   if (wanted) {
     if (!(settings.fps > 0 && settings.fps <= 240))
       errors.push_back(optionError("--fps", "must be in (0, 240]"));
-    if (!(settings.speed > 0 && std::isfinite(settings.speed)))
-      errors.push_back(optionError("--speed", "must be a positive number of simulated seconds per video second"));
+    if (!(settings.speed > 0 && settings.speed <= 1e6))
+      errors.push_back(optionError("--speed", "must be in (0, 1e6] simulated seconds per video second"));
     if (choices.from || settings.from > 0) time_ok("--from", settings.from);
     if (settings.to >= 0) {
       time_ok("--to", settings.to);
       if (settings.to <= settings.from) errors.push_back(optionError("--to", "must be after --from"));
     }
   }
-  for (const auto& still : choices.snapshots) time_ok("--snapshot", still.time);
+  for (const auto& still : choices.snapshots) {
+    time_ok("--snapshot", still.time);
+    if (auto problem = unwritable(still.path)) errors.push_back(optionError("--snapshot", *problem));
+  }
   if (!errors.empty()) return errors;
 
   MediaRequest request;

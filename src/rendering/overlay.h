@@ -10,7 +10,7 @@
 
 namespace swarmsim::rendering {
 
-// The lines an overlay shows for a frame, e.g. "time 0:01:30", "storers: 4".
+// The lines an overlay shows for a frame, e.g. "time 0:01:30.0", "storers: 4".
 std::vector<std::string> overlayLines(const recording::Scene& scene, const recording::Frame& frame);
 
 class Overlay {

@@ -39,11 +39,11 @@ struct CameraDefinition {
   std::string name;
   Kind kind = Kind::top_down;
   world::Vec3 position{0, 0, 2};  // m, perspective
-  world::Vec3 target{0, 0, 0};    // m, perspective; orbit: its centre
+  world::Vec3 target{0, 0, 0};    // m, perspective; orbit: its centre (default: the arena's)
   double fov = 50;                // degrees, vertical; all but top_down
   long robot = 0;                 // follow: the robot's id
   double distance = 1.0;          // m, follow: behind the robot; orbit: radius
-  double height = 0.8;            // m, follow and orbit: above the floor
+  double height = 0.8;            // m, follow: above the floor; orbit: above its target
   double period = 120;            // s of simulated time per orbit turn; 0 = still
   double azimuth = -60;           // degrees, orbit: where it starts, from +x
   bool fit_arena = false;         // orbit: target, distance and height frame the arena

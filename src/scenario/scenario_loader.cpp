@@ -173,10 +173,16 @@ void readGroups(Reader& r, const Field& f, const GroupContext& context,
   }
 }
 
-void readCameras(Reader& r, const Field& f, long robot_count,
+void readCameras(Reader& r, const Field& f, const world::Polygon& arena, long robot_count,
                  std::vector<CameraDefinition>& cameras) {
   using Kind = CameraDefinition::Kind;
   if (!r.map(f)) return;
+  // Where an orbit circles unless told: over the middle of the arena.
+  world::Vec3 arena_centre{0, 0, 0};
+  if (!arena.points.empty()) {
+    const world::Box2 bounds = arena.bounds();
+    arena_centre.head<2>() = (bounds.min + bounds.max) / 2;
+  }
   for (const auto& [key, item] : f.entries()) {
     CameraDefinition c;
     if (!r.read(key, c.name)) continue;
@@ -210,8 +216,11 @@ void readCameras(Reader& r, const Field& f, long robot_count,
     c.fit_arena = c.kind == Kind::orbit && !item["target"].present() &&
                   !item["distance"].present() && !item["height"].present();
     r.read(item["position"], c.position);
+    if (c.kind == Kind::orbit) c.target = arena_centre;
     r.read(item["target"], c.target);
     r.read(item["fov"], c.fov, {1, 170});
+    if (c.kind == Kind::follow && robot_count == 0)
+      r.error(item, "a follow camera needs a robot, and the scenario has none");
     r.read(item["robot"], c.robot, {0, static_cast<double>(std::max(0L, robot_count - 1))});
     r.read(item["distance"], c.distance, Range::positive(1000));
     r.read(item["height"], c.height, {0, 1000});
@@ -256,8 +265,9 @@ void readVideo(Reader& r, const Field& f, const ScenarioDefinition& s, VideoDefi
   if (!r.map(f, {"file", "camera", "width", "height", "fps", "speed", "from", "to"}, {})) return;
   video.where = r.where(f);
   r.read(f["file"], video.file);
-  for (const auto& [key, value] : {std::pair{"width", &video.width}, {"height", &video.height}})
-    if (r.read(f[key], *value, {16, 7680}) && *value % 2)
+  for (const auto& [key, value, max] :
+       {std::tuple{"width", &video.width, 7680.0}, {"height", &video.height, 4320.0}})
+    if (r.read(f[key], *value, {16, max}) && *value % 2)
       r.error(f[key], "must be even (H.264 halves the colour resolution)");
   r.read(f["fps"], video.fps, Range::positive(240));
   r.read(f["speed"], video.speed, Range::positive(1e6));
@@ -298,7 +308,7 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
       s.world.arena.outline, fs::path(s.file).parent_path(), options.model_path,
       options.controllers ? *options.controllers : behaviours::builtinControllers()};
   readGroups(r, doc["robots"], context, s.groups);
-  readCameras(r, doc["cameras"], s.robotCount(), s.cameras);
+  readCameras(r, doc["cameras"], s.world.arena.outline, s.robotCount(), s.cameras);
   readOverlay(r, doc["overlay"], s.overlay);
   readOutputs(r, doc["outputs"], s);
 }

@@ -13,6 +13,10 @@ using testing::load;
 using testing::loadValid;
 using Kind = CameraDefinition::Kind;
 
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  return text.replace(text.find(from), from.size(), to);
+}
+
 TEST(Views, CamerasAreReadWithTheirTypesAndNames) {
   const auto s = loadValid(kMinimal + R"(cameras:
   corner: {type: perspective, position: [-1, -1, 2], target: [1, 0.5, 0], fov: 40}
@@ -28,6 +32,8 @@ TEST(Views, CamerasAreReadWithTheirTypesAndNames) {
   EXPECT_EQ(s.cameras[1].robot, 2);
   EXPECT_TRUE(s.cameras[2].fit_arena);   // nothing says where: it frames the arena
   EXPECT_FALSE(s.cameras[3].fit_arena);  // a height was given
+  EXPECT_DOUBLE_EQ(s.cameras[3].target.x(), 1);    // but it still circles the arena's middle
+  EXPECT_DOUBLE_EQ(s.cameras[3].target.y(), 0.5);
 }
 
 TEST(Views, CameraErrorsAreLocated) {
@@ -41,6 +47,9 @@ TEST(Views, CameraErrorsAreLocated) {
                        "cameras.c.fov", "does not apply to this camera type"));
   EXPECT_TRUE(hasError(load(kMinimal + "cameras:\n  c: {type: perspective}\n"), 11, 6, "cameras.c",
                        "needs 'position'"));
+  EXPECT_TRUE(hasError(load(replaced(kMinimal, "count: 3", "count: 0") +
+                            "cameras:\n  c: {type: follow, robot: 0}\n"),
+                       11, 6, "cameras.c", "the scenario has none"));
 }
 
 TEST(Views, OverlayDefaultsToEverySubtaskAndDelivered) {

@@ -139,6 +139,11 @@ TEST(MediaCliRun, BadVideoOptionsStopTheRunBeforeItStarts) {
   EXPECT_EQ(swarmsim("render").status, 2);
   EXPECT_EQ(swarmsim("render x.rec").status, 2);  // nothing to render
   EXPECT_EQ(swarmsim("run " + kShort + " --snapshot soon:a.png").status, 2);
+  // An unwritable still is found before the run, and leaves no empty folder.
+  const auto still = swarmsim("run " + kShort + " --snapshot 10:/nonexistent/a.png --out " + out.string());
+  EXPECT_EQ(still.status, 2);
+  EXPECT_NE(still.output.find("/nonexistent/a.png: cannot write"), std::string::npos) << still.output;
+  EXPECT_FALSE(fs::exists(out));
   fs::remove_all(out);
 }
 
