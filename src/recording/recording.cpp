@@ -10,6 +10,8 @@
 #include <fstream>
 #include <limits>
 
+#include "common/fnv1a.h"
+
 namespace swarmsim::recording {
 
 namespace {
@@ -26,14 +28,6 @@ constexpr std::uint8_t kDeltaTag = 'D';
 constexpr std::size_t kMaxTable = std::size_t{1} << 24;
 constexpr std::size_t kMaxRobots = std::size_t{1} << 20;
 constexpr std::size_t kMaxSubtasks = std::numeric_limits<std::int16_t>::max();
-
-constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
-constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-
-std::uint64_t fnv1a(std::uint64_t state, std::span<const std::uint8_t> bytes) {
-  for (const std::uint8_t b : bytes) state = (state ^ b) * kFnvPrime;
-  return state;
-}
 
 std::uint64_t zigzag(std::int64_t v) {
   return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);

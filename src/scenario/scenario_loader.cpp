@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "behaviours/builtin_controllers.h"
+#include "common/fnv1a.h"
 #include "scenario/cameras.h"
 #include "scenario/parameters.h"
 #include "scenario/regions.h"
@@ -321,12 +322,6 @@ std::string resolvedYaml(YAML::Node document, const ScenarioDefinition& s) {
   YAML::Emitter out;
   out << document;
   return out.c_str();
-}
-
-std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
-  return hash;
 }
 
 Result<ScenarioDefinition> load(const std::string& text, const std::string& file,
