@@ -1,5 +1,5 @@
 add_executable(swarmsim swarmsim.cpp)
-target_link_libraries(swarmsim PRIVATE swarmsim_rendering)
+target_link_libraries(swarmsim PRIVATE swarmsim_rendering swarmsim_experiment)
 target_compile_definitions(swarmsim PRIVATE SWARMSIM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/urdf")
 
 add_executable(swarmsim_bench bench.cpp)

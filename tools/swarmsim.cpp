@@ -17,6 +17,7 @@
 #include "behaviours/builtin_controllers.h"
 #include "robots/device.h"
 #include "scenario/scenario_loader.h"
+#include "experiment/sweep_runner.h"
 #include "recording/capture.h"
 #include "recording/recording.h"
 #include "rendering/frame_outputs.h"
@@ -37,6 +38,7 @@ const std::string kUsage = R"(usage: swarmsim COMMAND [ARGS]
 commands:
   run SCENARIO       run a scenario headless and write its results (and videos)
   render RECORDING   render a recorded run again: video or stills
+  sweep SWEEP        run a sweep file's runs in parallel (resumable)
   validate SCENARIO  check a scenario (and its models) without running it
   list               robot models, sensors, actuators and controllers
   help [COMMAND]     this text, or a command's
@@ -82,6 +84,23 @@ const std::string kRenderUsage = std::string(R"(usage: swarmsim render RECORDING
 Renders a recording made with `swarmsim run --record` again, with any
 camera, size, speed or time window, without simulating.
 )") + kVideoOptions;
+const std::string kSweepUsage = R"(usage: swarmsim sweep SWEEP [--jobs N] [--out DIR] [--extend] [--retry-failed] [--quiet]
+
+Runs every run of SWEEP (scenarios x parameter grid x repetitions), N at a
+time (default: one per core), each in its own process, into
+DIR/runs/SCENARIO/PARAMETERS/rep-NNN/ (DIR defaults to the sweep's `out`).
+Finished runs are kept: the same command again resumes where it stopped.
+DIR/index.csv lists every run with its seed, status and key metrics.
+
+  --jobs N        runs at a time
+  --out DIR       the sweep folder
+  --extend        add this sweep's runs to a folder made by a different sweep file
+  --retry-failed  run failed runs again (by default they stay failed)
+  --quiet         no progress display
+
+Exit status: 0 all runs done, 1 some failed, 2 bad input, 130 interrupted.
+)";
+
 const std::string kValidateUsage = R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
 
 Loads SCENARIO, its robot models and controllers, and places its robots;
@@ -103,6 +122,8 @@ struct Arguments {
   std::string out;
   std::optional<std::string> record;
   rendering::MediaChoices media;
+  int jobs = 0;
+  bool extend = false, retry_failed = false;
   bool quiet = false;
   bool help = false;
 };
@@ -115,6 +136,7 @@ struct Arguments {
 const std::string& usageOf(const std::string& command) {
   if (command == "run") return kRunUsage;
   if (command == "render") return kRenderUsage;
+  if (command == "sweep") return kSweepUsage;
   if (command == "validate") return kValidateUsage;
   if (command == "list") return kListUsage;
   return kUsage;
@@ -174,8 +196,8 @@ Arguments parseArguments(int argc, char** argv) {
     return a;
   }
   if (a.command == "--version") return a;
-  if (a.command != "run" && a.command != "render" && a.command != "validate" &&
-      a.command != "list")
+  if (a.command != "run" && a.command != "render" && a.command != "sweep" &&
+      a.command != "validate" && a.command != "list")
     badUsage("unknown command '" + a.command + "'", kUsage);
   const std::string& usage = usageOf(a.command);
   const bool takes_scenario = a.command == "run" || a.command == "validate";
@@ -199,15 +221,24 @@ Arguments parseArguments(int argc, char** argv) {
       const auto seed = parseInteger(text);
       if (!seed || *seed < 0) badUsage("--seed expects a non-negative integer, got '" + text + "'", usage);
       a.seed = static_cast<std::uint64_t>(*seed);
-    } else if (a.command == "run" && arg == "--out") {
+    } else if (a.command == "sweep" && arg == "--jobs") {
+      const std::string text = value();
+      const auto jobs = parseInteger(text);
+      if (!jobs || *jobs < 1 || *jobs > 4096) badUsage("--jobs expects 1 to 4096, got '" + text + "'", usage);
+      a.jobs = static_cast<int>(*jobs);
+    } else if (a.command == "sweep" && arg == "--extend") {
+      a.extend = true;
+    } else if (a.command == "sweep" && arg == "--retry-failed") {
+      a.retry_failed = true;
+    } else if ((a.command == "run" || a.command == "sweep") && arg == "--out") {
       a.out = value();
     } else if (a.command == "run" && arg == "--record") {
       a.record = value();
     } else if (a.command == "run" && arg == "--no-video") {
       a.media.no_video = true;
-    } else if (makes_media && arg == "--quiet") {
+    } else if ((makes_media || a.command == "sweep") && arg == "--quiet") {
       a.quiet = true;
-    } else if ((takes_scenario || a.command == "render") && !arg.starts_with("-") &&
+    } else if ((takes_scenario || a.command == "render" || a.command == "sweep") && !arg.starts_with("-") &&
                a.scenario.empty()) {
       a.scenario = arg;
     } else if (!makes_media || !parseMediaOption(arg, value, a.media, usage)) {
@@ -219,20 +250,8 @@ Arguments parseArguments(int argc, char** argv) {
   if (a.command == "render" && !a.help && !a.media.video && a.media.snapshots.empty())
     badUsage("nothing to render: give --video FILE or --snapshot TIME:FILE", usage);
   if (takes_scenario && a.scenario.empty() && !a.help) badUsage("no scenario file given", usage);
+  if (a.command == "sweep" && a.scenario.empty() && !a.help) badUsage("no sweep file given", usage);
   return a;
-}
-
-std::vector<std::string> modelPath() {
-  std::vector<std::string> path;
-  if (const char* env = std::getenv("SWARMSIM_MODEL_PATH")) {
-    std::string all = env;
-    for (std::size_t start = 0; start <= all.size();) {
-      const auto end = std::min(all.find(':', start), all.size());
-      if (end > start) path.push_back(all.substr(start, end - start));
-      start = end + 1;
-    }
-  }
-  return path;
 }
 
 // Loads, checks and builds the run (models, controllers, robot placement):
@@ -241,7 +260,7 @@ std::unique_ptr<simulation::Simulation> build(const Arguments& a) {
   scenario::LoadOptions options;
   options.parameters = a.parameters;
   options.seed = a.seed;
-  options.model_path = modelPath();
+  options.model_path = scenario::modelPathFromEnvironment();
   auto definition = scenario::loadScenario(a.scenario, options);
   if (!definition) {
     std::cerr << formatAll(definition.errors());
@@ -409,6 +428,55 @@ int render(const Arguments& a) {
   return kOk;
 }
 
+std::string duration(double seconds) {
+  char text[32];
+  const long s = std::lround(seconds);
+  if (s >= 3600)
+    std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, s / 60 % 60);
+  else
+    std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  return text;
+}
+
+int sweep(const Arguments& a) {
+  auto definition = experiment::loadSweep(a.scenario);
+  if (!definition) {
+    std::cerr << formatAll(definition.errors());
+    return kBadInput;
+  }
+  experiment::SweepOptions options;
+  options.out = !a.out.empty() ? a.out : !definition->out.empty() ? definition->out
+                                                                  : "results/" + definition->name;
+  options.jobs = a.jobs;
+  options.extend = a.extend;
+  options.retry_failed = a.retry_failed;
+  const bool show = !a.quiet && isatty(STDERR_FILENO);
+  options.progress = [&](const experiment::SweepProgress& p) {
+    if (!show) return;
+    const long finished = p.done + p.failed;
+    const long fresh = finished - p.skipped;
+    const long remaining = p.total - finished;
+    const double eta = fresh > 0 ? p.elapsed / fresh * remaining : 0;
+    const int filled = static_cast<int>(30.0 * finished / std::max(1L, p.total));
+    std::fprintf(stderr, "\r[%-30s] %ld/%ld done, %ld failed, %ld running, %ld left, %s elapsed, ETA %s ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(), p.done, p.total,
+                 p.failed, p.running, remaining, duration(p.elapsed).c_str(),
+                 fresh > 0 ? duration(eta).c_str() : "?");
+  };
+  const auto summary = experiment::runSweep(*definition, options);
+  if (show) std::fputc('\n', stderr);
+  if (!summary) {
+    std::cerr << formatAll(summary.errors());
+    return kBadInput;
+  }
+  if (!a.quiet)
+    std::fprintf(stderr, "%s: %ld runs, %ld done (%ld from before), %ld failed%s; index in %s/index.csv\n",
+                 definition->name.c_str(), summary->total, summary->done, summary->skipped,
+                 summary->failed, summary->interrupted ? ", interrupted" : "", options.out.c_str());
+  if (summary->interrupted) return 130;
+  return summary->failed > 0 ? kRunFailed : kOk;
+}
+
 int validate(const Arguments& a) {
   const auto simulation = build(a);
   if (!simulation) return kBadInput;
@@ -432,7 +500,7 @@ void listTypes(const char* heading, const R& registry) {
 
 int list() {
   std::cout << "robot models:\n";
-  auto dirs = modelPath();
+  auto dirs = scenario::modelPathFromEnvironment();
   dirs.push_back(SWARMSIM_MODEL_DIR);
   for (const auto& dir : dirs) {
     std::error_code error;
@@ -463,6 +531,7 @@ int main(int argc, char** argv) {
   }
   if (a.command == "run") return run(a);
   if (a.command == "render") return render(a);
+  if (a.command == "sweep") return sweep(a);
   if (a.command == "validate") return validate(a);
   return list();
 }

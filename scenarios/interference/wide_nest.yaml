@@ -7,8 +7,9 @@ parameters:
   robots: 10               # N
   strategy: partitioned    # partitioned | non_partitioned (theta = 0)
   level_of_detail: kinematic
+  control_steps: 18000     # one simulated hour at 0.2 s a step
 seed: 1
-control_steps: 18000       # one simulated hour
+control_steps: ${control_steps}
 sensor_noise: 0.1
 physics:
   control_step: 0.2

@@ -352,6 +352,19 @@ Result<ScenarioDefinition> load(const std::string& text, const std::string& file
 
 }  // namespace
 
+std::vector<std::string> modelPathFromEnvironment() {
+  std::vector<std::string> path;
+  if (const char* env = std::getenv("SWARMSIM_MODEL_PATH")) {
+    const std::string all = env;
+    for (std::size_t start = 0; start <= all.size();) {
+      const auto end = std::min(all.find(':', start), all.size());
+      if (end > start) path.push_back(all.substr(start, end - start));
+      start = end + 1;
+    }
+  }
+  return path;
+}
+
 Result<ScenarioDefinition> loadScenarioText(const std::string& text, const std::string& file,
                                             const LoadOptions& options) {
   try {

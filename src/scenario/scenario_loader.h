@@ -20,6 +20,9 @@ struct LoadOptions {
   const ControllerRegistry* controllers = nullptr;
 };
 
+// The directories in SWARMSIM_MODEL_PATH (colon-separated), in order.
+std::vector<std::string> modelPathFromEnvironment();
+
 // Parses and validates a scenario file strictly: unknown keys, wrong types,
 // out-of-range values, undefined parameters and unknown controller names are
 // errors located at file, line, column and key path.

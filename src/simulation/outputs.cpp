@@ -34,20 +34,6 @@ std::string quoted(std::string_view text) {
   return out + "\"";
 }
 
-Result<bool> writeAtomically(const fs::path& path, const std::string& text) {
-  const fs::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) return fileError(path.string(), "cannot write file");
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) return fileError(path.string(), "cannot rename into place: " + error.message());
-  return true;
-}
-
 std::string interferenceCsv(const InterferenceMap& map) {
   std::ostringstream out;
   out << "column,row,x,y,count\n";
@@ -62,6 +48,20 @@ std::string interferenceCsv(const InterferenceMap& map) {
 }
 
 }  // namespace
+
+Result<bool> writeAtomically(const std::string& path, const std::string& text) {
+  const fs::path temporary = path + ".partial";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) return fileError(path, "cannot write file");
+  }
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if (error) return fileError(path, "cannot rename into place: " + error.message());
+  return true;
+}
 
 std::string metricsJson(const Simulation& simulation) {
   const auto& definition = simulation.scenario().definition;
@@ -134,7 +134,7 @@ Result<bool> writeRunOutputs(const Simulation& simulation, const std::string& di
     files.push_back({"interference_map.csv", interferenceCsv(simulation.metrics().interferenceMap())});
   files.push_back({"metrics.json", metricsJson(simulation)});
   for (const auto& file : files)
-    if (auto written = writeAtomically(dir / file.name, file.text); !written) return written;
+    if (auto written = writeAtomically((dir / file.name).string(), file.text); !written) return written;
   return true;
 }
 

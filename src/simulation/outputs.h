@@ -16,6 +16,9 @@ Result<bool> prepareOutputDirectory(const std::string& directory);
 // metrics.json, timeseries.csv, interference_map.csv, scenario.resolved.yaml.
 Result<bool> writeRunOutputs(const Simulation& simulation, const std::string& directory);
 
+// Writes `text` to path + ".partial" and renames it to `path`.
+Result<bool> writeAtomically(const std::string& path, const std::string& text);
+
 // The metrics.json text (deterministic: same run, same bytes).
 std::string metricsJson(const Simulation& simulation);
 std::string timeseriesCsv(const Simulation& simulation);

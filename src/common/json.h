@@ -1,0 +1,31 @@
+#pragma once
+// A small JSON reader for the files swarmsim writes itself (metrics.json,
+// sweep manifests), so that sweeps and reports can check and read them.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace swarmsim {
+
+struct Json {
+  enum class Type { null, boolean, number, string, array, object };
+  Type type = Type::null;
+  bool boolean = false;
+  double number = 0;
+  std::string text;  // Type::string, and the literal of a Type::number
+  std::vector<Json> items;
+  std::vector<std::pair<std::string, Json>> members;
+
+  const Json* find(std::string_view key) const;  // of an object; nullptr when absent
+};
+
+// The document, or why it is not one (with the byte offset).
+struct JsonParse {
+  std::optional<Json> value;
+  std::string error;
+};
+JsonParse parseJson(std::string_view text);
+
+}  // namespace swarmsim

@@ -1,0 +1,111 @@
+#include "experiment/run_index.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/json.h"
+#include "simulation/outputs.h"
+
+namespace swarmsim::experiment {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& file, bool& found) {
+  std::ifstream in(file, std::ios::binary);
+  found = static_cast<bool>(in);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// CSV fields with a comma, quote or line break are quoted.
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+}  // namespace
+
+const char* statusName(RunRecord::Status status) {
+  switch (status) {
+    case RunRecord::Status::done: return "done";
+    case RunRecord::Status::failed: return "failed";
+    case RunRecord::Status::missing: return "missing";
+    case RunRecord::Status::corrupt: return "corrupt";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& indexedMetrics() {
+  static const std::vector<std::string> names{"robots",          "prey_delivered",
+                                              "individual_efficiency", "prey_passed",
+                                              "interference_steps", "partition_steps",
+                                              "strategy_cost"};
+  return names;
+}
+
+std::string runFolder(const std::string& sweep_folder, const RunSpec& run) {
+  return (fs::path(sweep_folder) / "runs" / run.id).string();
+}
+
+RunRecord readRun(const RunSpec& run, const std::string& folder) {
+  RunRecord record;
+  bool found = false;
+  const std::string metrics = slurp(fs::path(folder) / "metrics.json", found);
+  if (found) {
+    const auto parsed = parseJson(metrics);
+    const Json* seed = parsed.value ? parsed.value->find("seed") : nullptr;
+    if (!parsed.value) {
+      record.status = RunRecord::Status::corrupt;
+      record.message = "metrics.json is not valid JSON (" + parsed.error + ")";
+    } else if (!seed || seed->text != std::to_string(run.seed)) {
+      record.status = RunRecord::Status::corrupt;
+      record.message = "metrics.json is of another run (seed " + (seed ? seed->text : "missing") +
+                       ", expected " + std::to_string(run.seed) + ")";
+    } else {
+      record.status = RunRecord::Status::done;
+      for (const auto& [name, value] : parsed.value->members)
+        if (value.type == Json::Type::number) record.metrics[name] = value.number;
+    }
+    return record;
+  }
+  const std::string failure = slurp(fs::path(folder) / "failure.json", found);
+  if (found) {
+    const auto parsed = parseJson(failure);
+    const Json* reason = parsed.value ? parsed.value->find("reason") : nullptr;
+    record.status = RunRecord::Status::failed;
+    record.message = reason ? reason->text : "failure.json unreadable";
+  }
+  return record;
+}
+
+Result<bool> writeIndex(const SweepDefinition& sweep, const std::vector<RunSpec>& runs,
+                        const std::vector<RunRecord>& records, const std::string& sweep_folder) {
+  std::ostringstream csv;
+  csv << "run,scenario";
+  for (const auto& axis : sweep.grid) csv << "," << csvField("param_" + axis.parameter);
+  csv << ",repetition,seed,status";
+  for (const auto& m : indexedMetrics()) csv << "," << m;
+  csv << ",message\n";
+  csv.precision(17);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& run = runs[i];
+    const auto& record = records[i];
+    csv << csvField(run.id) << "," << csvField(run.scenario->name);
+    for (const auto& [name, value] : run.grid_point) csv << "," << csvField(value);
+    csv << "," << run.repetition << "," << run.seed << "," << statusName(record.status);
+    for (const auto& m : indexedMetrics()) {
+      csv << ",";
+      if (const auto found = record.metrics.find(m); found != record.metrics.end()) csv << found->second;
+    }
+    csv << "," << csvField(record.message) << "\n";
+  }
+  return simulation::writeAtomically((fs::path(sweep_folder) / "index.csv").string(), csv.str());
+}
+
+}  // namespace swarmsim::experiment

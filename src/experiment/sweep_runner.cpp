@@ -1,0 +1,270 @@
+#include "experiment/sweep_runner.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "common/fnv1a.h"
+#include "common/json.h"
+#include "scenario/scenario_loader.h"
+#include "simulation/outputs.h"
+#include "simulation/run.h"
+#include "swarmsim/version.h"
+
+namespace swarmsim::experiment {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+volatile sig_atomic_t stop_requested = 0;
+extern "C" void requestStop(int) { stop_requested = 1; }
+
+std::string hex(std::uint64_t v) {
+  char text[20];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\u%04x", c);
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// The folder's manifest says which sweep it holds; another sweep's folder
+// is refused unless the user extends it on purpose.
+Result<bool> claimFolder(const SweepDefinition& sweep, const SweepOptions& options) {
+  const fs::path manifest = fs::path(options.out) / "sweep.json";
+  std::error_code error;
+  if (fs::exists(manifest, error)) {
+    std::ifstream in(manifest);
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto parsed = parseJson(text.str());
+    const Json* hash = parsed.value ? parsed.value->find("hash") : nullptr;
+    if (!hash) return fileError(manifest.string(), "not a sweep manifest: " + parsed.error);
+    if (hash->text != hex(sweep.hash) && !options.extend)
+      return fileError(options.out, "holds the results of a different sweep (" +
+                                        (parsed.value->find("file") ? parsed.value->find("file")->text : "?") +
+                                        "); use another --out, or --extend to add this sweep's runs to it");
+  } else if (fs::exists(options.out, error) && !fs::is_empty(options.out, error)) {
+    return fileError(options.out, "is not empty and holds no sweep (no sweep.json); choose another --out");
+  }
+  fs::create_directories(fs::path(options.out) / "runs", error);
+  if (error) return fileError(options.out, "cannot create the sweep folder: " + error.message());
+  if (auto copied = simulation::writeAtomically((fs::path(options.out) / "sweep.yaml").string(), sweep.text); !copied)
+    return copied;
+  std::ostringstream json;
+  json << "{\n  \"name\": " << jsonString(sweep.name) << ",\n  \"file\": " << jsonString(sweep.file)
+       << ",\n  \"hash\": \"" << hex(sweep.hash) << "\",\n  \"runs\": " << sweep.runs().size()
+       << ",\n  \"swarmsim_version\": \"" << kVersion << "\"\n}\n";
+  return simulation::writeAtomically(manifest.string(), json.str());
+}
+
+std::string describeExit(int status, double limit, bool timed_out) {
+  if (timed_out) {
+    std::ostringstream out;
+    out << "time limit of " << limit << " s exceeded";
+    return out.str();
+  }
+  if (WIFSIGNALED(status))
+    return std::string("crashed: signal ") + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + ")";
+  return "exit status " + std::to_string(WEXITSTATUS(status));
+}
+
+// The last lines a run printed: what it said went wrong.
+std::string logTail(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  std::vector<std::string> lines;
+  while (std::getline(in, line))
+    if (!line.empty()) lines.push_back(line);
+  for (std::size_t i = lines.size() > 3 ? lines.size() - 3 : 0; i < lines.size(); ++i)
+    last += (last.empty() ? "" : " / ") + lines[i];
+  return last;
+}
+
+struct Child {
+  pid_t pid;
+  std::size_t run;
+  Clock::time_point started;
+  bool timed_out = false;
+};
+
+// In the child: never returns.
+[[noreturn]] void childMain(const RunSpec& run, const std::string& folder,
+                            const ControllerRegistry* controllers) {
+  prctl(PR_SET_PDEATHSIG, SIGKILL);  // an orphan must not race a resumed sweep
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+  std::error_code ignored;
+  fs::remove_all(folder, ignored);
+  fs::create_directories(folder, ignored);
+  const int log = open((fs::path(folder) / "log.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (log >= 0) {
+    dup2(log, STDOUT_FILENO);
+    dup2(log, STDERR_FILENO);
+    close(log);
+  }
+  int code = 0;
+  try {
+    const auto done = runOne(run, folder, controllers);
+    if (!done) {
+      std::cerr << formatAll(done.errors());
+      code = 1;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "exception: " << e.what() << "\n";
+    code = 3;
+  }
+  std::cerr.flush();
+  std::_Exit(code);
+}
+
+}  // namespace
+
+Result<bool> runOne(const RunSpec& run, const std::string& folder,
+                    const ControllerRegistry* controllers) {
+  scenario::LoadOptions options;
+  options.controllers = controllers;
+  options.parameters = run.parameters;
+  options.seed = run.seed;
+  options.model_path = scenario::modelPathFromEnvironment();
+  auto definition = scenario::loadScenario(run.scenario->file, options);
+  if (!definition) return definition.errors();
+  auto prepared = controllers ? simulation::prepare(std::move(definition.value()), *controllers)
+                              : simulation::prepare(std::move(definition.value()));
+  if (!prepared) return prepared.errors();
+  auto built = simulation::Simulation::create(prepared.value());
+  if (!built) return built.errors();
+  simulation::RunOptions run_options;
+  run_options.output_directory = folder;
+  return simulation::runToEnd(*built.value(), run_options);
+}
+
+Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& options) {
+  if (auto claimed = claimFolder(sweep, options); !claimed) return claimed.errors();
+  const auto runs = sweep.runs();
+  std::vector<RunRecord> records(runs.size());
+  std::vector<std::size_t> pending;
+  SweepSummary summary;
+  summary.total = static_cast<long>(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    records[i] = readRun(runs[i], runFolder(options.out, runs[i]));
+    const auto status = records[i].status;
+    if (status == RunRecord::Status::done || (status == RunRecord::Status::failed && !options.retry_failed)) {
+      ++summary.skipped;
+      (status == RunRecord::Status::done ? summary.done : summary.failed) += 1;
+    } else {
+      pending.push_back(i);
+    }
+  }
+  const int jobs = options.jobs > 0 ? options.jobs
+                                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  stop_requested = 0;
+  struct sigaction action {}, old_int {}, old_term {};
+  action.sa_handler = requestStop;
+  sigaction(SIGINT, &action, &old_int);
+  sigaction(SIGTERM, &action, &old_term);
+
+  const auto start = Clock::now();
+  std::vector<Child> children;
+  std::size_t next = 0;
+  const auto report = [&]() {
+    if (!options.progress) return;
+    SweepProgress p;
+    p.total = summary.total;
+    p.done = summary.done;
+    p.failed = summary.failed;
+    p.skipped = summary.skipped;
+    p.running = static_cast<long>(children.size());
+    p.elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    options.progress(p);
+  };
+  auto last_report = Clock::now() - std::chrono::seconds(1);
+  while ((next < pending.size() || !children.empty()) && !stop_requested) {
+    while (next < pending.size() && static_cast<int>(children.size()) < jobs) {
+      const std::size_t i = pending[next++];
+      const std::string folder = runFolder(options.out, runs[i]);
+      std::cout.flush();
+      std::cerr.flush();
+      const pid_t pid = fork();
+      if (pid == 0) childMain(runs[i], folder, options.controllers);
+      if (pid < 0) return fileError(options.out, std::string("cannot start a run: ") + std::strerror(errno));
+      children.push_back({pid, i, Clock::now()});
+    }
+    int status = 0;
+    const pid_t ended = waitpid(-1, &status, WNOHANG);
+    if (ended > 0) {
+      const auto child = std::find_if(children.begin(), children.end(),
+                                      [&](const Child& c) { return c.pid == ended; });
+      if (child == children.end()) continue;
+      const std::size_t i = child->run;
+      const std::string folder = runFolder(options.out, runs[i]);
+      records[i] = readRun(runs[i], folder);
+      if (records[i].status == RunRecord::Status::done) {
+        ++summary.done;
+      } else if (!stop_requested) {
+        const std::string reason = describeExit(status, sweep.time_limit, child->timed_out);
+        const std::string tail = logTail(fs::path(folder) / "log.txt");
+        records[i].status = RunRecord::Status::failed;
+        records[i].message = reason + (tail.empty() ? "" : ": " + tail);
+        std::ostringstream json;
+        json << "{\n  \"run\": " << jsonString(runs[i].id) << ",\n  \"seed\": " << runs[i].seed
+             << ",\n  \"reason\": " << jsonString(records[i].message) << "\n}\n";
+        simulation::writeAtomically((fs::path(folder) / "failure.json").string(), json.str());
+        ++summary.failed;
+      }
+      children.erase(child);
+      continue;
+    }
+    const auto now = Clock::now();
+    for (auto& c : children)
+      if (sweep.time_limit > 0 && !c.timed_out &&
+          std::chrono::duration<double>(now - c.started).count() > sweep.time_limit) {
+        kill(c.pid, SIGKILL);
+        c.timed_out = true;
+      }
+    if (now - last_report > std::chrono::milliseconds(200)) {
+      report();
+      last_report = now;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (stop_requested) {
+    summary.interrupted = true;
+    for (const auto& c : children) kill(c.pid, SIGKILL);
+    for (const auto& c : children) waitpid(c.pid, nullptr, 0);
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  report();
+  if (auto written = writeIndex(sweep, runs, records, options.out); !written) return written.errors();
+  return summary;
+}
+
+}  // namespace swarmsim::experiment

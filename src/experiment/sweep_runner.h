@@ -1,0 +1,45 @@
+#pragma once
+// Running a sweep on this machine: one process per run, so that a crash, an
+// exception or a runaway run fails that run alone. Every run writes its own
+// folder atomically (metrics.json last); a folder with a valid metrics.json
+// is finished and is never run again, which is what makes a sweep resumable.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/result.h"
+#include "control/registry.h"
+#include "experiment/run_index.h"
+#include "experiment/sweep.h"
+
+namespace swarmsim::experiment {
+
+struct SweepProgress {
+  long total = 0, done = 0, failed = 0, running = 0;
+  long skipped = 0;  // finished before this invocation
+  double elapsed = 0;  // s
+};
+
+struct SweepOptions {
+  std::string out;     // the sweep folder
+  int jobs = 0;        // parallel runs; 0 = one per core
+  bool extend = false;  // accept a sweep file that differs from the folder's
+  bool retry_failed = false;
+  // Where the runs' controllers come from; nullptr = every built-in one.
+  const ControllerRegistry* controllers = nullptr;
+  std::function<void(const SweepProgress&)> progress;  // a few times a second
+};
+
+struct SweepSummary {
+  long total = 0, done = 0, failed = 0, skipped = 0;
+  bool interrupted = false;  // by SIGINT or SIGTERM; the index holds what finished
+};
+
+Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& options);
+
+// One run in this process, into `folder` (created; emptied first). What a
+// sweep's child process does, and what `swarmsim run` does for an emitted job.
+Result<bool> runOne(const RunSpec& run, const std::string& folder,
+                    const ControllerRegistry* controllers = nullptr);
+
+}  // namespace swarmsim::experiment
