@@ -17,6 +17,7 @@
 #include "behaviours/builtin_controllers.h"
 #include "robots/device.h"
 #include "scenario/scenario_loader.h"
+#include "experiment/report.h"
 #include "experiment/sweep_runner.h"
 #include "recording/capture.h"
 #include "recording/recording.h"
@@ -39,6 +40,7 @@ commands:
   run SCENARIO       run a scenario headless and write its results (and videos)
   render RECORDING   render a recorded run again: video or stills
   sweep SWEEP        run a sweep file's runs in parallel (resumable)
+  report DIR         statistics and figures of a sweep folder
   validate SCENARIO  check a scenario (and its models) without running it
   list               robot models, sensors, actuators and controllers
   help [COMMAND]     this text, or a command's
@@ -101,6 +103,20 @@ DIR/index.csv lists every run with its seed, status and key metrics.
 Exit status: 0 all runs done, 1 some failed, 2 bad input, 130 interrupted.
 )";
 
+const std::string kReportUsage = R"(usage: swarmsim report DIR [--map PARAMETER=VALUE] [--no-figures]
+
+Summarises the finished runs of the sweep folder DIR into DIR/report/:
+  summary.csv   per scenario and parameter combination: runs, and for every
+                metric its mean, sd, 95 % confidence interval on the mean
+                (half-width and bounds, Student's t)
+  maps/         interference maps summed over the runs with PARAMETER=VALUE
+                (default robots=18), one per scenario and other parameters
+  figures/      PNG and SVG: P and P/N vs N with 95 % bands, strategy cost
+                C = T_int + T_part as stacked bars, the interference maps
+                (needs Debian's python3-matplotlib; without it the CSVs are
+                still written)
+)";
+
 const std::string kValidateUsage = R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
 
 Loads SCENARIO, its robot models and controllers, and places its robots;
@@ -124,6 +140,8 @@ struct Arguments {
   rendering::MediaChoices media;
   int jobs = 0;
   bool extend = false, retry_failed = false;
+  std::string map_parameter = "robots", map_value = "18";
+  bool figures = true;
   bool quiet = false;
   bool help = false;
 };
@@ -137,6 +155,7 @@ const std::string& usageOf(const std::string& command) {
   if (command == "run") return kRunUsage;
   if (command == "render") return kRenderUsage;
   if (command == "sweep") return kSweepUsage;
+  if (command == "report") return kReportUsage;
   if (command == "validate") return kValidateUsage;
   if (command == "list") return kListUsage;
   return kUsage;
@@ -197,7 +216,7 @@ Arguments parseArguments(int argc, char** argv) {
   }
   if (a.command == "--version") return a;
   if (a.command != "run" && a.command != "render" && a.command != "sweep" &&
-      a.command != "validate" && a.command != "list")
+      a.command != "report" && a.command != "validate" && a.command != "list")
     badUsage("unknown command '" + a.command + "'", kUsage);
   const std::string& usage = usageOf(a.command);
   const bool takes_scenario = a.command == "run" || a.command == "validate";
@@ -226,6 +245,15 @@ Arguments parseArguments(int argc, char** argv) {
       const auto jobs = parseInteger(text);
       if (!jobs || *jobs < 1 || *jobs > 4096) badUsage("--jobs expects 1 to 4096, got '" + text + "'", usage);
       a.jobs = static_cast<int>(*jobs);
+    } else if (a.command == "report" && arg == "--map") {
+      const std::string pair = value();
+      const auto equals = pair.find('=');
+      if (equals == std::string::npos || equals == 0)
+        badUsage("--map expects PARAMETER=VALUE, got '" + pair + "'", usage);
+      a.map_parameter = pair.substr(0, equals);
+      a.map_value = pair.substr(equals + 1);
+    } else if (a.command == "report" && arg == "--no-figures") {
+      a.figures = false;
     } else if (a.command == "sweep" && arg == "--extend") {
       a.extend = true;
     } else if (a.command == "sweep" && arg == "--retry-failed") {
@@ -238,7 +266,8 @@ Arguments parseArguments(int argc, char** argv) {
       a.media.no_video = true;
     } else if ((makes_media || a.command == "sweep") && arg == "--quiet") {
       a.quiet = true;
-    } else if ((takes_scenario || a.command == "render" || a.command == "sweep") && !arg.starts_with("-") &&
+    } else if ((takes_scenario || a.command == "render" || a.command == "sweep" ||
+                a.command == "report") && !arg.starts_with("-") &&
                a.scenario.empty()) {
       a.scenario = arg;
     } else if (!makes_media || !parseMediaOption(arg, value, a.media, usage)) {
@@ -251,6 +280,7 @@ Arguments parseArguments(int argc, char** argv) {
     badUsage("nothing to render: give --video FILE or --snapshot TIME:FILE", usage);
   if (takes_scenario && a.scenario.empty() && !a.help) badUsage("no scenario file given", usage);
   if (a.command == "sweep" && a.scenario.empty() && !a.help) badUsage("no sweep file given", usage);
+  if (a.command == "report" && a.scenario.empty() && !a.help) badUsage("no sweep folder given", usage);
   return a;
 }
 
@@ -477,6 +507,25 @@ int sweep(const Arguments& a) {
   return summary->failed > 0 ? kRunFailed : kOk;
 }
 
+int report(const Arguments& a) {
+  experiment::ReportOptions options;
+  options.folder = a.scenario;
+  options.map_parameter = a.map_parameter;
+  options.map_value = a.map_value;
+  options.figures = a.figures;
+  const auto outcome = experiment::writeReport(options);
+  if (!outcome) {
+    std::cerr << formatAll(outcome.errors());
+    return kBadInput;
+  }
+  std::fprintf(stderr, "%s: %ld runs in %ld combinations, %ld interference maps%s%s\n",
+               outcome->directory.c_str(), outcome->runs, outcome->combinations, outcome->maps,
+               outcome->figures_drawn ? ", figures in " : "",
+               outcome->figures_drawn ? (outcome->directory + "/figures").c_str() : "");
+  if (!outcome->figures_drawn) std::fprintf(stderr, "%s\n", outcome->figures_note.c_str());
+  return kOk;
+}
+
 int validate(const Arguments& a) {
   const auto simulation = build(a);
   if (!simulation) return kBadInput;
@@ -532,6 +581,7 @@ int main(int argc, char** argv) {
   if (a.command == "run") return run(a);
   if (a.command == "render") return render(a);
   if (a.command == "sweep") return sweep(a);
+  if (a.command == "report") return report(a);
   if (a.command == "validate") return validate(a);
   return list();
 }

@@ -9,6 +9,7 @@
 
 #include "common/diagnostic.h"
 #include "common/result.h"
+#include "control/registry.h"
 
 namespace swarmsim::experiment {
 
@@ -58,6 +59,9 @@ std::uint64_t runSeed(std::uint64_t base, const std::string& scenario,
 
 // Strict like scenarios; also loads each scenario to check that every grid
 // parameter is declared and every value is accepted.
-Result<SweepDefinition> loadSweep(const std::string& file);
+// `controllers`: where scenario controllers are looked up (nullptr = the
+// built-in ones).
+Result<SweepDefinition> loadSweep(const std::string& file,
+                                  const ControllerRegistry* controllers = nullptr);
 
 }  // namespace swarmsim::experiment

@@ -56,7 +56,8 @@ void readAxis(Reader& r, const Field& key, const Field& f, GridAxis& axis) {
 void checkParameter(Reader& r, const Field& key, const std::string& name,
                     const std::vector<std::pair<std::string, Field>>& values,
                     const std::vector<SweepScenario>& scenarios,
-                    const std::map<std::string, scenario::ScenarioDefinition>& defaults) {
+                    const std::map<std::string, scenario::ScenarioDefinition>& defaults,
+                    const ControllerRegistry* controllers) {
   for (const auto& s : scenarios) {
     const auto& declared = defaults.at(s.file).parameters;
     if (!declared.contains(name)) {
@@ -69,6 +70,7 @@ void checkParameter(Reader& r, const Field& key, const std::string& name,
       scenario::LoadOptions options;
       options.parameters = {{name, value}};
       options.model_path = scenario::modelPathFromEnvironment();
+      options.controllers = controllers;
       auto loaded = scenario::loadScenario(s.file, options);
       if (!loaded) {
         r.error(where, name + "=" + value + " is refused by " + s.file + ": " +
@@ -81,7 +83,7 @@ void checkParameter(Reader& r, const Field& key, const std::string& name,
 
 }  // namespace
 
-Result<SweepDefinition> loadSweep(const std::string& file) {
+Result<SweepDefinition> loadSweep(const std::string& file, const ControllerRegistry* controllers) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return fileError(file, "cannot read the sweep file");
   std::stringstream text;
@@ -117,6 +119,7 @@ Result<SweepDefinition> loadSweep(const std::string& file) {
         const auto absolute = (fs::path(sweep.file).parent_path() / path).lexically_normal().string();
         scenario::LoadOptions options;
         options.model_path = scenario::modelPathFromEnvironment();
+        options.controllers = controllers;
         auto loaded = scenario::loadScenario(absolute, options);
         if (!loaded) {
           r.error(item, "scenario " + absolute + " does not load: " + loaded.errors().front().format());
@@ -139,7 +142,8 @@ Result<SweepDefinition> loadSweep(const std::string& file) {
         const auto v = scalarValue(r, value);
         if (!v) continue;
         sweep.parameters[key.node.Scalar()] = *v;
-        checkParameter(r, key, key.node.Scalar(), {{*v, value}}, sweep.scenarios, defaults);
+        checkParameter(r, key, key.node.Scalar(), {{*v, value}}, sweep.scenarios, defaults,
+                       controllers);
       }
     if (r.map(doc["grid"])) {
       if (doc["grid"].entries().empty()) r.error(doc["grid"], "the grid is empty");
@@ -154,7 +158,7 @@ Result<SweepDefinition> loadSweep(const std::string& file) {
         for (std::size_t i = 0; i < axis.values.size(); ++i)
           checks.emplace_back(axis.values[i], i < items.size() ? items[i] : value);
         if (!axis.values.empty())
-          checkParameter(r, key, axis.parameter, checks, sweep.scenarios, defaults);
+          checkParameter(r, key, axis.parameter, checks, sweep.scenarios, defaults, controllers);
         sweep.grid.push_back(std::move(axis));
       }
     }
