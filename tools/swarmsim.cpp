@@ -341,6 +341,7 @@ struct RunMedia {
   std::unique_ptr<rendering::FrameOutputs> frames;
   std::unique_ptr<recording::RecordingWriter> recording;
   std::unique_ptr<recording::CaptureObserver> capture;
+  std::vector<std::string> files;  // what it writes
 };
 
 std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulation& simulation,
@@ -359,6 +360,14 @@ std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulatio
   const double length = definition.control_steps * definition.world.physics.control_step;
   auto request = rendering::resolveMedia(scene, definition.outputs.video, out, a.media, 0, length);
   if (!request) return fail(request.errors());
+  std::vector<std::pair<std::string, std::string>> files;
+  if (request->video) files.emplace_back("--video", request->video->path);
+  if (a.record) files.emplace_back("--record", *a.record);
+  for (const auto& still : request->snapshots) files.emplace_back("--snapshot", still.path);
+  if (const auto same = rendering::sameFiles(files); !same.empty()) return fail(same);
+  if (a.record)
+    if (auto problem = rendering::unwritable(*a.record))
+      return fail({Diagnostic{{"command line", 0, 0, "--record"}, *problem}});
   if (request->video)
     if (auto ready = simulation::prepareOutputDirectory(out); !ready) return fail(ready.errors());
   if (!request->empty()) {
@@ -374,6 +383,7 @@ std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulatio
     sinks.push_back(media.recording.get());
   }
   if (!sinks.empty()) media.capture = std::make_unique<recording::CaptureObserver>(sinks);
+  for (const auto& [option, path] : files) media.files.push_back(path);
   return media;
 }
 
@@ -394,6 +404,9 @@ int run(const Arguments& a) {
   const auto result = simulation::runToEnd(*simulation, options);
   if (!result) {
     std::cerr << formatAll(result.errors());
+    // Media of a failed run must not stand in for a finished one.
+    std::error_code ignored;
+    for (const auto& path : media->files) std::filesystem::remove(path, ignored);
     return kRunFailed;
   }
   if (!a.quiet) {
@@ -419,6 +432,13 @@ int render(const Arguments& a) {
   auto request = rendering::resolveMedia(scene, std::nullopt, "", a.media, first, last);
   if (!request) {
     std::cerr << formatAll(request.errors());
+    return kBadInput;
+  }
+  std::vector<std::pair<std::string, std::string>> files{{"the recording", a.scenario}};
+  if (request->video) files.emplace_back("--video", request->video->path);
+  for (const auto& still : request->snapshots) files.emplace_back("--snapshot", still.path);
+  if (const auto same = rendering::sameFiles(files); !same.empty()) {
+    std::cerr << formatAll(same);
     return kBadInput;
   }
   auto frames = rendering::FrameOutputs::create(scene, request->video, request->snapshots);

@@ -19,15 +19,6 @@ Diagnostic optionError(const std::string& option, const std::string& message) {
   return Diagnostic{{"command line", 0, 0, option}, message};
 }
 
-// Why a file cannot be written at `path`, checked before any simulation.
-std::optional<std::string> unwritable(const std::string& path) {
-  const auto dir = std::filesystem::path(path).parent_path();
-  const std::string folder = dir.empty() ? "." : dir.string();
-  if (access(folder.c_str(), W_OK) != 0)
-    return path + ": cannot write into " + folder + ": " + std::strerror(errno);
-  return std::nullopt;
-}
-
 std::string seconds(double s) {
   std::ostringstream out;
   out << s << " s";
@@ -35,6 +26,29 @@ std::string seconds(double s) {
 }
 
 }  // namespace
+
+std::optional<std::string> unwritable(const std::string& path) {
+  std::error_code ignored;
+  if (path.empty() || path.ends_with('/')) return "'" + path + "' is not a file name";
+  if (std::filesystem::is_directory(path, ignored)) return path + " is a folder";
+  const auto dir = std::filesystem::path(path).parent_path();
+  const std::string folder = dir.empty() ? "." : dir.string();
+  if (access(folder.c_str(), W_OK) != 0)
+    return path + ": cannot write into " + folder + ": " + std::strerror(errno);
+  return std::nullopt;
+}
+
+Diagnostics sameFiles(const std::vector<std::pair<std::string, std::string>>& files) {
+  Diagnostics errors;
+  std::error_code ignored;
+  for (std::size_t i = 0; i < files.size(); ++i)
+    for (std::size_t j = i + 1; j < files.size(); ++j)
+      if (std::filesystem::weakly_canonical(files[i].second, ignored) ==
+          std::filesystem::weakly_canonical(files[j].second, ignored))
+        errors.push_back(optionError(files[j].first, files[j].second + " is also the file of " +
+                                                         files[i].first));
+  return errors;
+}
 
 Result<MediaRequest> resolveMedia(const recording::Scene& scene,
                                   const std::optional<scenario::VideoDefinition>& scenario_video,
@@ -53,6 +67,7 @@ Result<MediaRequest> resolveMedia(const recording::Scene& scene,
   if (choices.speed) settings.speed = *choices.speed;
   if (choices.from) settings.from = *choices.from;
   if (choices.to) settings.to = *choices.to;
+  else if (settings.to > last) settings.to = last;  // the scenario's window outlasts this run
 
   const auto camera = scenario::findCamera(scene.cameras, settings.camera,
                                            static_cast<long>(scene.robots.size()));
@@ -73,16 +88,24 @@ Result<MediaRequest> resolveMedia(const recording::Scene& scene,
     if (!std::isfinite(t) || t < first - 1e-9 || t > last + 1e-9)
       errors.push_back(optionError(option, "time " + seconds(t) + " is outside the run: " + window));
   };
+  if (choices.to) time_ok("--to", *choices.to);
   if (wanted) {
-    if (!(settings.fps > 0 && settings.fps <= 240))
-      errors.push_back(optionError("--fps", "must be in (0, 240]"));
+    // The scenario's video goes into the output folder, made before the run.
+    if (choices.video)
+      if (auto problem = unwritable(path)) errors.push_back(optionError("--video", *problem));
+    if (!(settings.fps >= 0.01 && settings.fps <= 240))
+      errors.push_back(optionError("--fps", "must be in [0.01, 240]"));
     if (!(settings.speed > 0 && settings.speed <= 1e6))
       errors.push_back(optionError("--speed", "must be in (0, 1e6] simulated seconds per video second"));
     if (choices.from || settings.from > 0) time_ok("--from", settings.from);
-    if (settings.to >= 0) {
-      time_ok("--to", settings.to);
-      if (settings.to <= settings.from) errors.push_back(optionError("--to", "must be after --from"));
-    }
+    if (settings.to >= 0 && settings.to <= settings.from)
+      errors.push_back(optionError("--to", "must be after --from"));
+    const double shown = (settings.to >= 0 ? settings.to : last) - settings.from;
+    if (settings.speed > 0 && shown * settings.fps / settings.speed > kMaxVideoFrames)
+      errors.push_back(optionError("--speed", "this would make " +
+                                                  std::to_string(static_cast<long long>(shown * settings.fps / settings.speed)) +
+                                                  " video frames, more than " + std::to_string(kMaxVideoFrames) +
+                                                  ": raise --speed or shorten --from/--to"));
   }
   for (const auto& still : choices.snapshots) {
     time_ok("--snapshot", still.time);

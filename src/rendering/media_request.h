@@ -12,6 +12,17 @@
 
 namespace swarmsim::rendering {
 
+// A video longer than this is a typo (an hour at 25 fps is 90,000 frames).
+inline constexpr long kMaxVideoFrames = 1'000'000;
+
+// Why no file can be written at `path` (empty name, a folder, a folder we
+// cannot write into), checked before any simulation.
+std::optional<std::string> unwritable(const std::string& path);
+
+// Errors for any two of these (option, path) pairs naming the same file:
+// two outputs would interleave, an output would overwrite an input.
+Diagnostics sameFiles(const std::vector<std::pair<std::string, std::string>>& files);
+
 struct MediaChoices {
   std::optional<std::string> video;  // path
   bool no_video = false;             // ignore the scenario's video block

@@ -87,7 +87,11 @@ class Batch {
       const Vector3f n = normals * Vector3f(v[3], v[4], v[5]);
       vertices_.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {rgba[0], rgba[1], rgba[2], rgba[3]}});
     }
-    for (const auto i : shape.indices) indices_.push_back(first + i);
+    // A mirroring transform turns faces inside out: wind them back.
+    const bool mirrored = model.linear().determinant() < 0;
+    for (std::size_t t = 0; t + 2 < shape.indices.size(); t += 3)
+      for (const std::size_t k : {0, mirrored ? 2 : 1, mirrored ? 1 : 2})
+        indices_.push_back(first + shape.indices[t + k]);
   }
   void draw(GLuint buffer) const {
     if (indices_.empty()) return;
@@ -393,9 +397,6 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const recording::Scene& scene
   impl->setUpState();
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
-
-int Renderer::width() const { return impl_->image.width; }
-int Renderer::height() const { return impl_->image.height; }
 
 Image& Renderer::draw(const recording::Frame& frame, const View& view) {
   Impl& r = *impl_;

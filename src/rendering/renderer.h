@@ -27,9 +27,6 @@ class Renderer {
   // overlays can be drawn into it.
   Image& draw(const recording::Frame& frame, const View& view);
 
-  int width() const;
-  int height() const;
-
  private:
   struct Impl;
   explicit Renderer(std::unique_ptr<Impl> impl);

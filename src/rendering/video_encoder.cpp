@@ -17,6 +17,8 @@
 #include <string_view>
 #include <vector>
 
+#include "control/params.h"
+
 extern char** environ;
 
 namespace swarmsim::rendering {
@@ -27,11 +29,6 @@ constexpr std::array<std::string_view, 10> kPresets = {
     "ultrafast", "superfast", "veryfast", "faster",   "fast",
     "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
 
 std::string size(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height);
@@ -45,7 +42,7 @@ std::string checkSettings(const VideoSettings& s) {
   if (s.width % 2 != 0 || s.height % 2 != 0)
     return "video width and height must be even (H.264 in yuv420p), not " + size(s.width, s.height);
   if (!(s.fps > 0 && s.fps <= 240))
-    return "frame rate must be in (0, 240] frames/s, not " + number(s.fps);
+    return "frame rate must be in (0, 240] frames/s, not " + formatNumber(s.fps);
   if (s.crf < 0 || s.crf > 51) return "crf must be 0..51, not " + std::to_string(s.crf);
   if (std::find(kPresets.begin(), kPresets.end(), s.preset) == kPresets.end())
     return "unknown libx264 preset \"" + s.preset +
@@ -140,7 +137,7 @@ Result<std::unique_ptr<VideoEncoder>> VideoEncoder::open(const std::string& path
   const std::vector<std::string> arguments = {
       "ffmpeg", "-nostdin", "-nostats", "-loglevel", "error", "-y",
       "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size(settings.width, settings.height),
-      "-r", number(settings.fps), "-i", "pipe:0",
+      "-r", formatNumber(settings.fps), "-i", "pipe:0",
       "-vf", "vflip",  // frames arrive bottom-up
       "-c:v", "libx264", "-preset", settings.preset, "-crf", std::to_string(settings.crf),
       "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4",
@@ -218,9 +215,11 @@ Result<bool> VideoEncoder::finish() {
 
 std::string VideoEncoder::reap() {
   int status = 0;
-  while (::waitpid(ffmpeg_, &status, 0) < 0 && errno == EINTR) {
+  pid_t waited = -1;
+  while ((waited = ::waitpid(ffmpeg_, &status, 0)) < 0 && errno == EINTR) {
   }
   ffmpeg_ = -1;
+  if (waited < 0) return std::string("cannot learn how ffmpeg ended: ") + std::strerror(errno);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
   std::string ended = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                                           : "exit status " + std::to_string(WEXITSTATUS(status));

@@ -274,8 +274,12 @@ void readVideo(Reader& r, const Field& f, const ScenarioDefinition& s, VideoDefi
   r.read(f["speed"], video.speed, Range::positive(1e6));
   const double length = s.control_steps * s.world.physics.control_step;
   r.read(f["from"], video.from, {0, length});
-  if (r.read(f["to"], video.to, Range::positive(length)) && video.to <= video.from)
+  // Beyond the run's end is fine: the video stops there (runs may be shortened).
+  if (r.read(f["to"], video.to, Range::positive()) && video.to <= video.from)
     r.error(f["to"], "must be after 'from'");
+  const double shown = (video.to > 0 ? std::min(video.to, length) : length) - video.from;
+  if (shown * video.fps / video.speed > 1e6)
+    r.error(f["speed"].present() ? f["speed"] : f, "the video would have more than a million frames");
   if (r.read(f["camera"], video.camera)) {
     const auto found = findCamera(s.cameras, video.camera, s.robotCount());
     if (const auto* problem = std::get_if<std::string>(&found)) r.error(f["camera"], *problem);

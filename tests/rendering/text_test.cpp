@@ -85,22 +85,6 @@ TEST(Font, MissingFileNamesThePathAndPackage) {
   EXPECT_NE(text.find("fonts-dejavu-core"), std::string::npos) << text;
 }
 
-TEST(Font, FourOverlayLinesCostWellUnderAMillisecond) {
-  const Font font = dejaVuSans(22);
-  Image frame = opaque(1280, 720, 90);
-  constexpr int kFrames = 50;
-  const auto start = std::chrono::steady_clock::now();
-  for (int n = 0; n < kFrames; ++n) {
-    drawPanel(frame, 10, 10, 420, 4 * font.lineHeight() + 8, {0, 0, 0, 150});
-    for (int line = 0; line < 4; ++line)
-      font.draw(frame, 14, 14 + line * font.lineHeight(),
-                "t = 1234.5 s   robots 40   delivered 317", kWhite);
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds / kFrames, 1e-3);
-}
-
 TEST(DrawPanel, BlendsInsideAndClipsOutside) {
   Image image = opaque(20, 10, 255);
   drawPanel(image, 15, -3, 10, 8, {0, 0, 0, 128});

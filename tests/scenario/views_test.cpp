@@ -78,8 +78,10 @@ TEST(Views, VideoBlockIsCheckedAgainstTheRunAndTheCameras) {
   EXPECT_DOUBLE_EQ(s.outputs.video->to, 20);
   EXPECT_TRUE(hasError(load(kMinimal + "outputs:\n  video: {width: 641}\n"), 11, 18,
                        "outputs.video.width", "must be even"));
-  EXPECT_TRUE(hasError(load(kMinimal + "control_steps: 100\noutputs:\n  video: {to: 30}\n"), 12, 15,
-                       "outputs.video.to", "expected a value in (0, 20], got 30"));
+  EXPECT_TRUE(hasError(load(kMinimal + "control_steps: 100\noutputs:\n  video: {from: 30}\n"), 12, 17,
+                       "outputs.video.from", "expected a value in [0, 20], got 30"));
+  EXPECT_TRUE(hasError(load(kMinimal + "outputs:\n  video: {from: 5, to: 5}\n"), 11, 24,
+                       "outputs.video.to", "must be after 'from'"));
   EXPECT_TRUE(hasError(load(kMinimal + "outputs:\n  video: {camera: side}\n"), 11, 19,
                        "outputs.video.camera", "unknown camera 'side'"));
   EXPECT_TRUE(hasError(load(kMinimal + "outputs:\n  video: {camera: 'follow:3'}\n"), 11, 19,
