@@ -16,6 +16,7 @@ swarmsim_test(robots swarmsim_robots)
 swarmsim_test(behaviours swarmsim_behaviours)
 swarmsim_test(scenario swarmsim_scenario)
 swarmsim_test(simulation swarmsim_simulation)
+swarmsim_test(experiment swarmsim_experiment)
 swarmsim_test(recording swarmsim_recording)
 swarmsim_test(rendering swarmsim_rendering)
 
@@ -27,3 +28,4 @@ add_dependencies(tools_tests swarmsim)
 # The benchmark still runs (its numbers are read by people, never asserted).
 add_test(NAME bench_smoke COMMAND swarmsim_bench --runs 1 --quick)
 add_test(NAME render_bench_smoke COMMAND swarmsim_render_bench --runs 1 --quick)
+add_test(NAME sweep_bench_smoke COMMAND swarmsim_sweep_bench --runs 1 --quick)

@@ -8,6 +8,10 @@ target_compile_definitions(swarmsim_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT
 add_executable(swarmsim_render_bench render_bench.cpp)
 target_link_libraries(swarmsim_render_bench PRIVATE swarmsim_rendering)
 target_compile_definitions(swarmsim_render_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(swarmsim_sweep_bench sweep_bench.cpp)
+target_link_libraries(swarmsim_sweep_bench PRIVATE swarmsim_experiment)
+target_compile_definitions(swarmsim_sweep_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # `cmake --build build --target bench` runs the benchmarks.
-add_custom_target(bench COMMAND swarmsim_bench COMMAND swarmsim_render_bench
-  DEPENDS swarmsim_bench swarmsim_render_bench USES_TERMINAL)
+add_custom_target(bench
+  COMMAND swarmsim_bench COMMAND swarmsim_render_bench COMMAND swarmsim_sweep_bench
+  DEPENDS swarmsim_bench swarmsim_render_bench swarmsim_sweep_bench USES_TERMINAL)

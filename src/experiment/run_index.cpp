@@ -29,6 +29,18 @@ std::string csvField(const std::string& text) {
   return out + "\"";
 }
 
+// The first of the run's parameters whose value in metrics.json is another
+// one, as "name=value, expected value"; empty when all agree.
+std::string otherParameter(const Json& metrics, const RunSpec& run) {
+  const Json* given = metrics.find("parameters");
+  for (const auto& [name, value] : run.parameters) {
+    const Json* found = given ? given->find(name) : nullptr;
+    if (!found || found->type != Json::Type::string || found->text != value)
+      return name + "=" + (found ? found->text : "missing") + ", expected " + value;
+  }
+  return "";
+}
+
 }  // namespace
 
 const char* statusName(RunRecord::Status status) {
@@ -67,6 +79,10 @@ RunRecord readRun(const RunSpec& run, const std::string& folder) {
       record.status = RunRecord::Status::corrupt;
       record.message = "metrics.json is of another run (seed " + (seed ? seed->text : "missing") +
                        ", expected " + std::to_string(run.seed) + ")";
+    } else if (const auto other = otherParameter(*parsed.value, run); !other.empty()) {
+      // Same id and seed (they do not depend on the fixed parameters), but not this run.
+      record.status = RunRecord::Status::corrupt;
+      record.message = "metrics.json is of another run (" + other + ")";
     } else {
       record.status = RunRecord::Status::done;
       for (const auto& [name, value] : parsed.value->members)

@@ -1,5 +1,6 @@
 #include "experiment/sweep.h"
 
+#include <cctype>
 #include <cstdio>
 
 #include "common/fnv1a.h"

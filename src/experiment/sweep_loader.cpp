@@ -31,11 +31,17 @@ std::string numberText(double v) {
 }
 
 // `[a, b, c]` or `{from: 1, to: 40, step: 1}` (both ends included).
-void readAxis(Reader& r, const Field& key, const Field& f, GridAxis& axis) {
+// `places`: where each value was given (its item, or the range).
+void readAxis(Reader& r, const Field& key, const Field& f, GridAxis& axis,
+              std::vector<Field>& places) {
   axis.where = r.where(key);
+  const std::size_t errors_before = r.diagnostics().size();
   if (f.node.IsSequence()) {
     for (const auto& item : f.items())
-      if (auto v = scalarValue(r, item)) axis.values.push_back(*v);
+      if (auto v = scalarValue(r, item)) {
+        axis.values.push_back(*v);
+        places.push_back(item);
+      }
   } else if (r.map(f, {"from", "to", "step"}, {"from", "to"})) {
     double from = 0, to = 0, step = 1;
     const bool ok = r.read(f["from"], from) && r.read(f["to"], to);
@@ -44,11 +50,16 @@ void readAxis(Reader& r, const Field& key, const Field& f, GridAxis& axis) {
     if (to < from) return r.error(f["to"], "must not be below 'from'");
     const double count = std::floor((to - from) / step + 1e-9) + 1;
     if (count > 1e6) return r.error(f, "more than a million values");
-    for (long i = 0; i < static_cast<long>(count); ++i) axis.values.push_back(numberText(from + i * step));
+    for (long i = 0; i < static_cast<long>(count); ++i) {
+      axis.values.push_back(numberText(from + i * step));
+      places.push_back(f);
+    }
   } else if (!f.node.IsMap()) {
     return r.error(f, "expected a list of values or {from, to, step}");
   }
-  if (axis.values.empty() && !r.failed()) r.error(f, "the grid needs at least one value here");
+  // Unless this axis's values were refused already (an earlier axis's error does not count).
+  if (axis.values.empty() && r.diagnostics().size() == errors_before)
+    r.error(f, "the grid needs at least one value here");
 }
 
 // Checks a parameter against every scenario: declared there, and a value the
@@ -152,11 +163,10 @@ Result<SweepDefinition> loadSweep(const std::string& file, const ControllerRegis
         axis.parameter = key.node.Scalar();
         if (sweep.parameters.contains(axis.parameter))
           r.error(key, "'" + axis.parameter + "' is also fixed under 'parameters'");
-        readAxis(r, key, value, axis);
+        std::vector<Field> places;
+        readAxis(r, key, value, axis, places);
         std::vector<std::pair<std::string, Field>> checks;
-        const auto items = value.node.IsSequence() ? value.items() : std::vector<Field>{};
-        for (std::size_t i = 0; i < axis.values.size(); ++i)
-          checks.emplace_back(axis.values[i], i < items.size() ? items[i] : value);
+        for (std::size_t i = 0; i < axis.values.size(); ++i) checks.emplace_back(axis.values[i], places[i]);
         if (!axis.values.empty())
           checkParameter(r, key, axis.parameter, checks, sweep.scenarios, defaults, controllers);
         sweep.grid.push_back(std::move(axis));

@@ -117,8 +117,9 @@ struct Child {
 
 // In the child: never returns.
 [[noreturn]] void childMain(const RunSpec& run, const std::string& folder,
-                            const ControllerRegistry* controllers) {
+                            const ControllerRegistry* controllers, pid_t sweep) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // an orphan must not race a resumed sweep
+  if (getppid() != sweep) std::_Exit(4);  // the sweep died before prctl took effect
   signal(SIGINT, SIG_DFL);
   signal(SIGTERM, SIG_DFL);
   std::error_code ignored;
@@ -212,8 +213,9 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
       const std::string folder = runFolder(options.out, runs[i]);
       std::cout.flush();
       std::cerr.flush();
+      const pid_t sweep_pid = getpid();
       const pid_t pid = fork();
-      if (pid == 0) childMain(runs[i], folder, options.controllers);
+      if (pid == 0) childMain(runs[i], folder, options.controllers, sweep_pid);
       if (pid < 0) return fileError(options.out, std::string("cannot start a run: ") + std::strerror(errno));
       children.push_back({pid, i, Clock::now()});
     }
@@ -228,6 +230,11 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
       records[i] = readRun(runs[i], folder);
       if (records[i].status == RunRecord::Status::done) {
         ++summary.done;
+      } else if (WIFSIGNALED(status) && !child->timed_out &&
+                 (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) {
+        // Ctrl-C reaches every process of the group, and a run may die of it
+        // before this one's handler runs: an interruption, not a failure.
+        stop_requested = 1;
       } else if (!stop_requested) {
         const std::string reason = describeExit(status, sweep.time_limit, child->timed_out);
         const std::string tail = logTail(fs::path(folder) / "log.txt");
@@ -258,7 +265,12 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
   if (stop_requested) {
     summary.interrupted = true;
     for (const auto& c : children) kill(c.pid, SIGKILL);
-    for (const auto& c : children) waitpid(c.pid, nullptr, 0);
+    for (const auto& c : children) {
+      waitpid(c.pid, nullptr, 0);
+      // It may have written its metrics.json before it was stopped.
+      records[c.run] = readRun(runs[c.run], runFolder(options.out, runs[c.run]));
+      if (records[c.run].status == RunRecord::Status::done) ++summary.done;
+    }
   }
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);

@@ -1,0 +1,8 @@
+# seeds.yaml with another base seed.
+name: seeds
+scenarios: [small_nest.yaml]
+grid:
+  robots: [2, 3]
+  strategy: [partitioned, non_partitioned]
+repetitions: 2
+seed: 8
