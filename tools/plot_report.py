@@ -123,13 +123,14 @@ def map_figures(report, figures):
             counts = np.array([float(c["count"]) for c in cells])
             xs = np.array([float(c["x"]) for c in cells])
             ys = np.array([float(c["y"]) for c in cells])
-            # Cell size and origin from two cells' columns and centres.
+            # Cell size and origin from two cells' columns and corners.
             cell = 0.01
             if len(set(columns)) > 1:
                 i, j = np.argmin(columns), np.argmax(columns)
                 cell = (xs[j] - xs[i]) / (columns[j] - columns[i])
-            x0 = xs[0] - (columns[0] + 0.5) * cell
-            y0 = ys[0] - (rows[0] + 0.5) * cell
+            # x, y are each cell's lower-left corner (docs/outputs.md).
+            x0 = xs[0] - columns[0] * cell
+            y0 = ys[0] - rows[0] * cell
             grid = np.full((rows.max() + 1, columns.max() + 1), np.nan)
             grid[rows, columns] = counts
             image = ax.imshow(grid, origin="lower", norm=LogNorm(vmin=1, vmax=max(1, counts.max())),

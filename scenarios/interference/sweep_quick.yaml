@@ -6,7 +6,7 @@ scenarios: [narrow_nest.yaml, wide_nest.yaml]
 parameters:
   control_steps: 3000      # ten simulated minutes
 grid:
-  robots: [4, 12, 24]
+  robots: [6, 12, 18]
   strategy: [partitioned, non_partitioned]
 repetitions: 3
 seed: 2024
