@@ -17,6 +17,7 @@
 #include "behaviours/builtin_controllers.h"
 #include "robots/device.h"
 #include "scenario/scenario_loader.h"
+#include "experiment/distributed.h"
 #include "experiment/report.h"
 #include "experiment/sweep_runner.h"
 #include "recording/capture.h"
@@ -39,7 +40,9 @@ const std::string kUsage = R"(usage: swarmsim COMMAND [ARGS]
 commands:
   run SCENARIO       run a scenario headless and write its results (and videos)
   render RECORDING   render a recorded run again: video or stills
-  sweep SWEEP        run a sweep file's runs in parallel (resumable)
+  sweep SWEEP        run a sweep file's runs in parallel (resumable), or emit
+                     them as jobs for GNU parallel or Slurm
+  collect SWEEP DIR...  merge sweep folders from several machines
   report DIR         statistics and figures of a sweep folder
   validate SCENARIO  check a scenario (and its models) without running it
   list               robot models, sensors, actuators and controllers
@@ -87,6 +90,7 @@ Renders a recording made with `swarmsim run --record` again, with any
 camera, size, speed or time window, without simulating.
 )") + kVideoOptions;
 const std::string kSweepUsage = R"(usage: swarmsim sweep SWEEP [--jobs N] [--out DIR] [--extend] [--retry-failed] [--quiet]
+       swarmsim sweep SWEEP [--out DIR] --emit-jobs FILE | --emit-slurm JOBDIR
 
 Runs every run of SWEEP (scenarios x parameter grid x repetitions), N at a
 time (default: one per core), each in its own process, into
@@ -99,6 +103,11 @@ DIR/index.csv lists every run with its seed, status and key metrics.
   --extend        add this sweep's runs to a folder made by a different sweep file
   --retry-failed  run failed runs again (by default they stay failed)
   --quiet         no progress display
+  --emit-jobs FILE     run nothing; write one `swarmsim run` command per
+                       unfinished run to FILE, for `parallel < FILE` (GNU
+                       parallel; add --sshloginfile HOSTS for many hosts)
+  --emit-slurm JOBDIR  run nothing; write JOBDIR/jobs.txt and an array job
+                       JOBDIR/sweep.slurm for `sbatch`
 
 Exit status: 0 all runs done, 1 some failed, 2 bad input, 130 interrupted.
 )";
@@ -115,6 +124,15 @@ Summarises the finished runs of the sweep folder DIR into DIR/report/:
                 C = T_int + T_part as stacked bars, the interference maps
                 (needs Debian's python3-matplotlib; without it the CSVs are
                 still written)
+)";
+
+const std::string kCollectUsage = R"(usage: swarmsim collect SWEEP --out DIR SOURCE...
+
+Merges the run folders of SWEEP found in the sweep folders SOURCE... (e.g.
+copied back from several machines) into the sweep folder DIR, checks every
+run's results against its seed and parameters, writes DIR/index.csv and
+reports the runs that are missing, duplicated or conflicting.
+Exit status: 0 complete, 1 runs missing or conflicting, 2 bad input.
 )";
 
 const std::string kValidateUsage = R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
@@ -141,6 +159,8 @@ struct Arguments {
   int jobs = 0;
   bool extend = false, retry_failed = false;
   std::string map_parameter = "robots", map_value = "18";
+  std::optional<std::string> emit_jobs, emit_slurm;
+  std::vector<std::string> sources;  // collect
   bool figures = true;
   bool quiet = false;
   bool help = false;
@@ -156,6 +176,7 @@ const std::string& usageOf(const std::string& command) {
   if (command == "render") return kRenderUsage;
   if (command == "sweep") return kSweepUsage;
   if (command == "report") return kReportUsage;
+  if (command == "collect") return kCollectUsage;
   if (command == "validate") return kValidateUsage;
   if (command == "list") return kListUsage;
   return kUsage;
@@ -216,7 +237,8 @@ Arguments parseArguments(int argc, char** argv) {
   }
   if (a.command == "--version") return a;
   if (a.command != "run" && a.command != "render" && a.command != "sweep" &&
-      a.command != "report" && a.command != "validate" && a.command != "list")
+      a.command != "report" && a.command != "collect" && a.command != "validate" &&
+      a.command != "list")
     badUsage("unknown command '" + a.command + "'", kUsage);
   const std::string& usage = usageOf(a.command);
   const bool takes_scenario = a.command == "run" || a.command == "validate";
@@ -254,11 +276,16 @@ Arguments parseArguments(int argc, char** argv) {
       a.map_value = pair.substr(equals + 1);
     } else if (a.command == "report" && arg == "--no-figures") {
       a.figures = false;
+    } else if (a.command == "sweep" && arg == "--emit-jobs") {
+      a.emit_jobs = value();
+    } else if (a.command == "sweep" && arg == "--emit-slurm") {
+      a.emit_slurm = value();
     } else if (a.command == "sweep" && arg == "--extend") {
       a.extend = true;
     } else if (a.command == "sweep" && arg == "--retry-failed") {
       a.retry_failed = true;
-    } else if ((a.command == "run" || a.command == "sweep") && arg == "--out") {
+    } else if ((a.command == "run" || a.command == "sweep" || a.command == "collect") &&
+               arg == "--out") {
       a.out = value();
     } else if (a.command == "run" && arg == "--record") {
       a.record = value();
@@ -266,8 +293,10 @@ Arguments parseArguments(int argc, char** argv) {
       a.media.no_video = true;
     } else if ((makes_media || a.command == "sweep") && arg == "--quiet") {
       a.quiet = true;
+    } else if (a.command == "collect" && !arg.starts_with("-") && !a.scenario.empty()) {
+      a.sources.push_back(arg);
     } else if ((takes_scenario || a.command == "render" || a.command == "sweep" ||
-                a.command == "report") && !arg.starts_with("-") &&
+                a.command == "report" || a.command == "collect") && !arg.starts_with("-") &&
                a.scenario.empty()) {
       a.scenario = arg;
     } else if (!makes_media || !parseMediaOption(arg, value, a.media, usage)) {
@@ -281,6 +310,9 @@ Arguments parseArguments(int argc, char** argv) {
   if (takes_scenario && a.scenario.empty() && !a.help) badUsage("no scenario file given", usage);
   if (a.command == "sweep" && a.scenario.empty() && !a.help) badUsage("no sweep file given", usage);
   if (a.command == "report" && a.scenario.empty() && !a.help) badUsage("no sweep folder given", usage);
+  if (a.command == "collect" && !a.help && (a.scenario.empty() || a.out.empty() || a.sources.empty()))
+    badUsage("collect needs the sweep file, --out DIR and at least one source folder", usage);
+  if (a.emit_jobs && a.emit_slurm) badUsage("--emit-jobs and --emit-slurm exclude each other", usage);
   return a;
 }
 
@@ -497,6 +529,21 @@ int sweep(const Arguments& a) {
   experiment::SweepOptions options;
   options.out = !a.out.empty() ? a.out : !definition->out.empty() ? definition->out
                                                                   : "results/" + definition->name;
+  if (a.emit_jobs || a.emit_slurm) {
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    auto emitted = a.emit_jobs ? experiment::emitJobs(*definition, options.out, *a.emit_jobs, self)
+                               : experiment::emitSlurm(*definition, options.out, *a.emit_slurm, self);
+    if (!emitted) {
+      std::cerr << formatAll(emitted.errors());
+      return kBadInput;
+    }
+    if (!a.quiet)
+      std::fprintf(stderr, "%ld commands in %s; afterwards: swarmsim collect %s --out %s FOLDERS...\n",
+                   emitted.value(),
+                   a.emit_jobs ? a.emit_jobs->c_str() : (*a.emit_slurm + "/jobs.txt").c_str(),
+                   a.scenario.c_str(), options.out.c_str());
+    return kOk;
+  }
   options.jobs = a.jobs;
   options.extend = a.extend;
   options.retry_failed = a.retry_failed;
@@ -525,6 +572,31 @@ int sweep(const Arguments& a) {
                  summary->failed, summary->interrupted ? ", interrupted" : "", options.out.c_str());
   if (summary->interrupted) return 130;
   return summary->failed > 0 ? kRunFailed : kOk;
+}
+
+int collect(const Arguments& a) {
+  auto definition = experiment::loadSweep(a.scenario);
+  if (!definition) {
+    std::cerr << formatAll(definition.errors());
+    return kBadInput;
+  }
+  const auto report = experiment::collect(*definition, a.out, a.sources);
+  if (!report) {
+    std::cerr << formatAll(report.errors());
+    return kBadInput;
+  }
+  const auto list = [](const char* what, const std::vector<std::string>& ids) {
+    if (ids.empty()) return;
+    std::fprintf(stderr, "%zu %s:\n", ids.size(), what);
+    for (std::size_t i = 0; i < ids.size() && i < 20; ++i) std::fprintf(stderr, "  %s\n", ids[i].c_str());
+    if (ids.size() > 20) std::fprintf(stderr, "  ... and %zu more (see index.csv)\n", ids.size() - 20);
+  };
+  std::fprintf(stderr, "%s: %ld of %ld runs collected into %s\n", definition->name.c_str(),
+               report->collected, report->total, a.out.c_str());
+  list("missing (no source finished them)", report->missing);
+  list("conflicting (different results in several sources; not collected)", report->conflicting);
+  list("duplicated (same results in several sources)", report->duplicated);
+  return report->missing.empty() && report->conflicting.empty() ? kOk : kRunFailed;
 }
 
 int report(const Arguments& a) {
@@ -602,6 +674,7 @@ int main(int argc, char** argv) {
   if (a.command == "render") return render(a);
   if (a.command == "sweep") return sweep(a);
   if (a.command == "report") return report(a);
+  if (a.command == "collect") return collect(a);
   if (a.command == "validate") return validate(a);
   return list();
 }

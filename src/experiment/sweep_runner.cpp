@@ -56,7 +56,12 @@ std::string jsonString(const std::string& text) {
 
 // The folder's manifest says which sweep it holds; another sweep's folder
 // is refused unless the user extends it on purpose.
-Result<bool> claimFolder(const SweepDefinition& sweep, const SweepOptions& options) {
+}  // namespace
+
+Result<bool> claimSweepFolder(const SweepDefinition& sweep, const std::string& out, bool extend) {
+  SweepOptions options;
+  options.out = out;
+  options.extend = extend;
   const fs::path manifest = fs::path(options.out) / "sweep.json";
   std::error_code error;
   if (fs::exists(manifest, error)) {
@@ -83,6 +88,8 @@ Result<bool> claimFolder(const SweepDefinition& sweep, const SweepOptions& optio
        << ",\n  \"swarmsim_version\": \"" << kVersion << "\"\n}\n";
   return simulation::writeAtomically(manifest.string(), json.str());
 }
+
+namespace {
 
 std::string describeExit(int status, double limit, bool timed_out) {
   if (timed_out) {
@@ -168,7 +175,8 @@ Result<bool> runOne(const RunSpec& run, const std::string& folder,
 }
 
 Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& options) {
-  if (auto claimed = claimFolder(sweep, options); !claimed) return claimed.errors();
+  if (auto claimed = claimSweepFolder(sweep, options.out, options.extend); !claimed)
+    return claimed.errors();
   const auto runs = sweep.runs();
   std::vector<RunRecord> records(runs.size());
   std::vector<std::size_t> pending;

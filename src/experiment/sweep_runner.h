@@ -35,6 +35,10 @@ struct SweepSummary {
   bool interrupted = false;  // by SIGINT or SIGTERM; the index holds what finished
 };
 
+// Makes `out` this sweep's folder (manifest sweep.json, a copy of the sweep
+// file, runs/), or refuses a folder that holds another sweep unless `extend`.
+Result<bool> claimSweepFolder(const SweepDefinition& sweep, const std::string& out, bool extend);
+
 Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& options);
 
 // One run in this process, into `folder` (created; emptied first). What a
