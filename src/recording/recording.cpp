@@ -666,7 +666,7 @@ Result<std::unique_ptr<RecordingWriter>> RecordingWriter::create(const std::stri
     return fileError(path, "cannot record this scene: it takes more than 4 GiB");
 
   const std::string partial = path + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
+  std::FILE* file = std::fopen(partial.c_str(), "wbe");  // "e": not inherited by ffmpeg
   if (!file)
     return fileError(partial, std::string("cannot create recording: ") + std::strerror(errno));
   std::unique_ptr<RecordingWriter> writer(new RecordingWriter(path, file, scene.robots.size()));

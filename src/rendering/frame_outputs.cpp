@@ -69,11 +69,15 @@ Result<bool> FrameOutputs::add(const recording::Frame& frame) {
   const double time = frame.step * scene_.control_step + kTimeTolerance;
   if (encoder_) {
     const auto& v = *video_;
+    const Image* image = nullptr;  // drawn once, however many video frames show it
     for (long k = encoder_->framesWritten();
          videoTime(k) <= time && (v.to < 0 || videoTime(k) <= v.to + kTimeTolerance); ++k) {
-      auto image = render(frame, v.camera, v.width, v.height);
-      if (!image) return image.errors();
-      if (auto added = encoder_->add(*image.value()); !added) return added;
+      if (!image) {
+        auto drawn = render(frame, v.camera, v.width, v.height);
+        if (!drawn) return drawn.errors();
+        image = drawn.value();
+      }
+      if (auto added = encoder_->add(*image); !added) return added;
     }
   }
   for (; next_snapshot_ < snapshots_.size() && snapshots_[next_snapshot_].time <= time;

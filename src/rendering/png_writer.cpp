@@ -60,7 +60,7 @@ Result<bool> writePng(const Image& image, const std::string& path) {
   for (int y = 0; y < image.height; ++y) rows[y] = const_cast<png_bytep>(image.pixel(0, y));
 
   const std::string partial = path + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
+  std::FILE* file = std::fopen(partial.c_str(), "wbe");  // "e": not inherited by ffmpeg
   if (file == nullptr)
     return fileError(path, std::string("cannot create the PNG file: ") + std::strerror(errno));
   std::string error;

@@ -1,6 +1,7 @@
 #include "rendering/video_encoder.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
@@ -54,6 +55,8 @@ std::string checkSettings(const VideoSettings& s) {
 // Writes everything; returns 0 or the errno. SIGPIPE is blocked in this
 // thread during the write and the one it raised is consumed, so a dead ffmpeg
 // is an EPIPE error instead of the end of the program.
+constexpr int kStallSeconds = 120;
+
 int writeAll(int fd, const std::uint8_t* data, std::size_t count) {
   sigset_t sigpipe, previous, pending;
   sigemptyset(&sigpipe);
@@ -63,6 +66,14 @@ int writeAll(int fd, const std::uint8_t* data, std::size_t count) {
   const bool already_pending = sigismember(&pending, SIGPIPE) == 1;
   int error = 0;
   while (count > 0) {
+    // An ffmpeg that neither reads nor exits must not hang the run.
+    pollfd ready{fd, POLLOUT, 0};
+    const int polled = ::poll(&ready, 1, kStallSeconds * 1000);
+    if (polled < 0 && errno == EINTR) continue;
+    if (polled == 0) {
+      error = ETIMEDOUT;
+      break;
+    }
     const ssize_t written = ::write(fd, data, count);
     if (written < 0) {
       if (errno == EINTR) continue;
@@ -190,6 +201,8 @@ Result<bool> VideoEncoder::add(const Image& frame) {
                                 size(settings_.width, settings_.height));
   assert(frame.rgba.size() == static_cast<std::size_t>(frame.width) * frame.height * 4);
   if (const int error = writeAll(frames_in_, frame.rgba.data(), frame.rgba.size()); error != 0) {
+    if (error == ETIMEDOUT)
+      return fail("ffmpeg took no frame for " + std::to_string(kStallSeconds) + " s");
     if (error != EPIPE) return fail(std::string("cannot write to ffmpeg: ") + std::strerror(error));
     const std::string ended = reap();
     return fail("ffmpeg stopped after " + std::to_string(frames_) + " frames (" +
