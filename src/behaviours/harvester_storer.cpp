@@ -31,6 +31,13 @@ std::optional<CameraBlob> nearestShowing(std::span<const CameraBlob> camera, Col
 
 std::unique_ptr<SwitchingRule> switchingRule(const HarvesterStorerParams& p, RandomStream& random) {
   if (p.strategy == "non_partitioned") return std::make_unique<DeterministicThreshold>(0);
+  if (p.switching == "sigmoid") {
+    const Onset onset = p.onset == "fixed"   ? Onset::fixed
+                        : p.onset == "ratio" ? Onset::ratio
+                                             : Onset::own_average;
+    return std::make_unique<SigmoidThreshold>(
+        SigmoidParams{p.a, p.c, onset, p.onset_steps, p.window, p.ratio_exponent}, random);
+  }
   return std::make_unique<DeterministicThreshold>(
       DeterministicThreshold::drawn(p.theta_max, random));
 }
@@ -49,6 +56,18 @@ ParamSchema<HarvesterStorerParams> HarvesterStorerParams::schema() {
                1'000'000)
       .choice("strategy", &P::strategy, {"partitioned", "non_partitioned"},
               "partitioned: hand prey over in the exchange zone; non_partitioned: theta = 0")
+      .choice("switching", &P::switching, {"deterministic", "sigmoid"},
+              "deterministic: switch after theta steps of waiting; sigmoid: with p(t_w) each step")
+      .number("a", &P::a, "sigmoid steepness (control steps)", 1e-3, 1e6)
+      .number("c", &P::c, "sigmoid offset: p = 1/2 at t_w = t_s + a c (1)", -1e3, 1e3)
+      .choice("onset", &P::onset, {"fixed", "own_average", "ratio"},
+              "sigmoid onset t_s: onset_steps, the robot's average wait, or the ratio rule")
+      .number("onset_steps", &P::onset_steps,
+              "fixed onset, and where every average wait starts (control steps)", 1, 1e6)
+      .number("window", &P::window, "waits in the running averages (1 / weight of the last)", 1,
+              1e6)
+      .number("ratio_exponent", &P::ratio_exponent,
+              "k in t_s = avg(t_w) (avg(t_w') / avg(t_w))^k, the ratio rule (1)", 0, 10)
       .number("floor_level", &P::floor_level, "ground grey level of plain floor (1)", 0, 1)
       .number("exchange_level", &P::exchange_level, "ground grey level of the exchange zone (1)",
               0, 1)
@@ -92,12 +111,17 @@ bool HarvesterStorer::harvesting() const {
 // switching starts it again from zero. Steps a seeking storer spends over the
 // zone's edge count too, so that a storer that lost the zone still switches.
 void HarvesterStorer::applySwitchingRule() {
+  const int subtask = harvesting() ? 0 : 1;
   if (!waiting()) {
+    // A wait that ends this way ended by a hand-over, which keeps the
+    // subtask (a switch resets t_w itself).
+    if (waited_ > 0) switching_->waitEnded(waited_, subtask);
     waited_ = 0;
     return;
   }
   ++waited_;
-  if (!switching_->shouldSwitch(waited_)) return;
+  if (!switching_->shouldSwitch(waited_, subtask)) return;
+  switching_->waitEnded(waited_, subtask);
   state_ = state_ == State::offering ? State::delivering : State::fetching;
   waited_ = 0;
 }

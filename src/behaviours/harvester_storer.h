@@ -21,6 +21,13 @@ struct HarvesterStorerParams {
   double avoidance_threshold = 0.1;  // proximity value above which an obstacle is perceived
   long theta_max = 1000;             // control steps, bound of the drawn switching threshold
   std::string strategy = "partitioned";  // or "non_partitioned": theta = 0
+  std::string switching = "deterministic";  // or "sigmoid" (E2; SigmoidParams)
+  double a = SigmoidParams{}.a;
+  double c = SigmoidParams{}.c;
+  std::string onset = "own_average";  // fixed | own_average | ratio
+  double onset_steps = SigmoidParams{}.onset_steps;
+  double window = SigmoidParams{}.window;
+  double ratio_exponent = SigmoidParams{}.ratio_exponent;
   double floor_level = ZoneLevels{}.floor;
   double exchange_level = ZoneLevels{}.exchange;
   double nest_level = ZoneLevels{}.nest;

@@ -1,6 +1,7 @@
 #include "behaviours/switching_rule.h"
 
 #include <cassert>
+#include <cmath>
 
 namespace swarmsim::behaviours {
 
@@ -8,6 +9,44 @@ DeterministicThreshold::DeterministicThreshold(long theta) : theta_(theta) { ass
 
 DeterministicThreshold DeterministicThreshold::drawn(long theta_max, RandomStream& random) {
   return DeterministicThreshold(static_cast<long>(random.uniformInt(0, theta_max)));
+}
+
+SigmoidThreshold::SigmoidThreshold(const SigmoidParams& params, RandomStream& random)
+    : p_(params),
+      random_(&random),
+      average_{params.onset_steps, params.onset_steps},
+      overall_(params.onset_steps) {
+  assert(params.a > 0 && params.window >= 1 && params.onset_steps > 0);
+}
+
+double SigmoidThreshold::probability(double waited, double onset, double a, double c) {
+  return 1 / (1 + std::exp(-((waited - onset) / a - c)));
+}
+
+double SigmoidThreshold::onset(int subtask) const {
+  switch (p_.onset) {
+    case Onset::fixed:
+      return p_.onset_steps;
+    case Onset::own_average:
+      return overall_;
+    case Onset::ratio: {
+      const double current = average_[subtask], other = average_[1 - subtask];
+      return current * std::pow(other / current, p_.ratio_exponent);
+    }
+  }
+  return p_.onset_steps;
+}
+
+bool SigmoidThreshold::shouldSwitch(long waited, int subtask) {
+  return random_->uniform() <
+         probability(static_cast<double>(waited), onset(subtask), p_.a, p_.c);
+}
+
+void SigmoidThreshold::waitEnded(long waited, int subtask) {
+  if (waited <= 0) return;  // a wait of no step says nothing, and averages must stay > 0
+  const double weight = 1 / p_.window;
+  average_[subtask] += weight * (static_cast<double>(waited) - average_[subtask]);
+  overall_ += weight * (static_cast<double>(waited) - overall_);
 }
 
 }  // namespace swarmsim::behaviours

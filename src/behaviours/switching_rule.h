@@ -1,7 +1,8 @@
 #pragma once
 // Switching rules: when a robot that waits in the exchange zone gives up its
-// subtask and takes the other one. One interface, so that any foraging
-// controller can be given any rule (docs/controllers.md).
+// subtask and takes the other one. One interface, so that any sequential-task
+// controller can be given any rule (docs/controllers.md). Subtasks are 0
+// (the first of the sequence, e.g. harvest) and 1 (the second, e.g. store).
 #include "control/random.h"
 
 namespace swarmsim::behaviours {
@@ -9,9 +10,12 @@ namespace swarmsim::behaviours {
 class SwitchingRule {
  public:
   virtual ~SwitchingRule() = default;
-  // Asked once per control step spent waiting; `waited` is t_w, the control
-  // steps waited so far. True: switch subtask now.
-  virtual bool shouldSwitch(long waited) = 0;
+  // Asked once per control step spent waiting in `subtask`; `waited` is t_w,
+  // the control steps waited so far. True: switch subtask now.
+  virtual bool shouldSwitch(long waited, int subtask) = 0;
+  // A wait of `waited` steps in `subtask` ended, by a hand-over or a switch:
+  // what rules that learn from experience learn from.
+  virtual void waitEnded(long /*waited*/, int /*subtask*/) {}
 };
 
 // Switches once t_w exceeds a fixed threshold theta (control steps). With
@@ -23,11 +27,47 @@ class DeterministicThreshold final : public SwitchingRule {
   // theta drawn uniformly from {0, ..., theta_max}, one draw from `random`.
   static DeterministicThreshold drawn(long theta_max, RandomStream& random);
 
-  bool shouldSwitch(long waited) override { return waited > theta_; }
+  bool shouldSwitch(long waited, int) override { return waited > theta_; }
   long theta() const { return theta_; }  // control steps
 
  private:
   long theta_;
+};
+
+// Where the sigmoid's onset t_s comes from.
+enum class Onset {
+  fixed,        // a constant (SigmoidParams::onset_steps)
+  own_average,  // the running average of the robot's own waits, in both subtasks
+  ratio,        // avg(t_w) in the current subtask times r^k, r = avg(t_w') / avg(t_w)
+};
+
+struct SigmoidParams {
+  double a = 10;             // control steps: the steepness (larger: gentler)
+  double c = 5;              // calibration offset: p = 1/2 at t_w = t_s + a c
+  Onset onset = Onset::own_average;
+  double onset_steps = 100;  // control steps: the fixed onset, and every average's start
+  double window = 10;        // waits: running averages weigh the latest wait 1 / window
+  double ratio_exponent = 1;  // k of the ratio rule; k = 1 gives t_s = avg(t_w')
+};
+
+// The probabilistic sigmoid threshold of E2: each waiting step, switch with
+// p(t_w) = 1 / (1 + exp(-((t_w - t_s) / a - c))).
+class SigmoidThreshold final : public SwitchingRule {
+ public:
+  SigmoidThreshold(const SigmoidParams& params, RandomStream& random);
+
+  static double probability(double waited, double onset, double a, double c);
+  // t_s for a robot now waiting in `subtask`.
+  double onset(int subtask) const;
+
+  bool shouldSwitch(long waited, int subtask) override;
+  void waitEnded(long waited, int subtask) override;
+
+ private:
+  SigmoidParams p_;
+  RandomStream* random_;
+  double average_[2];  // running average wait per subtask
+  double overall_;     // running average wait, both subtasks
 };
 
 }  // namespace swarmsim::behaviours

@@ -324,10 +324,13 @@ TEST(HarvesterStorerRegistration, RegisteredWithItsParameters) {
   ASSERT_NE(type, nullptr);
   std::vector<std::string> names;
   for (const auto& p : type->params) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"speed", "seek_speed", "avoidance_threshold",
-                                             "theta_max", "strategy", "floor_level",
-                                             "exchange_level", "nest_level", "source_level"}));
+  EXPECT_EQ(names, (std::vector<std::string>{
+                       "speed", "seek_speed", "avoidance_threshold", "theta_max", "strategy",
+                       "switching", "a", "c", "onset", "onset_steps", "window", "ratio_exponent",
+                       "floor_level", "exchange_level", "nest_level", "source_level"}));
   EXPECT_TRUE(type->check({{"strategy", "non_partitioned"}, {"speed", "0.05"}}).empty());
+  EXPECT_TRUE(type->check({{"switching", "sigmoid"}, {"a", "30"}, {"c", "10"}, {"onset", "ratio"}})
+                  .empty());
 }
 
 TEST(HarvesterStorerRegistration, RejectsBadParameters) {
@@ -335,7 +338,8 @@ TEST(HarvesterStorerRegistration, RejectsBadParameters) {
   ASSERT_NE(type, nullptr);
   for (const ParamEntry& bad : {ParamEntry{"strategy", "foo"}, ParamEntry{"speed", "-1"},
                                 ParamEntry{"theta_max", "2.5"}, ParamEntry{"theta", "3"},
-                                ParamEntry{"avoidance_threshold", "1.5"}})
+                                ParamEntry{"avoidance_threshold", "1.5"}, ParamEntry{"a", "0"},
+                                ParamEntry{"window", "0"}, ParamEntry{"onset", "median"}})
     EXPECT_EQ(type->check({bad}).size(), 1u) << bad.key << " = " << bad.text;
 }
 

@@ -38,6 +38,35 @@ TEST_P(E1Smoke, NonPartitionedRobotsDeliverWithoutHandOvers) {
 
 INSTANTIATE_TEST_SUITE_P(BothArenas, E1Smoke, ::testing::Values("narrow_nest", "wide_nest"));
 
+TEST(SigmoidSwitching, WaitingRobotsMoveToTheOtherSubtaskAndPreyStillFlows) {
+  // All start as harvesters; with t_s = 100 steps, a = 10, c = 3 a waiting
+  // robot switches after about 130 steps (26 s), so storers appear.
+  auto prepared = prepareFile(e1("narrow_nest"), {{"robots", "10"}}, 4, kSmokeSteps);
+  ASSERT_TRUE(prepared);
+  auto definition = prepared->definition;
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"switching", "sigmoid"}, {"a", "10"}, {"c", "3"}, {"onset", "fixed"}, {"onset_steps", "100"}}) {
+    definition.groups[0].controller.params.push_back({key, value});
+    definition.groups[0].controller.params_where.emplace_back();
+  }
+  auto sigmoid = prepare(std::move(definition));
+  ASSERT_TRUE(sigmoid.ok()) << formatAll(sigmoid.errors());
+  const auto run = runToEnd(*sigmoid);
+  ASSERT_TRUE(run);
+  const Metrics& m = run->metrics();
+  const auto& names = m.subtasks();
+  const auto store = std::find(names.begin(), names.end(), "store") - names.begin();
+  ASSERT_LT(store, static_cast<long>(names.size())) << "nobody ever stored";
+  long most_storers = 0;
+  for (const auto& row : m.timeseries())
+    if (store < static_cast<long>(row.robots_per_subtask.size()))
+      most_storers = std::max(most_storers, row.robots_per_subtask[store]);
+  EXPECT_GT(most_storers, 0);
+  EXPECT_LT(most_storers, 10);
+  EXPECT_GT(m.preyPassed(), 0);
+  EXPECT_GT(m.preyDelivered(), 0);
+}
+
 TEST(LevelsOfDetail, KinematicAndDynamicRobotsForageAlike) {
   auto delivered = [](const char* lod) {
     const auto run = runToEnd(prepareFile(
