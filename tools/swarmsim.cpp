@@ -18,6 +18,7 @@
 #include "robots/device.h"
 #include "scenario/scenario_loader.h"
 #include "experiment/distributed.h"
+#include "experiment/flow_model.h"
 #include "experiment/report.h"
 #include "experiment/sweep_runner.h"
 #include "recording/capture.h"
@@ -44,6 +45,7 @@ commands:
                      them as jobs for GNU parallel or Slurm
   collect SWEEP DIR...  merge sweep folders from several machines
   report DIR         statistics and figures of a sweep folder
+  model SCENARIO     the flow-balance prediction of a sequential-task scenario
   validate SCENARIO  check a scenario (and its models) without running it
   list               robot models, sensors, actuators and controllers
   help [COMMAND]     this text, or a command's
@@ -135,6 +137,14 @@ reports the runs that are missing, duplicated or conflicting.
 Exit status: 0 complete, 1 runs missing or conflicting, 2 bad input.
 )";
 
+const std::string kModelUsage = R"(usage: swarmsim model SCENARIO [--param NAME=VALUE]...
+
+Prints tier 1 of the sequential-task experiments (docs/model.md): the flow
+balance of harvesters and storers along the arena, with the best
+storer/harvester ratio r_t and the delivery rate it allows without
+interference or hand-over delays. Runs nothing.
+)";
+
 const std::string kValidateUsage = R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
 
 Loads SCENARIO, its robot models and controllers, and places its robots;
@@ -177,6 +187,7 @@ const std::string& usageOf(const std::string& command) {
   if (command == "sweep") return kSweepUsage;
   if (command == "report") return kReportUsage;
   if (command == "collect") return kCollectUsage;
+  if (command == "model") return kModelUsage;
   if (command == "validate") return kValidateUsage;
   if (command == "list") return kListUsage;
   return kUsage;
@@ -237,11 +248,11 @@ Arguments parseArguments(int argc, char** argv) {
   }
   if (a.command == "--version") return a;
   if (a.command != "run" && a.command != "render" && a.command != "sweep" &&
-      a.command != "report" && a.command != "collect" && a.command != "validate" &&
-      a.command != "list")
+      a.command != "report" && a.command != "collect" && a.command != "model" &&
+      a.command != "validate" && a.command != "list")
     badUsage("unknown command '" + a.command + "'", kUsage);
   const std::string& usage = usageOf(a.command);
-  const bool takes_scenario = a.command == "run" || a.command == "validate";
+  const bool takes_scenario = a.command == "run" || a.command == "validate" || a.command == "model";
   const bool makes_media = a.command == "run" || a.command == "render";
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -574,6 +585,31 @@ int sweep(const Arguments& a) {
   return summary->failed > 0 ? kRunFailed : kOk;
 }
 
+int model(const Arguments& a) {
+  scenario::LoadOptions options;
+  options.parameters = a.parameters;
+  options.model_path = scenario::modelPathFromEnvironment();
+  const auto definition = scenario::loadScenario(a.scenario, options);
+  if (!definition) {
+    std::cerr << formatAll(definition.errors());
+    return kBadInput;
+  }
+  const auto p = experiment::predictFlow(*definition);
+  if (!p) {
+    std::cerr << formatAll(p.errors());
+    return kBadInput;
+  }
+  std::printf("%s: flow balance of %ld robots at %.3g m/s\n", definition->name.c_str(), p->robots, p->speed);
+  std::printf("  legs: harvest %.3f m, store %.3f m; round trips %.1f s and %.1f s\n", p->harvest_leg,
+              p->store_leg, p->harvest_cycle, p->store_cycle);
+  std::printf("  best storer/harvester ratio r_t = %.3f (%.2f storers, %.2f harvesters)\n", p->ratio,
+              p->storers, p->harvesters);
+  std::printf("  delivery rate %.4f prey/s: %.0f prey in the run's %.0f s (no interference, instant hand-overs)\n",
+              p->delivery_rate, p->prey_per_run,
+              definition->control_steps * definition->world.physics.control_step);
+  return kOk;
+}
+
 int collect(const Arguments& a) {
   auto definition = experiment::loadSweep(a.scenario);
   if (!definition) {
@@ -675,6 +711,7 @@ int main(int argc, char** argv) {
   if (a.command == "sweep") return sweep(a);
   if (a.command == "report") return report(a);
   if (a.command == "collect") return collect(a);
+  if (a.command == "model") return model(a);
   if (a.command == "validate") return validate(a);
   return list();
 }
