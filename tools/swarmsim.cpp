@@ -581,6 +581,10 @@ int sweep(const Arguments& a) {
     std::fprintf(stderr, "%s: %ld runs, %ld done (%ld from before), %ld failed%s; index in %s/index.csv\n",
                  definition->name.c_str(), summary->total, summary->done, summary->skipped,
                  summary->failed, summary->interrupted ? ", interrupted" : "", options.out.c_str());
+  if (!a.quiet && !summary->redone.empty()) {
+    std::fprintf(stderr, "%zu runs had broken results and were run again:\n", summary->redone.size());
+    for (const auto& line : summary->redone) std::fprintf(stderr, "  %s\n", line.c_str());
+  }
   if (summary->interrupted) return 130;
   return summary->failed > 0 ? kRunFailed : kOk;
 }

@@ -189,6 +189,7 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
       ++summary.skipped;
       (status == RunRecord::Status::done ? summary.done : summary.failed) += 1;
     } else {
+      if (status == RunRecord::Status::corrupt) summary.redone.push_back(runs[i].id + ": " + records[i].message);
       pending.push_back(i);
     }
   }

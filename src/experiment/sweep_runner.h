@@ -32,6 +32,9 @@ struct SweepOptions {
 
 struct SweepSummary {
   long total = 0, done = 0, failed = 0, skipped = 0;
+  // Runs found with broken results (truncated or foreign metrics.json) and
+  // run again: "id: what was wrong".
+  std::vector<std::string> redone;
   bool interrupted = false;  // by SIGINT or SIGTERM; the index holds what finished
 };
 

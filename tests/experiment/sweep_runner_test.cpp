@@ -318,6 +318,10 @@ TEST(SweepRunner, ACorruptRunFolderIsReportedAndRunAgain) {
   ASSERT_TRUE(again) << formatAll(again.errors());
   EXPECT_EQ(again->skipped, 2);
   EXPECT_EQ(again->done, 4);
+  // Exactly the two broken runs are named as redone.
+  ASSERT_EQ(again->redone.size(), 2u);
+  EXPECT_EQ(again->redone[0].rfind(runs[1].id + ": metrics.json is not valid JSON", 0), 0u) << again->redone[0];
+  EXPECT_EQ(again->redone[1].rfind(runs[2].id + ": metrics.json is of another run", 0), 0u) << again->redone[1];
   EXPECT_EQ(slurp(truncated), truncated_text);
   EXPECT_EQ(slurp(foreign), foreign_text);
   for (const auto& row : readIndex(out.path())) EXPECT_EQ(row.at("status"), "done");
