@@ -102,7 +102,7 @@ DIR/index.csv lists every run with its seed, status and key metrics.
 
   --jobs N        runs at a time
   --out DIR       the sweep folder
-  --extend        add this sweep's runs to a folder made by a different sweep file
+  --extend        take over a folder made by a different sweep file, keeping the runs both share
   --retry-failed  run failed runs again (by default they stay failed)
   --quiet         no progress display
   --emit-jobs FILE     run nothing; write one `swarmsim run` command per

@@ -1,5 +1,6 @@
 #include "common/json.h"
 
+#include <cstdio>
 #include <cstdlib>
 
 namespace swarmsim {
@@ -131,5 +132,26 @@ const Json* Json::find(std::string_view key) const {
 }
 
 JsonParse parseJson(std::string_view text) { return Parser(text).document(); }
+
+std::string jsonQuoted(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\u%04x", c);
+      out += escape;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string hexHash(std::uint64_t hash) {
+  char text[20];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
 
 }  // namespace swarmsim

@@ -1,6 +1,7 @@
 #pragma once
 // A small JSON reader for the files swarmsim writes itself (metrics.json,
 // sweep manifests), so that sweeps and reports can check and read them.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,5 +28,10 @@ struct JsonParse {
   std::string error;
 };
 JsonParse parseJson(std::string_view text);
+
+// `text` as a JSON string literal, quotes included.
+std::string jsonQuoted(std::string_view text);
+// A 64-bit hash as the 16 hex digits our files write it with.
+std::string hexHash(std::uint64_t hash);
 
 }  // namespace swarmsim

@@ -1,9 +1,9 @@
 #include "experiment/distributed.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "common/files.h"
 #include "experiment/run_index.h"
 #include "experiment/sweep_runner.h"
 #include "simulation/outputs.h"
@@ -26,12 +26,6 @@ std::string absolute(const std::string& path) {
   return fs::absolute(path, ignored).lexically_normal().string();
 }
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 Result<std::string> jobLines(const SweepDefinition& sweep, const std::string& sweep_folder,
                              const std::string& swarmsim, long& count) {
@@ -116,7 +110,7 @@ Result<CollectReport> collect(const SweepDefinition& sweep, const std::string& s
     } else {
       bool same = true;
       for (const auto& other : finished)
-        same = same && slurp(other / "metrics.json") == slurp(finished.front() / "metrics.json");
+        same = same && readFile((other / "metrics.json").string()) == readFile((finished.front() / "metrics.json").string());
       if (finished.size() > 1) (same ? report.duplicated : report.conflicting).push_back(run.id);
       if (same && fs::weakly_canonical(finished.front()) != fs::weakly_canonical(destination)) {
         std::error_code error;

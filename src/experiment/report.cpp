@@ -4,11 +4,11 @@
 #include <sys/wait.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "common/files.h"
 #include "experiment/statistics.h"
 #include "scenario/scenario_loader.h"
 #include "simulation/outputs.h"
@@ -63,12 +63,6 @@ std::vector<Row> readCsv(const std::string& text) {
   return rows;
 }
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string number(double v) {
   std::ostringstream out;
@@ -117,7 +111,7 @@ Result<ReportOutcome> writeReport(const ReportOptions& options) {
   std::error_code error;
   if (!fs::exists(index_file, error))
     return fileError(index_file.string(), "no index: is " + options.folder + " a sweep folder? (swarmsim sweep writes it)");
-  const auto rows = readCsv(slurp(index_file));
+  const auto rows = readCsv(readFile(index_file.string()).value_or(""));
   if (rows.empty()) return fileError(index_file.string(), "empty index");
   const Row& header = rows.front();
   std::map<std::string, std::size_t> column;
@@ -194,7 +188,7 @@ Result<ReportOutcome> writeReport(const ReportOptions& options) {
   for (const auto& [key, runs] : map_runs) {
     std::map<std::pair<long, long>, std::pair<std::pair<double, double>, long>> cells;
     for (const auto& run : runs) {
-      const auto map = readCsv(slurp(folder / "runs" / run / "interference_map.csv"));
+      const auto map = readCsv(readFile((folder / "runs" / run / "interference_map.csv").string()).value_or(""));
       for (std::size_t i = 1; i < map.size(); ++i) {
         if (map[i].size() != 5) continue;
         auto& cell = cells[{std::stol(map[i][0]), std::stol(map[i][1])}];

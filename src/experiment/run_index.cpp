@@ -1,9 +1,9 @@
 #include "experiment/run_index.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "common/files.h"
 #include "common/json.h"
 #include "simulation/outputs.h"
 
@@ -13,13 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& file, bool& found) {
-  std::ifstream in(file, std::ios::binary);
-  found = static_cast<bool>(in);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // CSV fields with a comma, quote or line break are quoted.
 std::string csvField(const std::string& text) {
@@ -67,10 +60,8 @@ std::string runFolder(const std::string& sweep_folder, const RunSpec& run) {
 
 RunRecord readRun(const RunSpec& run, const std::string& folder) {
   RunRecord record;
-  bool found = false;
-  const std::string metrics = slurp(fs::path(folder) / "metrics.json", found);
-  if (found) {
-    const auto parsed = parseJson(metrics);
+  if (const auto metrics = readFile((fs::path(folder) / "metrics.json").string())) {
+    const auto parsed = parseJson(*metrics);
     const Json* seed = parsed.value ? parsed.value->find("seed") : nullptr;
     if (!parsed.value) {
       record.status = RunRecord::Status::corrupt;
@@ -90,9 +81,8 @@ RunRecord readRun(const RunSpec& run, const std::string& folder) {
     }
     return record;
   }
-  const std::string failure = slurp(fs::path(folder) / "failure.json", found);
-  if (found) {
-    const auto parsed = parseJson(failure);
+  if (const auto failure = readFile((fs::path(folder) / "failure.json").string())) {
+    const auto parsed = parseJson(*failure);
     const Json* reason = parsed.value ? parsed.value->find("reason") : nullptr;
     record.status = RunRecord::Status::failed;
     record.message = reason ? reason->text : "failure.json unreadable";

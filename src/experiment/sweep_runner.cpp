@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "common/fnv1a.h"
+#include "common/files.h"
 #include "common/json.h"
 #include "scenario/scenario_loader.h"
 #include "simulation/outputs.h"
@@ -31,60 +32,33 @@ namespace {
 volatile sig_atomic_t stop_requested = 0;
 extern "C" void requestStop(int) { stop_requested = 1; }
 
-std::string hex(std::uint64_t v) {
-  char text[20];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-  return text;
-}
 
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\u%04x", c);
-      out += escape;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 // The folder's manifest says which sweep it holds; another sweep's folder
 // is refused unless the user extends it on purpose.
 }  // namespace
 
 Result<bool> claimSweepFolder(const SweepDefinition& sweep, const std::string& out, bool extend) {
-  SweepOptions options;
-  options.out = out;
-  options.extend = extend;
-  const fs::path manifest = fs::path(options.out) / "sweep.json";
+  const fs::path manifest = fs::path(out) / "sweep.json";
   std::error_code error;
   if (fs::exists(manifest, error)) {
-    std::ifstream in(manifest);
-    std::stringstream text;
-    text << in.rdbuf();
-    const auto parsed = parseJson(text.str());
+    const auto parsed = parseJson(readFile(manifest.string()).value_or(""));
     const Json* hash = parsed.value ? parsed.value->find("hash") : nullptr;
     if (!hash) return fileError(manifest.string(), "not a sweep manifest: " + parsed.error);
-    if (hash->text != hex(sweep.hash) && !options.extend)
-      return fileError(options.out, "holds the results of a different sweep (" +
+    if (hash->text != hexHash(sweep.hash) && !extend)
+      return fileError(out, "holds the results of a different sweep (" +
                                         (parsed.value->find("file") ? parsed.value->find("file")->text : "?") +
-                                        "); use another --out, or --extend to add this sweep's runs to it");
-  } else if (fs::exists(options.out, error) && !fs::is_empty(options.out, error)) {
-    return fileError(options.out, "is not empty and holds no sweep (no sweep.json); choose another --out");
+                                        "); use another --out, or --extend to make it this sweep's folder, keeping the runs both share");
+  } else if (fs::exists(out, error) && !fs::is_empty(out, error)) {
+    return fileError(out, "is not empty and holds no sweep (no sweep.json); choose another --out");
   }
-  fs::create_directories(fs::path(options.out) / "runs", error);
-  if (error) return fileError(options.out, "cannot create the sweep folder: " + error.message());
-  if (auto copied = simulation::writeAtomically((fs::path(options.out) / "sweep.yaml").string(), sweep.text); !copied)
+  fs::create_directories(fs::path(out) / "runs", error);
+  if (error) return fileError(out, "cannot create the sweep folder: " + error.message());
+  if (auto copied = simulation::writeAtomically((fs::path(out) / "sweep.yaml").string(), sweep.text); !copied)
     return copied;
   std::ostringstream json;
-  json << "{\n  \"name\": " << jsonString(sweep.name) << ",\n  \"file\": " << jsonString(sweep.file)
-       << ",\n  \"hash\": \"" << hex(sweep.hash) << "\",\n  \"runs\": " << sweep.runs().size()
+  json << "{\n  \"name\": " << jsonQuoted(sweep.name) << ",\n  \"file\": " << jsonQuoted(sweep.file)
+       << ",\n  \"hash\": \"" << hexHash(sweep.hash) << "\",\n  \"runs\": " << sweep.runs().size()
        << ",\n  \"swarmsim_version\": \"" << kVersion << "\"\n}\n";
   return simulation::writeAtomically(manifest.string(), json.str());
 }
@@ -250,8 +224,8 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
         records[i].status = RunRecord::Status::failed;
         records[i].message = reason + (tail.empty() ? "" : ": " + tail);
         std::ostringstream json;
-        json << "{\n  \"run\": " << jsonString(runs[i].id) << ",\n  \"seed\": " << runs[i].seed
-             << ",\n  \"reason\": " << jsonString(records[i].message) << "\n}\n";
+        json << "{\n  \"run\": " << jsonQuoted(runs[i].id) << ",\n  \"seed\": " << runs[i].seed
+             << ",\n  \"reason\": " << jsonQuoted(records[i].message) << "\n}\n";
         simulation::writeAtomically((fs::path(folder) / "failure.json").string(), json.str());
         ++summary.failed;
       }

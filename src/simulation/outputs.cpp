@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/json.h"
 #include "swarmsim/version.h"
 
 namespace swarmsim::simulation {
@@ -19,20 +20,6 @@ std::string number(double v) {
   return buffer;
 }
 
-std::string quoted(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      out += buffer;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::string interferenceCsv(const InterferenceMap& map) {
   std::ostringstream out;
@@ -68,18 +55,16 @@ std::string metricsJson(const Simulation& simulation) {
   const Metrics& m = simulation.metrics();
   const auto robots = static_cast<long>(simulation.robots().size());
   const long cost = m.interferenceSteps() + m.partitionSteps();
-  char hash[20];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(definition.hash));
   std::ostringstream out;
   out << "{\n";
-  out << "  \"scenario\": " << quoted(definition.name) << ",\n";
-  out << "  \"scenario_hash\": \"" << hash << "\",\n";
-  out << "  \"swarmsim_version\": " << quoted(kVersion) << ",\n";
+  out << "  \"scenario\": " << jsonQuoted(definition.name) << ",\n";
+  out << "  \"scenario_hash\": \"" << hexHash(definition.hash) << "\",\n";
+  out << "  \"swarmsim_version\": " << jsonQuoted(kVersion) << ",\n";
   out << "  \"seed\": " << definition.seed << ",\n";
   out << "  \"parameters\": {";
   bool first = true;
   for (const auto& [key, value] : definition.parameters) {
-    out << (first ? "" : ",") << "\n    " << quoted(key) << ": " << quoted(value);
+    out << (first ? "" : ",") << "\n    " << jsonQuoted(key) << ": " << jsonQuoted(value);
     first = false;
   }
   out << (first ? "" : "\n  ") << "},\n";
