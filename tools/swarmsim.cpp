@@ -18,7 +18,7 @@
 #include "robots/device.h"
 #include "scenario/scenario_loader.h"
 #include "experiment/distributed.h"
-#include "experiment/flow_model.h"
+#include "model/flow_model.h"
 #include "experiment/report.h"
 #include "experiment/sweep_runner.h"
 #include "recording/capture.h"
@@ -589,7 +589,7 @@ int sweep(const Arguments& a) {
   return summary->failed > 0 ? kRunFailed : kOk;
 }
 
-int model(const Arguments& a) {
+int predict(const Arguments& a) {
   scenario::LoadOptions options;
   options.parameters = a.parameters;
   options.model_path = scenario::modelPathFromEnvironment();
@@ -598,7 +598,7 @@ int model(const Arguments& a) {
     std::cerr << formatAll(definition.errors());
     return kBadInput;
   }
-  const auto p = experiment::predictFlow(*definition);
+  const auto p = model::predictFlow(*definition);
   if (!p) {
     std::cerr << formatAll(p.errors());
     return kBadInput;
@@ -715,7 +715,7 @@ int main(int argc, char** argv) {
   if (a.command == "sweep") return sweep(a);
   if (a.command == "report") return report(a);
   if (a.command == "collect") return collect(a);
-  if (a.command == "model") return model(a);
+  if (a.command == "model") return predict(a);
   if (a.command == "validate") return validate(a);
   return list();
 }

@@ -36,7 +36,8 @@ robots:
     level_of_detail: ${level_of_detail}
     controller:
       name: harvester_storer
-      params: {switching: sigmoid, a: "${a}", c: "${c}", onset: "${onset}"}
+      params: {switching: sigmoid, a: "${a}", c: "${c}", onset: "${onset}",
+              offer_speed: 0.05, seek_speed: 0.05}
 overlay:
   - {label: harvesters, subtask: harvest}
   - {label: storers, subtask: store}

@@ -49,6 +49,9 @@ ParamSchema<HarvesterStorerParams> HarvesterStorerParams::schema() {
   return ParamSchema<P>()
       .number("speed", &P::speed, "travel speed between zones (m/s)", 0.01, 1)
       .number("seek_speed", &P::seek_speed, "speed of a storer in the exchange zone (m/s)", 0.01, 1)
+      .number("offer_speed", &P::offer_speed,
+              "speed of an offering harvester crossing the exchange zone; 0 waits at its edge (m/s)",
+              0, 1)
       .number("avoidance_threshold", &P::avoidance_threshold,
               "proximity value above which an obstacle is perceived (1)", 0, 1)
       .integer("theta_max", &P::theta_max,
@@ -140,7 +143,12 @@ HarvesterStorer::Action HarvesterStorer::harvesterAction(const Perception& seen)
             seen.zone == Zone::source ? PreyIntent::grab : PreyIntent::hold};
   if (state_ == State::bringing)
     return {travel(towardLight(seen.light)), signal::harvesting, PreyIntent::hold};
-  // Offering: standing still so that a storer can reach it.
+  // Offering: creeping on through the zone meets the storers coming the
+  // other way mid-zone; once past its far edge (or at offer_speed 0) the
+  // harvester stands still so that a storer can reach it.
+  if (seen.zone == Zone::exchange && params_.offer_speed > 0)
+    return {{towardLight(seen.light), params_.offer_speed, std::nullopt}, signal::offering,
+            PreyIntent::release};
   return {Drive{}, signal::offering, PreyIntent::release};
 }
 

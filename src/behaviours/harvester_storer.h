@@ -18,6 +18,7 @@ namespace swarmsim::behaviours {
 struct HarvesterStorerParams {
   double speed = 0.1;                // m/s, travelling between zones
   double seek_speed = 0.05;          // m/s, a storer in the exchange zone
+  double offer_speed = 0;            // m/s, an offering harvester in the zone; 0 stands still
   double avoidance_threshold = 0.1;  // proximity value above which an obstacle is perceived
   long theta_max = 1000;             // control steps, bound of the drawn switching threshold
   std::string strategy = "partitioned";  // or "non_partitioned": theta = 0

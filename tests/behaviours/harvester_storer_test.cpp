@@ -114,6 +114,21 @@ TEST_F(HarvesterStorerTest, StopsAndOffersInTheExchangeZone) {
   EXPECT_TRUE(inPartition());
 }
 
+TEST_F(HarvesterStorerTest, WithAnOfferSpeedItCreepsThroughTheZoneThenStops) {
+  HarvesterStorerParams params;
+  params.offer_speed = 0.05;
+  make(params);
+  const Commands creeping = arriveWithPrey();
+  EXPECT_DOUBLE_EQ(creeping.left_wheel_speed, 0.05);
+  EXPECT_DOUBLE_EQ(creeping.right_wheel_speed, 0.05);
+  EXPECT_EQ(creeping.leds, signal::offering);
+  // Past the zone's far edge it still offers, standing still.
+  const Commands beyond = step(*controller_, Senses().on(kFloor).lightAt(0).holding(true));
+  EXPECT_TRUE(standsStill(beyond));
+  EXPECT_EQ(beyond.leds, signal::offering);
+  EXPECT_TRUE(inPartition());
+}
+
 TEST_F(HarvesterStorerTest, OfferingHarvesterStandsStillWhenCrowded) {
   auto& c = make();
   arriveWithPrey();
@@ -325,7 +340,7 @@ TEST(HarvesterStorerRegistration, RegisteredWithItsParameters) {
   std::vector<std::string> names;
   for (const auto& p : type->params) names.push_back(p.name);
   EXPECT_EQ(names, (std::vector<std::string>{
-                       "speed", "seek_speed", "avoidance_threshold", "theta_max", "strategy",
+                       "speed", "seek_speed", "offer_speed", "avoidance_threshold", "theta_max", "strategy",
                        "switching", "a", "c", "onset", "onset_steps", "window", "ratio_exponent",
                        "floor_level", "exchange_level", "nest_level", "source_level"}));
   EXPECT_TRUE(type->check({{"strategy", "non_partitioned"}, {"speed", "0.05"}}).empty());

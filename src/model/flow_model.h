@@ -9,7 +9,7 @@
 #include "common/result.h"
 #include "scenario/scenario.h"
 
-namespace swarmsim::experiment {
+namespace swarmsim::model {
 
 struct FlowPrediction {
   double harvest_leg = 0;   // m, source edge to exchange zone middle
@@ -28,4 +28,4 @@ struct FlowPrediction {
 // group; errors name what is missing.
 Result<FlowPrediction> predictFlow(const scenario::ScenarioDefinition& scenario);
 
-}  // namespace swarmsim::experiment
+}  // namespace swarmsim::model

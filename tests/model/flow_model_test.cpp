@@ -1,12 +1,12 @@
 // Tier 1: the flow balance on the E2 arenas, against distances worked out by
 // hand from ../shared/spec/experiments.md.
-#include "experiment/flow_model.h"
+#include "model/flow_model.h"
 
 #include <gtest/gtest.h>
 
 #include "scenario/scenario_loader.h"
 
-namespace swarmsim::experiment {
+namespace swarmsim::model {
 namespace {
 
 scenario::ScenarioDefinition e2(const std::string& arena, const std::string& robots = "10") {
@@ -48,4 +48,4 @@ TEST(FlowModel, NeedsTheThreeZones) {
 }
 
 }  // namespace
-}  // namespace swarmsim::experiment
+}  // namespace swarmsim::model

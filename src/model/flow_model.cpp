@@ -1,10 +1,10 @@
-#include "experiment/flow_model.h"
+#include "model/flow_model.h"
 
 #include <optional>
 
 #include "control/params.h"
 
-namespace swarmsim::experiment {
+namespace swarmsim::model {
 
 namespace {
 
@@ -48,4 +48,4 @@ Result<FlowPrediction> predictFlow(const scenario::ScenarioDefinition& s) {
   return p;
 }
 
-}  // namespace swarmsim::experiment
+}  // namespace swarmsim::model
