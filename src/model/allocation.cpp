@@ -1,0 +1,56 @@
+#include "model/allocation.h"
+
+#include <cmath>
+#include <vector>
+
+namespace swarmsim::model {
+
+std::optional<double> storerHarvesterRatio(double storers, double harvesters) {
+  if (harvesters <= 0) return std::nullopt;
+  return storers / harvesters;
+}
+
+std::optional<double> storerShare(double storers, double harvesters) {
+  if (storers + harvesters <= 0) return std::nullopt;
+  return storers / (storers + harvesters);
+}
+
+std::optional<double> convergenceTime(std::span<const double> times, std::span<const double> shares,
+                                      double from, double to, const ConvergenceRule& rule) {
+  if (to - from < 2 * rule.window) return std::nullopt;
+  // The segment's samples, [first, last).
+  std::size_t first = 0;
+  while (first < times.size() && times[first] < from) ++first;
+  std::size_t last = first;
+  while (last < times.size() && times[last] < to) ++last;
+  double settled_sum = 0;
+  long settled_count = 0;
+  const double half = (from + to) / 2;
+  for (std::size_t i = first; i < last; ++i)
+    if (times[i] >= half && !std::isnan(shares[i])) {
+      settled_sum += shares[i];
+      ++settled_count;
+    }
+  if (settled_count == 0) return std::nullopt;
+  const double settled = settled_sum / static_cast<double>(settled_count);
+  // Trailing averages from one window into the segment; the last one out of
+  // tolerance decides.
+  std::optional<double> converged;
+  double sum = 0;
+  long count = 0;
+  std::size_t tail = first;
+  for (std::size_t i = first; i < last; ++i) {
+    if (!std::isnan(shares[i])) sum += shares[i], ++count;
+    while (times[tail] <= times[i] - rule.window) {
+      if (!std::isnan(shares[tail])) sum -= shares[tail], --count;
+      ++tail;
+    }
+    if (times[i] < from + rule.window) continue;
+    const bool within = count > 0 && std::abs(sum / static_cast<double>(count) - settled) <= rule.tolerance;
+    if (!within) converged.reset();
+    else if (!converged) converged = times[i] - from;
+  }
+  return converged;
+}
+
+}  // namespace swarmsim::model
