@@ -14,4 +14,9 @@ target_compile_definitions(swarmsim_sweep_bench PRIVATE SWARMSIM_SOURCE_DIR="${P
 # `cmake --build build --target bench` runs the benchmarks.
 add_custom_target(bench
   COMMAND swarmsim_bench COMMAND swarmsim_render_bench COMMAND swarmsim_sweep_bench
-  DEPENDS swarmsim_bench swarmsim_render_bench swarmsim_sweep_bench USES_TERMINAL)
+  COMMAND swarmsim_tier_bench
+  DEPENDS swarmsim_bench swarmsim_render_bench swarmsim_sweep_bench swarmsim_tier_bench
+  USES_TERMINAL)
+add_executable(swarmsim_tier_bench tier_bench.cpp)
+target_link_libraries(swarmsim_tier_bench PRIVATE swarmsim_simulation)
+target_compile_definitions(swarmsim_tier_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

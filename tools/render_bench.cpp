@@ -55,13 +55,14 @@ double timeRun(const std::string& file, long steps, const std::string& recording
   std::unique_ptr<recording::CaptureObserver> capture;
   if (!recording.empty()) {
     writer = orExit(recording::RecordingWriter::create(recording, recording::captureScene(*sim)));
-    capture = std::make_unique<recording::CaptureObserver>(std::vector<recording::FrameSink*>{writer.get()});
+    capture = std::make_unique<recording::CaptureObserver>(
+        *sim, std::vector<recording::FrameSink*>{writer.get()});
   }
   const auto start = Clock::now();
-  if (capture) orExit(capture->observe(*sim));
+  if (capture) orExit(capture->observe());
   while (!sim->finished()) {
     sim->step();
-    if (capture) orExit(capture->observe(*sim));
+    if (capture) orExit(capture->observe());
   }
   if (capture) orExit(capture->finish());
   return since(start);

@@ -18,7 +18,7 @@
 #include "robots/device.h"
 #include "scenario/scenario_loader.h"
 #include "experiment/distributed.h"
-#include "model/flow_model.h"
+#include "model/prediction.h"
 #include "experiment/report.h"
 #include "experiment/sweep_runner.h"
 #include "recording/capture.h"
@@ -137,12 +137,17 @@ reports the runs that are missing, duplicated or conflicting.
 Exit status: 0 complete, 1 runs missing or conflicting, 2 bad input.
 )";
 
-const std::string kModelUsage = R"(usage: swarmsim model SCENARIO [--param NAME=VALUE]...
+const std::string kModelUsage = R"(usage: swarmsim model SCENARIO [--param NAME=VALUE]... [--json] [--timeseries FILE]
 
 Prints tier 1 of the sequential-task experiments (docs/model.md): the flow
 balance of harvesters and storers along the arena, with the best
 storer/harvester ratio r_t and the delivery rate it allows without
-interference or hand-over delays. Runs nothing.
+interference or waiting; then the mean-field allocation dynamics under the
+scenario's switching rule: the settled ratio, P and the convergence time.
+Runs no simulation; answers in milliseconds.
+
+  --json             print the numbers as one JSON object instead
+  --timeseries FILE  write the dynamics, a row per sample, as CSV
 )";
 
 const std::string kValidateUsage = R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
@@ -172,6 +177,8 @@ struct Arguments {
   std::optional<std::string> emit_jobs, emit_slurm;
   std::vector<std::string> sources;  // collect
   bool figures = true;
+  bool json = false;                      // model
+  std::optional<std::string> timeseries;  // model
   bool quiet = false;
   bool help = false;
 };
@@ -298,6 +305,10 @@ Arguments parseArguments(int argc, char** argv) {
     } else if ((a.command == "run" || a.command == "sweep" || a.command == "collect") &&
                arg == "--out") {
       a.out = value();
+    } else if (a.command == "model" && arg == "--json") {
+      a.json = true;
+    } else if (a.command == "model" && arg == "--timeseries") {
+      a.timeseries = value();
     } else if (a.command == "run" && arg == "--record") {
       a.record = value();
     } else if (a.command == "run" && arg == "--no-video") {
@@ -329,22 +340,12 @@ Arguments parseArguments(int argc, char** argv) {
 
 // Loads, checks and builds the run (models, controllers, robot placement):
 // everything that can fail because of the input.
-std::unique_ptr<simulation::Simulation> build(const Arguments& a) {
+std::unique_ptr<simulation::SwarmRun> build(const Arguments& a) {
   scenario::LoadOptions options;
   options.parameters = a.parameters;
   options.seed = a.seed;
   options.model_path = scenario::modelPathFromEnvironment();
-  auto definition = scenario::loadScenario(a.scenario, options);
-  if (!definition) {
-    std::cerr << formatAll(definition.errors());
-    return nullptr;
-  }
-  auto prepared = simulation::prepare(std::move(definition.value()));
-  if (!prepared) {
-    std::cerr << formatAll(prepared.errors());
-    return nullptr;
-  }
-  auto built = simulation::Simulation::create(prepared.value());
+  auto built = simulation::buildRun(a.scenario, options);
   if (!built) {
     std::cerr << formatAll(built.errors());
     return nullptr;
@@ -425,9 +426,32 @@ std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulatio
     media.recording = std::move(writer.value());
     sinks.push_back(media.recording.get());
   }
-  if (!sinks.empty()) media.capture = std::make_unique<recording::CaptureObserver>(sinks);
+  if (!sinks.empty()) media.capture = std::make_unique<recording::CaptureObserver>(simulation, sinks);
   for (const auto& [option, path] : files) media.files.push_back(path);
   return media;
+}
+
+// Videos and recordings film bodies: the physics tier's, with a fixed cast.
+std::optional<RunMedia> mediaOf(const Arguments& a, const simulation::SwarmRun& run,
+                                const std::string& out) {
+  const auto& definition = run.scenario().definition;
+  const bool asked = a.media.video || !a.media.snapshots.empty() || a.record;
+  const bool scenario_video = definition.outputs.video && !a.media.no_video;
+  const char* problem = nullptr;
+  if (definition.tier == scenario::Tier::abstract)
+    problem = "the abstract tier has no bodies to film";
+  for (const auto& event : definition.events)
+    if (event.action != scenario::EventDefinition::Action::set)
+      problem = "videos and recordings of runs whose robots leave, break down or join are not "
+                "supported yet";
+  if (!problem) return runMedia(a, static_cast<const simulation::Simulation&>(run), out);
+  if (asked) {
+    std::cerr << formatAll({Diagnostic{{"command line", 0, 0, a.record ? "--record" : "--video"},
+                                       problem}});
+    return std::nullopt;
+  }
+  if (scenario_video && !a.quiet) std::cerr << "note: no video: " << problem << "\n";
+  return RunMedia{};
 }
 
 int run(const Arguments& a) {
@@ -437,7 +461,7 @@ int run(const Arguments& a) {
   const std::string out = a.out.empty() ? "results/" + definition.name + "-seed" +
                                               std::to_string(definition.seed)
                                         : a.out;
-  auto media = runMedia(a, *simulation, out);
+  auto media = mediaOf(a, *simulation, out);
   if (!media) return kBadInput;
   Progress progress(!a.quiet && isatty(STDERR_FILENO));
   simulation::RunOptions options;
@@ -598,19 +622,19 @@ int predict(const Arguments& a) {
     std::cerr << formatAll(definition.errors());
     return kBadInput;
   }
-  const auto p = model::predictFlow(*definition);
-  if (!p) {
-    std::cerr << formatAll(p.errors());
+  const auto prediction = model::predict(*definition);
+  if (!prediction) {
+    std::cerr << formatAll(prediction.errors());
     return kBadInput;
   }
-  std::printf("%s: flow balance of %ld robots at %.3g m/s\n", definition->name.c_str(), p->robots, p->speed);
-  std::printf("  legs: harvest %.3f m, store %.3f m; round trips %.1f s and %.1f s\n", p->harvest_leg,
-              p->store_leg, p->harvest_cycle, p->store_cycle);
-  std::printf("  best storer/harvester ratio r_t = %.3f (%.2f storers, %.2f harvesters)\n", p->ratio,
-              p->storers, p->harvesters);
-  std::printf("  delivery rate %.4f prey/s: %.0f prey in the run's %.0f s (no interference, instant hand-overs)\n",
-              p->delivery_rate, p->prey_per_run,
-              definition->control_steps * definition->world.physics.control_step);
+  if (a.timeseries)
+    if (auto written = simulation::writeAtomically(*a.timeseries, model::dynamicsCsv(*prediction));
+        !written) {
+      std::cerr << formatAll(written.errors());
+      return kBadInput;
+    }
+  std::cout << (a.json ? model::predictionJson(*prediction, *definition)
+                       : model::describe(*prediction, *definition));
   return kOk;
 }
 

@@ -2,8 +2,10 @@
 # allocation. 5 m x 2 m; source and nest are 0.5 m stripes at the ends; the
 # 1 m deep exchange zone is centred at x = 3.33 m (harvest side 2/3, store side 1/3).
 # Robots switch subtask with the probabilistic sigmoid threshold
-# (docs/controllers.md). This is the physics tier; the model and abstract
-# tiers are still to come (issue 5).
+# (docs/controllers.md). `tier` picks the physics or the abstract agent tier
+# (docs/tiers.md); `swarmsim model` gives tier 1's predictions. The event
+# removes `removed` robots at `change_at` (0: none) to watch the swarm
+# re-allocate itself.
 name: asymmetric
 description: E2 adaptive allocation, asymmetric arena
 parameters:
@@ -12,8 +14,12 @@ parameters:
   c: 5                     # sigmoid offset; the study also uses 10
   onset: own_average       # own_average | ratio | fixed
   level_of_detail: kinematic
+  tier: physics            # physics | abstract
+  removed: 0               # robots removed at change_at, drawn at random
+  change_at: 1800          # s
   control_steps: 18000     # one simulated hour at 0.2 s a step
 seed: 1
+tier: ${tier}
 control_steps: ${control_steps}
 sensor_noise: 0.1
 physics:
@@ -38,6 +44,8 @@ robots:
       name: harvester_storer
       params: {switching: sigmoid, a: "${a}", c: "${c}", onset: "${onset}",
               offer_speed: 0.05, seek_speed: 0.05}
+events:
+  - {at: "${change_at}", remove: "${removed}", group: footbots}
 overlay:
   - {label: harvesters, subtask: harvest}
   - {label: storers, subtask: store}

@@ -29,20 +29,25 @@ std::optional<CameraBlob> nearestShowing(std::span<const CameraBlob> camera, Col
   return nearest;
 }
 
-std::unique_ptr<SwitchingRule> switchingRule(const HarvesterStorerParams& p, RandomStream& random) {
+}  // namespace
+
+std::unique_ptr<SwitchingRule> makeSwitchingRule(const HarvesterStorerParams& p,
+                                                 RandomStream& random,
+                                                 const SwitchingRule* previous) {
   if (p.strategy == "non_partitioned") return std::make_unique<DeterministicThreshold>(0);
   if (p.switching == "sigmoid") {
     const Onset onset = p.onset == "fixed"   ? Onset::fixed
                         : p.onset == "ratio" ? Onset::ratio
                                              : Onset::own_average;
-    return std::make_unique<SigmoidThreshold>(
+    auto rule = std::make_unique<SigmoidThreshold>(
         SigmoidParams{p.a, p.c, onset, p.onset_steps, p.window, p.ratio_exponent}, random);
+    if (const auto* earlier = dynamic_cast<const SigmoidThreshold*>(previous))
+      rule->keepExperienceOf(*earlier);
+    return rule;
   }
   return std::make_unique<DeterministicThreshold>(
       DeterministicThreshold::drawn(p.theta_max, random));
 }
-
-}  // namespace
 
 ParamSchema<HarvesterStorerParams> HarvesterStorerParams::schema() {
   using P = HarvesterStorerParams;
@@ -84,7 +89,15 @@ HarvesterStorer::HarvesterStorer(const HarvesterStorerParams& params,
       random_(context.random),
       zones_({params.floor_level, params.exchange_level, params.nest_level, params.source_level}),
       avoidance_(params.avoidance_threshold, *context.random),
-      switching_(switchingRule(params, *context.random)) {}
+      switching_(makeSwitchingRule(params, *context.random)) {}
+
+void HarvesterStorer::reconfigure(const HarvesterStorerParams& params) {
+  params_ = params;
+  zones_ = ZoneRecogniser({params.floor_level, params.exchange_level, params.nest_level,
+                           params.source_level});
+  avoidance_ = Avoidance(params.avoidance_threshold, *random_);
+  switching_ = makeSwitchingRule(params, *random_, switching_.get());
+}
 
 void HarvesterStorer::step(const Readings& in, Commands& out) {
   const Perception seen = sense(in);
@@ -97,7 +110,7 @@ void HarvesterStorer::step(const Readings& in, Commands& out) {
 }
 
 ControllerStatus HarvesterStorer::status() const {
-  return {harvesting() ? "harvest" : "store", perceives_obstacle_, waiting()};
+  return {harvesting() ? kHarvest : kStore, perceives_obstacle_, waiting()};
 }
 
 HarvesterStorer::Perception HarvesterStorer::sense(const Readings& in) {

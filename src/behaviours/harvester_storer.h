@@ -46,9 +46,22 @@ inline constexpr Colour storing_empty = colours::blue;
 inline constexpr Colour storing_loaded = colours::green;
 }  // namespace signal
 
+// The switching rule `params` ask for. A sigmoid rule that replaces
+// `previous` (a parameter change during the run) keeps the waits it learnt.
+std::unique_ptr<SwitchingRule> makeSwitchingRule(const HarvesterStorerParams& params,
+                                                 RandomStream& random,
+                                                 const SwitchingRule* previous = nullptr);
+
+// The subtasks' names in ControllerStatus, in their order in the sequence.
+inline constexpr std::string_view kHarvest = "harvest";
+inline constexpr std::string_view kStore = "store";
+
 class HarvesterStorer final : public Controller {
  public:
   HarvesterStorer(const HarvesterStorerParams& params, const ControllerContext& context);
+  // New parameters during a run (a scenario event); the robot keeps its
+  // state, load and learnt waits.
+  void reconfigure(const HarvesterStorerParams& params);
   void step(const Readings& in, Commands& out) override;
   ControllerStatus status() const override;
 

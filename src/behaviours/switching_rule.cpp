@@ -49,4 +49,10 @@ void SigmoidThreshold::waitEnded(long waited, int subtask) {
   overall_ += weight * (static_cast<double>(waited) - overall_);
 }
 
+void SigmoidThreshold::keepExperienceOf(const SigmoidThreshold& earlier) {
+  average_[0] = earlier.average_[0];
+  average_[1] = earlier.average_[1];
+  overall_ = earlier.overall_;
+}
+
 }  // namespace swarmsim::behaviours

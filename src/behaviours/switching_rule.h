@@ -62,6 +62,8 @@ class SigmoidThreshold final : public SwitchingRule {
 
   bool shouldSwitch(long waited, int subtask) override;
   void waitEnded(long waited, int subtask) override;
+  // Takes over the average waits `earlier` learnt (new parameters, same robot).
+  void keepExperienceOf(const SigmoidThreshold& earlier);
 
  private:
   SigmoidParams p_;

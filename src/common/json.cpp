@@ -154,4 +154,10 @@ std::string hexHash(std::uint64_t hash) {
   return text;
 }
 
+std::string jsonNumber(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
 }  // namespace swarmsim

@@ -33,5 +33,7 @@ JsonParse parseJson(std::string_view text);
 std::string jsonQuoted(std::string_view text);
 // A 64-bit hash as the 16 hex digits our files write it with.
 std::string hexHash(std::uint64_t hash);
+// A number that reads back as the same double (%.17g).
+std::string jsonNumber(double value);
 
 }  // namespace swarmsim

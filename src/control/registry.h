@@ -24,12 +24,23 @@ class Registry {
     std::function<std::vector<ParamError>(const std::vector<ParamEntry>&)> check;
     // Builds an instance from entries that passed check().
     std::function<std::unique_ptr<Base>(const std::vector<ParamEntry>&, Args...)> create;
+    // Gives an instance made by create() new entries that passed check();
+    // empty when T cannot change its parameters once built.
+    std::function<void(Base&, const std::vector<ParamEntry>&)> reconfigure;
   };
 
-  // T must be constructible as T(const P&, Args...).
+  // T must be constructible as T(const P&, Args...); it can be reconfigured
+  // during a run when it has reconfigure(const P&).
   template <class T, class P>
   Registry& add(std::string name, std::string description, ParamSchema<P> schema) {
     auto shared = std::make_shared<const ParamSchema<P>>(std::move(schema));
+    std::function<void(Base&, const std::vector<ParamEntry>&)> reconfigure;
+    if constexpr (requires(T& t, const P& p) { t.reconfigure(p); })
+      reconfigure = [shared](Base& instance, const std::vector<ParamEntry>& entries) {
+        P p{};
+        shared->apply(entries, p);
+        static_cast<T&>(instance).reconfigure(p);
+      };
     types_.push_back(Type{
         std::move(name), std::move(description), shared->info(),
         [shared](const std::vector<ParamEntry>& entries) {
@@ -40,7 +51,8 @@ class Registry {
           P p{};
           shared->apply(entries, p);
           return std::make_unique<T>(p, args...);
-        }});
+        },
+        std::move(reconfigure)});
     return *this;
   }
 

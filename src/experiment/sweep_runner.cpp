@@ -136,12 +136,7 @@ Result<bool> runOne(const RunSpec& run, const std::string& folder,
   options.parameters = run.parameters;
   options.seed = run.seed;
   options.model_path = scenario::modelPathFromEnvironment();
-  auto definition = scenario::loadScenario(run.scenario->file, options);
-  if (!definition) return definition.errors();
-  auto prepared = controllers ? simulation::prepare(std::move(definition.value()), *controllers)
-                              : simulation::prepare(std::move(definition.value()));
-  if (!prepared) return prepared.errors();
-  auto built = simulation::Simulation::create(prepared.value());
+  auto built = simulation::buildRun(run.scenario->file, options);
   if (!built) return built.errors();
   simulation::RunOptions run_options;
   run_options.output_directory = folder;

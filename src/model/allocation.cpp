@@ -33,19 +33,20 @@ std::optional<double> convergenceTime(std::span<const double> times, std::span<c
     }
   if (settled_count == 0) return std::nullopt;
   const double settled = settled_sum / static_cast<double>(settled_count);
-  // Trailing averages from one window into the segment; the last one out of
-  // tolerance decides.
+  // Centred averages from half a window into the segment to half a window
+  // before its end; the last one out of tolerance decides.
+  const double half_window = rule.window / 2;
   std::optional<double> converged;
   double sum = 0;
   long count = 0;
-  std::size_t tail = first;
+  std::size_t head = first, tail = first;  // the window is [tail, head)
   for (std::size_t i = first; i < last; ++i) {
-    if (!std::isnan(shares[i])) sum += shares[i], ++count;
-    while (times[tail] <= times[i] - rule.window) {
+    if (times[i] < from + half_window) continue;
+    if (times[i] > to - half_window) break;
+    for (; head < last && times[head] < times[i] + half_window; ++head)
+      if (!std::isnan(shares[head])) sum += shares[head], ++count;
+    for (; times[tail] < times[i] - half_window; ++tail)
       if (!std::isnan(shares[tail])) sum -= shares[tail], --count;
-      ++tail;
-    }
-    if (times[i] < from + rule.window) continue;
     const bool within = count > 0 && std::abs(sum / static_cast<double>(count) - settled) <= rule.tolerance;
     if (!within) converged.reset();
     else if (!converged) converged = times[i] - from;

@@ -6,6 +6,8 @@
 #include <optional>
 #include <span>
 
+#include "scenario/scenario.h"
+
 namespace swarmsim::model {
 
 // Storers / harvesters; nullopt without harvesters.
@@ -13,17 +15,15 @@ std::optional<double> storerHarvesterRatio(double storers, double harvesters);
 // Storers / (storers + harvesters); nullopt without robots.
 std::optional<double> storerShare(double storers, double harvesters);
 
-struct ConvergenceRule {
-  double tolerance = 0.05;  // of the storer share (0.05: half a robot in ten)
-  double window = 60;       // s of trailing average
-};
+using scenario::ConvergenceRule;
 
 // The time, counted from `from`, after which the storer share averaged over
-// the trailing window stays within the tolerance of its settled value (its
-// average over the second half of [from, to)) until `to`. `times` (s,
-// increasing) and `shares` are samples; a sample without robots (NaN)
-// breaks no rule but counts in no average. nullopt when the segment is
-// shorter than two windows or the share never settles.
+// a window centred on each sample stays within the tolerance of its settled
+// value (its average over the second half of [from, to)) until `to`. The
+// earliest possible answer is half a window. `times` (s, increasing) and
+// `shares` are samples; a sample without robots (NaN) counts in no average.
+// nullopt when the segment is shorter than two windows or the share never
+// settles.
 std::optional<double> convergenceTime(std::span<const double> times, std::span<const double> shares,
                                       double from, double to, const ConvergenceRule& rule);
 

@@ -2,8 +2,6 @@
 
 #include <optional>
 
-#include "control/params.h"
-
 namespace swarmsim::model {
 
 namespace {
@@ -16,35 +14,67 @@ std::optional<world::Box2> zoneOf(const scenario::ScenarioDefinition& s, world::
 
 }  // namespace
 
+Result<behaviours::HarvesterStorerParams> harvesterStorerParams(
+    const scenario::ScenarioDefinition& s) {
+  if (s.groups.empty())
+    return fileError(s.file, "the model describes harvester_storer robots; there are none");
+  for (const auto& g : s.groups)
+    if (g.controller.name != "harvester_storer")
+      return Diagnostic{g.controller.where,
+                        "the model describes harvester_storer robots, not " + g.controller.name};
+  const auto& controller = s.groups[0].controller;
+  behaviours::HarvesterStorerParams params;
+  const auto errors = behaviours::HarvesterStorerParams::schema().apply(controller.params, params);
+  if (errors.empty()) return params;
+  Diagnostics diagnostics;
+  for (const auto& e : errors)
+    diagnostics.push_back({e.entry < controller.params_where.size()
+                               ? controller.params_where[e.entry]
+                               : controller.where,
+                           e.message});
+  return diagnostics;
+}
+
 Result<FlowPrediction> predictFlow(const scenario::ScenarioDefinition& s) {
   const auto source = zoneOf(s, world::ZoneRole::source);
   const auto exchange = zoneOf(s, world::ZoneRole::exchange);
   const auto nest = zoneOf(s, world::ZoneRole::nest);
   if (!source || !exchange || !nest)
     return fileError(s.file, "the flow model needs a source, an exchange and a nest zone");
-  if (s.groups.empty() || s.groups[0].controller.name != "harvester_storer")
-    return fileError(s.file, "the flow model describes harvester_storer robots");
+  const auto params = harvesterStorerParams(s);
+  if (!params) return params.errors();
   FlowPrediction p;
-  p.speed = 0.1;  // harvester_storer's default
-  for (const auto& entry : s.groups[0].controller.params)
-    if (entry.key == "speed")
-      if (const auto v = parseNumber(entry.text)) p.speed = *v;
-  for (const auto& g : s.groups) p.robots += g.count;
-  // Prey is picked up on entering the source and dropped on entering the
-  // nest; hand-overs happen inside the exchange zone, on average mid-way.
-  const double middle = (exchange->min.x() + exchange->max.x()) / 2;
-  p.harvest_leg = middle - source->max.x();
-  p.store_leg = nest->min.x() - middle;
-  if (p.harvest_leg <= 0 || p.store_leg <= 0)
-    return fileError(s.file, "the flow model needs source, exchange zone and nest in that order along x");
-  p.harvest_cycle = 2 * p.harvest_leg / p.speed;
-  p.store_cycle = 2 * p.store_leg / p.speed;
+  // Prey is picked up on reaching the source and dropped on reaching the nest.
+  p.source_edge = source->max.x();
+  p.exchange_near = exchange->min.x();
+  p.exchange_far = exchange->max.x();
+  p.nest_edge = nest->min.x();
+  if (!(p.source_edge < p.exchange_near && p.exchange_far < p.nest_edge))
+    return fileError(s.file,
+                     "the flow model needs source, exchange zone and nest in that order along x");
+  p.speed = params->speed;
+  p.offer_speed = params->offer_speed;
+  p.seek_speed = params->seek_speed;
+  p.robots = s.robotCount();
+  // A harvester creeps in from the near edge while a storer seeks in from the
+  // far edge; entering together, they close the zone's depth at the sum of
+  // their speeds. With offer_speed 0 the storer comes all the way (E1).
+  const double depth = p.exchange_far - p.exchange_near;
+  p.meeting_point = p.exchange_near + depth * p.offer_speed / (p.offer_speed + p.seek_speed);
+  p.harvest_leg = p.meeting_point - p.source_edge;
+  p.store_leg = p.nest_edge - p.meeting_point;
+  p.offer_time = p.offer_speed > 0 ? (p.meeting_point - p.exchange_near) / p.offer_speed : 0;
+  p.seek_time = (p.exchange_far - p.meeting_point) / p.seek_speed;
+  // Hand-over to hand-over: back to the source, on to the zone, into it.
+  p.harvest_cycle = (p.harvest_leg + (p.exchange_near - p.source_edge)) / p.speed + p.offer_time;
+  p.store_cycle = (p.store_leg + (p.nest_edge - p.exchange_far)) / p.speed + p.seek_time;
   // Balance: harvesters / harvest_cycle = storers / store_cycle = rate.
   p.ratio = p.store_cycle / p.harvest_cycle;
   p.harvesters = static_cast<double>(p.robots) / (1 + p.ratio);
   p.storers = static_cast<double>(p.robots) - p.harvesters;
   p.delivery_rate = static_cast<double>(p.robots) / (p.harvest_cycle + p.store_cycle);
-  p.prey_per_run = p.delivery_rate * static_cast<double>(s.control_steps) * s.world.physics.control_step;
+  p.prey_per_run =
+      p.delivery_rate * static_cast<double>(s.control_steps) * s.world.physics.control_step;
   return p;
 }
 

@@ -164,8 +164,8 @@ void captureFrame(const simulation::Simulation& simulation, Frame& frame) {
   }
 }
 
-Result<bool> CaptureObserver::observe(const simulation::Simulation& simulation) {
-  captureFrame(simulation, frame_);
+Result<bool> CaptureObserver::observe() {
+  captureFrame(simulation_, frame_);
   for (auto* sink : sinks_)
     if (auto added = sink->add(frame_); !added) return added;
   return true;

@@ -19,11 +19,13 @@ void captureFrame(const simulation::Simulation& simulation, Frame& frame);
 // it to every sink.
 class CaptureObserver : public simulation::RunObserver {
  public:
-  explicit CaptureObserver(std::vector<FrameSink*> sinks) : sinks_(std::move(sinks)) {}
-  Result<bool> observe(const simulation::Simulation& simulation) override;
+  CaptureObserver(const simulation::Simulation& simulation, std::vector<FrameSink*> sinks)
+      : simulation_(simulation), sinks_(std::move(sinks)) {}
+  Result<bool> observe() override;
   Result<bool> finish() override;
 
  private:
+  const simulation::Simulation& simulation_;
   std::vector<FrameSink*> sinks_;
   Frame frame_;
 };

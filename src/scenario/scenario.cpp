@@ -8,4 +8,11 @@ long ScenarioDefinition::robotCount() const {
   return total;
 }
 
+long ScenarioDefinition::robotCapacity() const {
+  long total = robotCount();
+  for (const auto& event : events)
+    if (event.action == EventDefinition::Action::add) total += event.count;
+  return total;
+}
+
 }  // namespace swarmsim::scenario

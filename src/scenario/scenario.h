@@ -71,11 +71,47 @@ struct VideoDefinition {
   SourceLocation where;
 };
 
+// When the split between the subtasks of a sequential task counts as
+// settled (model/allocation.h, docs/outputs.md).
+struct ConvergenceRule {
+  double tolerance = 0.1;  // of the storer share: one robot in ten
+  double window = 180;     // s, centred average: longer than a robot's round trip
+};
+
 struct OutputsDefinition {
   long timeseries_every = 1;    // control steps between two timeseries rows
   bool interference_map = true;
   double interference_cell = 0.01;  // m
+  ConvergenceRule convergence;
   std::optional<VideoDefinition> video;
+};
+
+// Something that happens to a group at a given time of the run: robots leave,
+// break down or join, or their controllers' parameters change
+// (docs/scenario.md, "Events").
+struct EventDefinition {
+  enum class Action {
+    remove,   // robots leave the arena
+    disable,  // robots stop where they are: still obstacles, no longer working
+    add,      // new robots join, placed at random in `placement`
+    set,      // controller parameters change
+  };
+  Action action = Action::remove;
+  double at = 0;           // s of simulated time
+  long step = 0;           // fires before this control step (at / control_step, rounded)
+  std::size_t group = 0;   // index into ScenarioDefinition::groups
+  long count = 0;          // remove, disable (drawn at random), add
+  std::vector<long> robots;  // remove, disable: these robot ids instead of a draw
+  world::Polygon placement;  // add
+  std::vector<ParamEntry> params;  // set: the group's whole parameter list from now on
+  SourceLocation where;
+};
+
+// How much of the world a run simulates (docs/tiers.md); the controller
+// interface and the result files are the same in each.
+enum class Tier {
+  physics,   // bodies, sensors and actuators in the 3D world
+  abstract,  // agents with travel times and a hand-over queue, no bodies
 };
 
 struct ScenarioDefinition {
@@ -86,8 +122,11 @@ struct ScenarioDefinition {
   long control_steps = 18000;
   double sensor_noise = 0.1;     // relative, uniform
   double handover_distance = 0.02;  // m, max gap between two bodies passing prey
+  Tier tier = Tier::physics;
+  SourceLocation tier_where;
   world::WorldDefinition world;
   std::vector<RobotGroupDefinition> groups;
+  std::vector<EventDefinition> events;  // in the order they fire
   OutputsDefinition outputs;
   std::vector<CameraDefinition> cameras;  // named in the file; built-in ones are not listed
   std::vector<OverlayCounter> overlay;  // default: each subtask, then prey delivered
@@ -95,7 +134,9 @@ struct ScenarioDefinition {
   std::string resolved_yaml;  // the file with every ${name} substituted
   std::uint64_t hash = 0;     // of resolved_yaml and the seed (FNV-1a 64)
 
-  long robotCount() const;
+  long robotCount() const;  // at the start
+  // Every robot the run may have: those at the start and those events add.
+  long robotCapacity() const;
 };
 
 }  // namespace swarmsim::scenario

@@ -1,6 +1,9 @@
 #include "scenario/scenario_loader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -174,6 +177,155 @@ void readGroups(Reader& r, const Field& f, const GroupContext& context,
   }
 }
 
+// The robots of each group as events change them, in firing order, so that
+// an event that asks for more robots than there are is refused here.
+struct Roster {
+  std::vector<long> working;     // per group: present, not disabled
+  std::vector<std::size_t> owner;  // per robot id so far: its group
+  std::set<long> named;          // ids already removed or disabled by name
+};
+
+// remove: 3 (a seeded draw among the group's working robots) or remove: [0, 4] (ids).
+void readAffectedRobots(Reader& r, const Field& f, const ScenarioDefinition& s, Roster& roster,
+                        EventDefinition& event) {
+  const std::string verb = event.action == EventDefinition::Action::remove ? "remove" : "disable";
+  if (f.node.IsSequence()) {
+    for (const auto& item : f.items()) {
+      long id = 0;
+      if (!r.read(item, id, Range::atLeast(0))) continue;
+      if (id >= static_cast<long>(roster.owner.size())) {
+        r.error(item, "no robot " + std::to_string(id) + " at " + formatNumber(event.at) + " s (ids 0 to " +
+                          std::to_string(roster.owner.size() - 1) + ")");
+      } else if (!roster.named.insert(id).second) {
+        r.error(item, "robot " + std::to_string(id) + " is already removed or disabled by then");
+      } else {
+        event.robots.push_back(id);
+        --roster.working[roster.owner[static_cast<std::size_t>(id)]];
+      }
+    }
+    return;
+  }
+  if (!r.read(f, event.count, Range::atLeast(0))) return;
+  long& working = roster.working[event.group];
+  if (event.count > working)
+    return r.error(f, "cannot " + verb + " " + std::to_string(event.count) + " robots: group '" +
+                          s.groups[event.group].name + "' has " + std::to_string(working) +
+                          " working at " + formatNumber(event.at) + " s");
+  working -= event.count;
+}
+
+// The group's parameters with the event's written over them; returns where
+// each of them was written.
+std::vector<SourceLocation> readParameterChange(Reader& r, const Field& f,
+                                                std::vector<ParamEntry>& current,
+                                                EventDefinition& event) {
+  ControllerDefinition change;
+  readControllerParams(r, f, change);
+  event.params = current;
+  std::vector<SourceLocation> where(current.size(), event.where);
+  for (std::size_t i = 0; i < change.params.size(); ++i) {
+    const auto same = std::find_if(event.params.begin(), event.params.end(),
+                                   [&](const ParamEntry& e) { return e.key == change.params[i].key; });
+    if (same != event.params.end()) {
+      same->text = change.params[i].text;
+      where[static_cast<std::size_t>(same - event.params.begin())] = change.params_where[i];
+    } else {
+      event.params.push_back(change.params[i]);
+      where.push_back(change.params_where[i]);
+    }
+  }
+  current = event.params;
+  return where;
+}
+
+void readEvents(Reader& r, const Field& f, const GroupContext& context, ScenarioDefinition& s) {
+  using Action = EventDefinition::Action;
+  if (!f.present() || !r.list(f)) return;
+  const double control_step = s.world.physics.control_step;
+  const double length = static_cast<double>(s.control_steps) * control_step;
+  std::vector<std::pair<EventDefinition, Field>> read;
+  for (const auto& item : f.items()) {
+    if (!r.map(item, {"at", "remove", "disable", "add", "set", "group", "placement"}, {"at"})) continue;
+    EventDefinition event;
+    event.where = r.where(item);
+    r.read(item["at"], event.at, Range::atLeast(0));
+    event.step = std::lround(event.at / control_step);
+    const auto action = r.oneOf(item, {"remove", "disable", "add", "set"});
+    if (!action) continue;
+    event.action = *action == "remove"    ? Action::remove
+                   : *action == "disable" ? Action::disable
+                   : *action == "add"     ? Action::add
+                                          : Action::set;
+    if (item["placement"].present() && event.action != Action::add)
+      r.error(item["placement"], "only an 'add' event places robots");
+    read.emplace_back(std::move(event), item);
+  }
+  // Events fire in time order; events at the same time, in file order.
+  std::stable_sort(read.begin(), read.end(),
+                   [](const auto& a, const auto& b) { return a.first.step < b.first.step; });
+  Roster roster;
+  std::vector<std::vector<ParamEntry>> params;
+  for (std::size_t g = 0; g < s.groups.size(); ++g) {
+    roster.working.push_back(s.groups[g].count);
+    roster.owner.insert(roster.owner.end(), static_cast<std::size_t>(s.groups[g].count), g);
+    params.push_back(s.groups[g].controller.params);
+  }
+  for (auto& [event, item] : read) {
+    const bool by_id = item["remove"].node.IsSequence() || item["disable"].node.IsSequence();
+    if (item["group"].present()) {
+      std::string name;
+      if (!r.read(item["group"], name)) continue;
+      const auto found = std::find_if(s.groups.begin(), s.groups.end(),
+                                      [&](const auto& g) { return g.name == name; });
+      if (found == s.groups.end()) {
+        r.error(item["group"], "no robot group '" + name + "'");
+        continue;
+      }
+      event.group = static_cast<std::size_t>(found - s.groups.begin());
+      if (by_id) r.error(item["group"], "robots named by id need no group");
+    } else if (s.groups.size() != 1 && !by_id) {
+      r.error(item, "say which 'group' (the scenario has several)");
+      continue;
+    }
+    if (s.groups.empty()) continue;
+    const auto& group = s.groups[event.group];
+    switch (event.action) {
+      case Action::remove:
+        readAffectedRobots(r, item["remove"], s, roster, event);
+        break;
+      case Action::disable:
+        readAffectedRobots(r, item["disable"], s, roster, event);
+        break;
+      case Action::add:
+        if (!r.read(item["add"], event.count, {0, 100000})) break;
+        event.placement = group.placement;
+        if (item["placement"].present() && r.map(item["placement"], regionKeys(), {}))
+          if (auto placement = readRegion(r, item["placement"], context.arena))
+            event.placement = *placement;
+        roster.working[event.group] += event.count;
+        roster.owner.insert(roster.owner.end(), static_cast<std::size_t>(event.count), event.group);
+        break;
+      case Action::set: {
+        const auto* type = context.controllers.find(group.controller.name);
+        if (!type) break;  // reported with the group
+        if (!type->reconfigure) {
+          r.error(item["set"], "controller '" + group.controller.name +
+                                   "' cannot change its parameters during a run");
+          break;
+        }
+        const auto where = readParameterChange(r, item["set"], params[event.group], event);
+        for (const auto& e : type->check(event.params)) r.report({where[e.entry], e.message});
+        break;
+      }
+    }
+    // Zero robots (a parameter's default) is no event at all.
+    const bool nobody = event.action != Action::set && event.robots.empty() && event.count == 0;
+    if (nobody) continue;
+    if (event.at > length) r.error(item["at"], "the run ends at " + formatNumber(length) + " s");
+    s.events.push_back(std::move(event));
+  }
+}
+
 void readCameras(Reader& r, const Field& f, const world::Polygon& arena, long robot_count,
                  std::vector<CameraDefinition>& cameras) {
   using Kind = CameraDefinition::Kind;
@@ -288,9 +440,14 @@ void readVideo(Reader& r, const Field& f, const ScenarioDefinition& s, VideoDefi
 
 void readOutputs(Reader& r, const Field& f, ScenarioDefinition& s) {
   auto& outputs = s.outputs;
-  if (!r.map(f, {"timeseries_every", "interference_map", "interference_cell", "video"}, {}))
+  if (!r.map(f, {"timeseries_every", "interference_map", "interference_cell", "convergence", "video"},
+             {}))
     return;
   r.read(f["timeseries_every"], outputs.timeseries_every, Range::atLeast(1));
+  if (r.map(f["convergence"], {"tolerance", "window"}, {})) {
+    r.read(f["convergence"]["tolerance"], outputs.convergence.tolerance, Range::positive(1));
+    r.read(f["convergence"]["window"], outputs.convergence.window, Range::positive());
+  }
   r.read(f["interference_map"], outputs.interference_map);
   r.read(f["interference_cell"], outputs.interference_cell, Range::positive(1));
   if (f["video"].present()) readVideo(r, f["video"], s, outputs.video.emplace());
@@ -313,6 +470,9 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
       s.world.arena.outline, fs::path(s.file).parent_path(), options.model_path,
       options.controllers ? *options.controllers : behaviours::builtinControllers()};
   readGroups(r, doc["robots"], context, s.groups);
+  readEvents(r, doc["events"], context, s);
+  if (doc["tier"].present()) s.tier_where = r.where(doc["tier"]);
+  r.choice(doc["tier"], s.tier, {{"physics", Tier::physics}, {"abstract", Tier::abstract}});
   readCameras(r, doc["cameras"], s.world.arena.outline, s.robotCount(), s.cameras);
   readOverlay(r, doc["overlay"], s.overlay);
   readOutputs(r, doc["outputs"], s);
@@ -345,7 +505,8 @@ Result<ScenarioDefinition> load(const std::string& text, const std::string& file
   if (r.failed()) return r.diagnostics();
   r.map(doc,
         {"name", "description", "parameters", "seed", "control_steps", "sensor_noise", "physics",
-         "prey", "arena", "zones", "lights", "robots", "cameras", "overlay", "outputs"},
+         "prey", "tier", "arena", "zones", "lights", "robots", "events", "cameras", "overlay",
+         "outputs"},
         {"name", "arena", "robots"});
   readScenario(r, doc, options, s);
   if (r.failed()) return r.diagnostics();

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "simulation/simulation.h"
 
 namespace swarmsim::simulation {
 
@@ -39,22 +38,32 @@ void Metrics::bin(const world::Vec2& p) {
   ++map_.counts[static_cast<std::size_t>(row * map_.columns + column)];
 }
 
-void Metrics::observe(const Simulation& simulation) {
-  std::fill(current_.begin(), current_.end(), 0);
-  long carrying = 0;
-  for (const Robot& robot : simulation.robots()) {
-    const ControllerStatus& status = robot.status;
-    ++current_[subtaskIndex(status.subtask)];
-    if (status.perceives_obstacle) {
-      ++interference_steps_;
-      if (keep_map_) bin({robot.sensed_at.x, robot.sensed_at.y});
-    }
-    if (status.in_partition_manoeuvre) ++partition_steps_;
-    if (simulation.signals()[robot.body].carrying_prey) ++carrying;
+void Metrics::countRobot(std::string_view subtask, bool perceives_obstacle,
+                         bool in_partition_manoeuvre, bool carrying, const world::Vec2& sensed_at) {
+  ++current_[subtaskIndex(subtask)];
+  if (perceives_obstacle) {
+    ++interference_steps_;
+    if (keep_map_) bin(sensed_at);
   }
-  const long step = simulation.stepsDone();
-  if (step % timeseries_every_ == 0 || simulation.finished())
-    rows_.push_back({step, current_, carrying, delivered_});
+  if (in_partition_manoeuvre) ++partition_steps_;
+  if (carrying) ++carrying_;
+}
+
+void Metrics::countRobots(std::string_view subtask, long robots, long waiting, long carrying) {
+  current_[subtaskIndex(subtask)] += robots;
+  partition_steps_ += waiting;
+  carrying_ += carrying;
+}
+
+void Metrics::endStep(long step, bool finished) {
+  if (step % timeseries_every_ == 0 || finished) rows_.push_back({step, current_, carrying_, delivered_});
+  std::fill(current_.begin(), current_.end(), 0);
+  carrying_ = 0;
+}
+
+void Metrics::populationChanged(double time) {
+  if (population_changes_.empty() || population_changes_.back() != time)
+    population_changes_.push_back(time);
 }
 
 }  // namespace swarmsim::simulation

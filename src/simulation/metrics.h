@@ -1,6 +1,7 @@
 #pragma once
-// What a run measures, observed once per control step from a read-only view
-// of the simulation. See docs/outputs.md for every metric's definition.
+// What a run measures, told once per control step what every robot reports,
+// by whichever tier runs it. See docs/outputs.md for every metric's
+// definition.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -8,8 +9,6 @@
 #include "world/geometry.h"
 
 namespace swarmsim::simulation {
-
-class Simulation;
 
 struct TimeseriesRow {
   long step = 0;
@@ -31,8 +30,16 @@ class Metrics {
   Metrics(const world::Box2& arena, double map_cell, bool keep_map, long timeseries_every);
 
   void countPreyEvents(long delivered, long passed);
-  // Called after each step's physics.
-  void observe(const Simulation& simulation);
+  // After each step: every working robot's report, then endStep().
+  void countRobot(std::string_view subtask, bool perceives_obstacle, bool in_partition_manoeuvre,
+                  bool carrying, const world::Vec2& sensed_at);
+  // `robots` robots at once, of which `waiting` in a partition manoeuvre and
+  // `carrying` with prey (a tier without bodies: no interference).
+  void countRobots(std::string_view subtask, long robots, long waiting, long carrying);
+  void endStep(long step, bool finished);
+  // Robots left, broke down or joined at `time` (s): convergence is measured
+  // again from there.
+  void populationChanged(double time);
 
   long preyDelivered() const { return delivered_; }
   long preyPassed() const { return passed_; }
@@ -41,6 +48,7 @@ class Metrics {
   const std::vector<std::string>& subtasks() const { return subtasks_; }
   const std::vector<TimeseriesRow>& timeseries() const { return rows_; }
   const InterferenceMap& interferenceMap() const { return map_; }
+  const std::vector<double>& populationChanges() const { return population_changes_; }
   bool keepsMap() const { return keep_map_; }
 
  private:
@@ -53,6 +61,8 @@ class Metrics {
   bool keep_map_;
   std::vector<std::string> subtasks_;  // in order of first appearance
   std::vector<long> current_;          // robots per subtask, this step
+  long carrying_ = 0;                  // this step
+  std::vector<double> population_changes_;  // s
   std::vector<TimeseriesRow> rows_;
   InterferenceMap map_;
 };

@@ -1,11 +1,16 @@
 #include "simulation/outputs.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "behaviours/harvester_storer.h"
 #include "common/json.h"
+#include "model/allocation.h"
+#include "model/flow_model.h"
 #include "swarmsim/version.h"
 
 namespace swarmsim::simulation {
@@ -14,12 +19,64 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string number(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
+std::string number(double v) { return jsonNumber(v); }
 
+
+std::string numberOrNull(const std::optional<double>& v) { return v ? number(*v) : "null"; }
+std::string numberOrEmpty(const std::optional<double>& v) { return v ? number(*v) : ""; }
+
+// The split between harvesters and storers over the run, in scenarios whose
+// robots report those subtasks (docs/outputs.md, "Allocation").
+struct Allocation {
+  bool reported = false;
+  std::vector<double> times, storers, harvesters, shares;  // one per timeseries row
+  std::optional<double> ratio, share;  // settled: the last segment's second half
+  struct Segment {
+    double from;
+    std::optional<double> convergence_time;  // s after `from`
+  };
+  std::vector<Segment> segments;  // from the start and from each population change
+};
+
+Allocation allocationOf(const SwarmRun& run) {
+  const Metrics& m = run.metrics();
+  const auto& names = m.subtasks();
+  const auto column = [&](std::string_view name) -> std::optional<std::size_t> {
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) return std::nullopt;
+    return static_cast<std::size_t>(it - names.begin());
+  };
+  const auto harvest = column(behaviours::kHarvest), store = column(behaviours::kStore);
+  Allocation a;
+  if (!harvest && !store) return a;
+  a.reported = true;
+  const double dt = run.scenario().definition.world.physics.control_step;
+  for (const auto& row : m.timeseries()) {
+    const auto count = [&](const std::optional<std::size_t>& k) {
+      return k ? static_cast<double>(row.robots_per_subtask[*k]) : 0.0;
+    };
+    a.times.push_back(static_cast<double>(row.step) * dt);
+    a.storers.push_back(count(store));
+    a.harvesters.push_back(count(harvest));
+    a.shares.push_back(model::storerShare(a.storers.back(), a.harvesters.back()).value_or(NAN));
+  }
+  const auto& rule = run.scenario().definition.outputs.convergence;
+  std::vector<double> starts{0};
+  for (double t : m.populationChanges())
+    if (t > 0) starts.push_back(t);
+  const double end = run.time();
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const double to = k + 1 < starts.size() ? starts[k + 1] : end;
+    a.segments.push_back({starts[k], model::convergenceTime(a.times, a.shares, starts[k], to, rule)});
+  }
+  double storers = 0, harvesters = 0;
+  const double half = (starts.back() + end) / 2;
+  for (std::size_t i = 0; i < a.times.size(); ++i)
+    if (a.times[i] >= half) storers += a.storers[i], harvesters += a.harvesters[i];
+  a.ratio = model::storerHarvesterRatio(storers, harvesters);
+  a.share = model::storerShare(storers, harvesters);
+  return a;
+}
 
 std::string interferenceCsv(const InterferenceMap& map) {
   std::ostringstream out;
@@ -50,16 +107,18 @@ Result<bool> writeAtomically(const std::string& path, const std::string& text) {
   return true;
 }
 
-std::string metricsJson(const Simulation& simulation) {
-  const auto& definition = simulation.scenario().definition;
-  const Metrics& m = simulation.metrics();
-  const auto robots = static_cast<long>(simulation.robots().size());
+std::string metricsJson(const SwarmRun& run) {
+  const auto& definition = run.scenario().definition;
+  const Metrics& m = run.metrics();
+  const long robots = definition.robotCount();
   const long cost = m.interferenceSteps() + m.partitionSteps();
   std::ostringstream out;
   out << "{\n";
   out << "  \"scenario\": " << jsonQuoted(definition.name) << ",\n";
   out << "  \"scenario_hash\": \"" << hexHash(definition.hash) << "\",\n";
   out << "  \"swarmsim_version\": " << jsonQuoted(kVersion) << ",\n";
+  out << "  \"tier\": \"" << (definition.tier == scenario::Tier::abstract ? "abstract" : "physics")
+      << "\",\n";
   out << "  \"seed\": " << definition.seed << ",\n";
   out << "  \"parameters\": {";
   bool first = true;
@@ -69,30 +128,62 @@ std::string metricsJson(const Simulation& simulation) {
   }
   out << (first ? "" : "\n  ") << "},\n";
   out << "  \"robots\": " << robots << ",\n";
-  out << "  \"control_steps\": " << simulation.stepsDone() << ",\n";
-  out << "  \"simulated_seconds\": " << number(simulation.world().time()) << ",\n";
+  out << "  \"robots_working_at_end\": " << run.workingRobots() << ",\n";
+  out << "  \"control_steps\": " << run.stepsDone() << ",\n";
+  out << "  \"simulated_seconds\": " << number(run.time()) << ",\n";
   out << "  \"prey_delivered\": " << m.preyDelivered() << ",\n";
   out << "  \"individual_efficiency\": "
-      << number(robots ? static_cast<double>(m.preyDelivered()) / robots : 0.0) << ",\n";
+      << number(robots ? static_cast<double>(m.preyDelivered()) / static_cast<double>(robots) : 0.0)
+      << ",\n";
   out << "  \"prey_passed\": " << m.preyPassed() << ",\n";
   out << "  \"interference_steps\": " << m.interferenceSteps() << ",\n";
   out << "  \"partition_steps\": " << m.partitionSteps() << ",\n";
+  if (const Allocation a = allocationOf(run); a.reported) {
+    const auto flow = model::predictFlow(definition);
+    std::optional<double> error;
+    if (flow) {
+      out << "  \"optimal_ratio\": " << number(flow->ratio) << ",\n";
+      out << "  \"prey_bound\": " << number(flow->prey_per_run) << ",\n";
+      if (a.ratio) error = std::abs(*a.ratio - flow->ratio);
+    }
+    out << "  \"ratio\": " << numberOrNull(a.ratio) << ",\n";
+    out << "  \"ratio_error\": " << numberOrNull(error) << ",\n";
+    out << "  \"storer_share\": " << numberOrNull(a.share) << ",\n";
+    out << "  \"convergence_time\": " << numberOrNull(a.segments.front().convergence_time) << ",\n";
+    out << "  \"convergence\": [";
+    for (std::size_t k = 0; k < a.segments.size(); ++k)
+      out << (k ? ", " : "") << "{\"from\": " << number(a.segments[k].from)
+          << ", \"time\": " << numberOrNull(a.segments[k].convergence_time) << "}";
+    out << "],\n";
+  }
   out << "  \"strategy_cost\": " << cost << "\n";
   out << "}\n";
   return out.str();
 }
 
-std::string timeseriesCsv(const Simulation& simulation) {
-  const Metrics& m = simulation.metrics();
-  const double dt = simulation.scenario().definition.world.physics.control_step;
+std::string timeseriesCsv(const SwarmRun& run) {
+  const Metrics& m = run.metrics();
+  const double dt = run.scenario().definition.world.physics.control_step;
+  const Allocation a = allocationOf(run);
+  const double final_delivered = static_cast<double>(m.preyDelivered());
   std::ostringstream out;
   out << "step,time";
   for (const auto& name : m.subtasks()) out << ',' << name;
-  out << ",carrying,delivered\n";
-  for (const auto& row : m.timeseries()) {
-    out << row.step << ',' << number(row.step * dt);
+  out << ",carrying,delivered";
+  if (a.reported) out << ",ratio,storer_share,gathered_share";
+  out << '\n';
+  const auto& rows = m.timeseries();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    out << row.step << ',' << number(static_cast<double>(row.step) * dt);
     for (long count : row.robots_per_subtask) out << ',' << count;
-    out << ',' << row.carrying << ',' << row.delivered << '\n';
+    out << ',' << row.carrying << ',' << row.delivered;
+    if (a.reported) {
+      out << ',' << numberOrEmpty(model::storerHarvesterRatio(a.storers[i], a.harvesters[i])) << ','
+          << numberOrEmpty(model::storerShare(a.storers[i], a.harvesters[i])) << ','
+          << (final_delivered > 0 ? number(static_cast<double>(row.delivered) / final_delivered) : "");
+    }
+    out << '\n';
   }
   return out.str();
 }
@@ -106,18 +197,18 @@ Result<bool> prepareOutputDirectory(const std::string& directory) {
   return true;
 }
 
-Result<bool> writeRunOutputs(const Simulation& simulation, const std::string& directory) {
+Result<bool> writeRunOutputs(const SwarmRun& run, const std::string& directory) {
   const fs::path dir(directory);
-  const auto& definition = simulation.scenario().definition;
+  const auto& definition = run.scenario().definition;
   struct File {
     const char* name;
     std::string text;
   };
   std::vector<File> files{{"scenario.resolved.yaml", definition.resolved_yaml},
-                          {"timeseries.csv", timeseriesCsv(simulation)}};
-  if (simulation.metrics().keepsMap())
-    files.push_back({"interference_map.csv", interferenceCsv(simulation.metrics().interferenceMap())});
-  files.push_back({"metrics.json", metricsJson(simulation)});
+                          {"timeseries.csv", timeseriesCsv(run)}};
+  if (run.metrics().keepsMap())
+    files.push_back({"interference_map.csv", interferenceCsv(run.metrics().interferenceMap())});
+  files.push_back({"metrics.json", metricsJson(run)});
   for (const auto& file : files)
     if (auto written = writeAtomically((dir / file.name).string(), file.text); !written) return written;
   return true;

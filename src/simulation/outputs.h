@@ -5,7 +5,7 @@
 #include <string>
 
 #include "common/result.h"
-#include "simulation/simulation.h"
+#include "simulation/swarm_run.h"
 
 namespace swarmsim::simulation {
 
@@ -14,13 +14,13 @@ namespace swarmsim::simulation {
 Result<bool> prepareOutputDirectory(const std::string& directory);
 
 // metrics.json, timeseries.csv, interference_map.csv, scenario.resolved.yaml.
-Result<bool> writeRunOutputs(const Simulation& simulation, const std::string& directory);
+Result<bool> writeRunOutputs(const SwarmRun& run, const std::string& directory);
 
 // Writes `text` to path + ".partial" and renames it to `path`.
 Result<bool> writeAtomically(const std::string& path, const std::string& text);
 
 // The metrics.json text (deterministic: same run, same bytes).
-std::string metricsJson(const Simulation& simulation);
-std::string timeseriesCsv(const Simulation& simulation);
+std::string metricsJson(const SwarmRun& run);
+std::string timeseriesCsv(const SwarmRun& run);
 
 }  // namespace swarmsim::simulation

@@ -5,16 +5,16 @@
 #include <vector>
 
 #include "common/result.h"
-#include "simulation/simulation.h"
+#include "simulation/swarm_run.h"
 
 namespace swarmsim::simulation {
 
 // Sees the run before its first step and after every step (videos,
-// recordings); an error stops the run.
+// recordings); an error stops the run. Each observer knows its run.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  virtual Result<bool> observe(const Simulation& simulation) = 0;
+  virtual Result<bool> observe() = 0;
   // After the last step, before the result files are written.
   virtual Result<bool> finish() = 0;
 };
@@ -27,6 +27,8 @@ struct RunOptions {
   long progress_every = 100;
 };
 
-Result<bool> runToEnd(Simulation& simulation, const RunOptions& options);
+// Steps `run` to its end and writes its result files; an event that cannot
+// be carried out fails the run, without result files.
+Result<bool> runToEnd(SwarmRun& run, const RunOptions& options);
 
 }  // namespace swarmsim::simulation

@@ -3,17 +3,11 @@
 #include <cmath>
 
 #include "simulation/prey_handling.h"
+#include "simulation/streams.h"
 
 namespace swarmsim::simulation {
 
 namespace {
-
-// Independent streams per robot and purpose, derived from the run seed.
-enum class Stream : std::uint64_t { placement = 1, sensor_noise = 2, controller = 3 };
-
-std::uint64_t streamSeed(std::uint64_t run_seed, Stream purpose, std::uint64_t robot) {
-  return mixSeed(mixSeed(run_seed ^ mixSeed(static_cast<std::uint64_t>(purpose))) + robot);
-}
 
 // Rejection sampling inside the region, clear of walls and placed robots.
 constexpr int kPlacementAttempts = 100000;
@@ -23,6 +17,7 @@ constexpr int kPlacementAttempts = 100000;
 Simulation::Simulation(std::shared_ptr<const PreparedScenario> scenario)
     : scenario_(std::move(scenario)),
       world_(scenario_->definition.world),
+      event_random_(streamSeed(scenario_->definition.seed, Stream::events, 0)),
       metrics_(scenario_->definition.world.arena.outline.bounds(),
                scenario_->definition.outputs.interference_cell,
                scenario_->definition.outputs.interference_map,
@@ -31,58 +26,113 @@ Simulation::Simulation(std::shared_ptr<const PreparedScenario> scenario)
 Result<std::unique_ptr<Simulation>> Simulation::create(
     std::shared_ptr<const PreparedScenario> scenario) {
   std::unique_ptr<Simulation> simulation(new Simulation(std::move(scenario)));
-  if (auto placed = simulation->placeRobots(); !placed) return placed.errors();
+  const auto& definition = simulation->scenario_->definition;
+  // Controllers keep a pointer to their robot's stream: robots_ never moves.
+  simulation->robots_.reserve(static_cast<std::size_t>(definition.robotCapacity()));
+  RandomStream placement(streamSeed(definition.seed, Stream::placement, 0));
+  for (const PreparedGroup& group : simulation->scenario_->groups) {
+    simulation->group_params_.push_back(group.definition->controller.params);
+    for (long k = 0; k < group.definition->count; ++k)
+      if (auto added = simulation->addRobot(group, group.definition->placement,
+                                            {group.definition->placement_where, k,
+                                             group.definition->count},
+                                            placement);
+          !added)
+        return added.errors();
+  }
   return simulation;
 }
 
-Result<bool> Simulation::placeRobots() {
-  const auto& definition = scenario_->definition;
-  RandomStream placement(streamSeed(definition.seed, Stream::placement, 0));
-  const double control_step = definition.world.physics.control_step;
-  for (const PreparedGroup& group : scenario_->groups) {
-    const world::Polygon& region = group.definition->placement;
-    const world::Box2 box = region.bounds();
-    for (long k = 0; k < group.definition->count; ++k) {
-      int attempt = 0;
-      world::Vec2 at;
-      do {
-        if (++attempt > kPlacementAttempts)
-          return Diagnostic{group.definition->placement_where,
-                            "cannot place robot " + std::to_string(k + 1) + " of " +
-                                std::to_string(group.definition->count) + " of group '" +
-                                group.definition->name +
-                                "': the region is too small, full, or outside the arena"};
-        at = {placement.uniform(box.min.x(), box.max.x()), placement.uniform(box.min.y(), box.max.y())};
-      } while (!region.contains(at) || !world_.isFree(at, group.body.radius));
-      const double yaw = placement.uniform(-M_PI, M_PI);
-      const auto index = static_cast<std::uint64_t>(robots_.size());
-      const world::BodyId body = world_.addWheeledRobot(group.body, {at.x(), at.y(), yaw});
-      Robot robot{body,
-                  &group,
-                  RandomStream(streamSeed(definition.seed, Stream::sensor_noise, index)),
-                  RandomStream(streamSeed(definition.seed, Stream::controller, index)),
-                  nullptr,
-                  {},
-                  {},
-                  {},
-                  {}};
-      robots_.push_back(std::move(robot));
+Result<bool> Simulation::addRobot(const PreparedGroup& group, const world::Polygon& region,
+                                  const Placing& placing, RandomStream& placement) {
+  const world::Box2 box = region.bounds();
+  int attempt = 0;
+  world::Vec2 at;
+  do {
+    if (++attempt > kPlacementAttempts)
+      return Diagnostic{placing.where, "cannot place robot " + std::to_string(placing.k + 1) +
+                                           " of " + std::to_string(placing.count) + " of group '" +
+                                           group.definition->name +
+                                           "': the region is too small, full, or outside the arena"};
+    at = {placement.uniform(box.min.x(), box.max.x()), placement.uniform(box.min.y(), box.max.y())};
+  } while (!region.contains(at) || !world_.isFree(at, group.body.radius));
+  const double yaw = placement.uniform(-M_PI, M_PI);
+  const auto index = static_cast<std::uint64_t>(robots_.size());
+  const world::BodyId body = world_.addWheeledRobot(group.body, {at.x(), at.y(), yaw});
+  Robot& robot = robots_.emplace_back(
+      Robot{body, &group, Presence::working,
+            RandomStream(streamSeed(scenario_->definition.seed, Stream::sensor_noise, index)),
+            RandomStream(streamSeed(scenario_->definition.seed, Stream::controller, index)),
+            nullptr, {}, {}, {}, {}});
+  const auto group_index = static_cast<std::size_t>(&group - scenario_->groups.data());
+  const ControllerContext context{body, scenario_->definition.world.physics.control_step,
+                                  &robot.controller_random};
+  robot.controller = group.controller->create(group_params_[group_index], context);
+  signals_.emplace_back();
+  return true;
+}
+
+long Simulation::workingRobots() const {
+  long working = 0;
+  for (const Robot& robot : robots_) working += robot.presence == Presence::working;
+  return working;
+}
+
+void Simulation::fireEvents() {
+  const auto& events = scenario_->definition.events;
+  while (!failure_ && next_event_ < events.size() && events[next_event_].step <= steps_)
+    fire(events[next_event_++]);
+}
+
+void Simulation::fire(const scenario::EventDefinition& event) {
+  using Action = scenario::EventDefinition::Action;
+  const PreparedGroup& group = scenario_->groups[event.group];
+  if (event.action == Action::set) {
+    group_params_[event.group] = event.params;
+    for (Robot& robot : robots_)
+      if (robot.group == &group && robot.presence != Presence::removed)
+        group.controller->reconfigure(*robot.controller, event.params);
+    return;
+  }
+  metrics_.populationChanged(world_.time());
+  if (event.action == Action::add) {
+    for (long k = 0; k < event.count; ++k)
+      if (auto added = addRobot(group, event.placement, {event.where, k, event.count}, event_random_);
+          !added) {
+        failure_ = added.errors().front();
+        return;
+      }
+    return;
+  }
+  std::vector<Robot*> chosen;
+  for (long id : event.robots) chosen.push_back(&robots_[static_cast<std::size_t>(id)]);
+  if (event.robots.empty()) {
+    for (Robot& robot : robots_)
+      if (robot.group == &group && robot.presence == Presence::working) chosen.push_back(&robot);
+    chosen = drawWithoutReplacement(std::move(chosen), static_cast<std::size_t>(event.count),
+                                    event_random_);
+  }
+  for (Robot* robot : chosen) {
+    if (robot->presence == Presence::removed) continue;  // drawn earlier: nothing left to do
+    robots::Signals& signals = signals_[robot->body];
+    if (event.action == Action::remove) {
+      robot->presence = Presence::removed;
+      world_.removeBody(robot->body);
+      signals = {};
+    } else if (robot->presence == Presence::working) {
+      robot->presence = Presence::disabled;
+      world_.setWheelSpeeds(robot->body, 0, 0);
+      signals.leds = colours::off;
+      signals.prey_intent = PreyIntent::hold;
+      signals.broadcasting = false;
     }
   }
-  // Controllers are made once robots_ no longer moves: they keep a pointer
-  // to their robot's stream.
-  for (Robot& robot : robots_) {
-    const ControllerContext context{robot.body, control_step, &robot.controller_random};
-    robot.controller =
-        robot.group->controller->create(robot.group->definition->controller.params, context);
-  }
-  signals_.assign(robots_.size(), {});
-  return true;
 }
 
 void Simulation::sense() {
   const double noise = scenario_->definition.sensor_noise;
   for (Robot& robot : robots_) {
+    if (robot.presence != Presence::working) continue;
     const world::Pose2 pose = robot.sensed_at = world_.pose(robot.body);
     auto& nearby = robot.buffers.nearby;
     nearby.clear();
@@ -96,6 +146,7 @@ void Simulation::sense() {
 
 void Simulation::decide() {
   for (Robot& robot : robots_) {
+    if (robot.presence != Presence::working) continue;
     robot.controller->step(robot.buffers.view(signals_[robot.body].carrying_prey), robot.commands);
     robot.status = robot.controller->status();
   }
@@ -103,13 +154,26 @@ void Simulation::decide() {
 
 void Simulation::act() {
   for (Robot& robot : robots_) {
+    if (robot.presence != Presence::working) continue;
     robots::ActuationContext context{world_, robot.body, signals_[robot.body]};
     for (const auto& actuator : robot.group->hardware->actuators)
       actuator->apply(robot.commands, context);
   }
 }
 
+void Simulation::observe() {
+  for (const Robot& robot : robots_) {
+    if (robot.presence != Presence::working) continue;
+    const ControllerStatus& status = robot.status;
+    metrics_.countRobot(status.subtask, status.perceives_obstacle, status.in_partition_manoeuvre,
+                        signals_[robot.body].carrying_prey, {robot.sensed_at.x, robot.sensed_at.y});
+  }
+  metrics_.endStep(steps_, finished());
+}
+
 void Simulation::step() {
+  fireEvents();
+  if (failure_) return;
   sense();
   decide();
   act();
@@ -117,7 +181,7 @@ void Simulation::step() {
   metrics_.countPreyEvents(prey.delivered, prey.passed);
   world_.step();
   ++steps_;
-  metrics_.observe(*this);
+  observe();
 }
 
 }  // namespace swarmsim::simulation

@@ -1,5 +1,7 @@
 #pragma once
-// One run of a scenario. Each control step spells out the data flow:
+// One run of a scenario at the physics tier. Each control step spells out
+// the data flow:
+//   events  - the scenario's events due now (robots leave, break, join)
 //   sense   - every robot's sensors read the world (and last step's signals)
 //   decide  - every controller turns its readings into commands
 //   act     - actuators apply the buffered commands (wheels, LEDs, messages)
@@ -9,6 +11,7 @@
 // Because commands are buffered and each robot has its own random streams,
 // the order in which robots are processed never changes the result.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "common/result.h"
@@ -16,13 +19,22 @@
 #include "robots/device.h"
 #include "simulation/metrics.h"
 #include "simulation/prepared_scenario.h"
+#include "simulation/swarm_run.h"
 #include "world/world.h"
 
 namespace swarmsim::simulation {
 
+// Robots that events removed or disabled keep their place (and id).
+enum class Presence {
+  working,
+  disabled,  // stands where it broke down, an obstacle, still holding its prey
+  removed,   // out of the world; its prey is lost
+};
+
 struct Robot {
   world::BodyId body;
   const PreparedGroup* group;
+  Presence presence = Presence::working;
   RandomStream sensor_noise;
   RandomStream controller_random;
   std::unique_ptr<Controller> controller;
@@ -32,35 +44,51 @@ struct Robot {
   ControllerStatus status;
 };
 
-class Simulation {
+class Simulation final : public SwarmRun {
  public:
   // Builds the world and places every robot; fails when a group's robots do
   // not fit in its placement region.
   static Result<std::unique_ptr<Simulation>> create(std::shared_ptr<const PreparedScenario> scenario);
 
-  void step();
-  long stepsDone() const { return steps_; }
-  bool finished() const { return steps_ >= scenario_->definition.control_steps; }
+  void step() override;
+  long stepsDone() const override { return steps_; }
+  const Metrics& metrics() const override { return metrics_; }
+  const PreparedScenario& scenario() const override { return *scenario_; }
+  long workingRobots() const override;
+  const std::optional<Diagnostic>& failure() const override { return failure_; }
 
   const world::World& world() const { return world_; }
+  // Indexed by robot id == BodyId, removed ones included.
   const std::vector<Robot>& robots() const { return robots_; }
   const std::vector<robots::Signals>& signals() const { return signals_; }
-  const Metrics& metrics() const { return metrics_; }
-  const PreparedScenario& scenario() const { return *scenario_; }
 
  private:
   explicit Simulation(std::shared_ptr<const PreparedScenario> scenario);
-  Result<bool> placeRobots();
+  // Robot k of the `count` a group or an event places, for errors.
+  struct Placing {
+    SourceLocation where;
+    long k, count;
+  };
+  // One robot of `group` at a free random spot of `region`.
+  Result<bool> addRobot(const PreparedGroup& group, const world::Polygon& region,
+                        const Placing& placing, RandomStream& placement);
+  void fireEvents();
+  void fire(const scenario::EventDefinition& event);
   void sense();
   void decide();
   void act();
+  void observe();
 
   std::shared_ptr<const PreparedScenario> scenario_;
   world::World world_;
   std::vector<Robot> robots_;
   std::vector<robots::Signals> signals_;  // indexed by BodyId == robot index
+  std::vector<std::vector<ParamEntry>> group_params_;  // per group, as events set them
+  RandomStream event_random_;  // draws of robots to remove, places of robots to add
+  std::size_t next_event_ = 0;
   Metrics metrics_;
   long steps_ = 0;
+  std::optional<Diagnostic> failure_;
 };
 
 }  // namespace swarmsim::simulation

@@ -63,9 +63,11 @@ bool pokesThrough(const Vec2& rim_point, const Wall& w, double depth_limit) {
 struct Body {
   WheeledBodySpec spec;
   double left = 0, right = 0;
-  Pose2 pose;  // kinematic bodies only
+  Pose2 pose;  // kinematic and removed bodies only
   std::unique_ptr<btCollisionObject> object;  // kinematic bodies only
   std::unique_ptr<DynamicWheeledRobot> dynamic;
+  bool removed = false;
+  bool kinematic() const { return !dynamic && !removed; }
 };
 
 Pose2 integrateDifferentialDrive(const Pose2& p, double left, double right, double separation,
@@ -198,7 +200,7 @@ struct World::Impl {
 
   void stepKinematic(double dt) {
     for (auto& b : bodies)
-      if (!b.dynamic) {
+      if (b.kinematic()) {
         b.pose = integrateDifferentialDrive(b.pose, b.left, b.right, b.spec.wheel_separation, dt);
         syncKinematic(b);
       }
@@ -209,7 +211,7 @@ struct World::Impl {
     // Dynamic bodies collide with the kinematic ones where they now are.
     if (has_dynamic)
       for (auto& b : bodies)
-        if (!b.dynamic) syncKinematic(b);
+        if (b.kinematic()) syncKinematic(b);
   }
 
   void collectRobotPairs() {
@@ -233,7 +235,7 @@ struct World::Impl {
     for (const auto& [i, j] : robot_pairs) deepest = std::max(deepest, separate(i, j));
     for (BodyId id = 0; id < bodies.size(); ++id) {
       Body& b = bodies[id];
-      if (b.dynamic) continue;
+      if (!b.kinematic()) continue;
       b.pose.x += displacement[id].x();
       b.pose.y += displacement[id].y();
       deepest = std::max(deepest, keepInsideWalls(b));
@@ -309,6 +311,7 @@ struct World::Impl {
   void refreshQueries() {
     grid.clear();
     for (BodyId id = 0; id < bodies.size(); ++id) {
+      if (bodies[id].removed) continue;
       centres[id] = liveCentre(id);
       grid.insert(id, centres[id]);
     }
@@ -349,10 +352,25 @@ BodyId World::addWheeledRobot(const WheeledBodySpec& spec, const Pose2& start) {
   return id;
 }
 
+void World::removeBody(BodyId id) {
+  auto& impl = *impl_;
+  Body& b = impl.bodies.at(id);
+  if (b.removed) return;
+  b.pose = pose(id);
+  if (b.object) impl.bullet.removeCollisionObject(b.object.get());
+  b.object.reset();
+  b.dynamic.reset();  // removes itself from `bullet`
+  b.removed = true;
+  impl.refreshQueries();
+}
+
+bool World::removed(BodyId id) const { return impl_->bodies.at(id).removed; }
+
 std::span<const Vec2> World::centres() const { return impl_->centres; }
 
 void World::setWheelSpeeds(BodyId id, double left, double right) {
   Body& b = impl_->bodies.at(id);
+  if (b.removed) return;
   const double cap = b.spec.max_wheel_speed;
   // A controller's NaN or infinity stops the wheel rather than the world.
   b.left = std::isfinite(left) ? std::clamp(left, -cap, cap) : 0.0;
@@ -379,7 +397,7 @@ Pose2 World::pose(BodyId id) const {
 
 Vec3 World::position(BodyId id) const {
   const Body& b = impl_->bodies.at(id);
-  return b.dynamic ? b.dynamic->position() : Vec3(b.pose.x, b.pose.y, 0);
+  return b.dynamic ? b.dynamic->position() : Vec3(b.pose.x, b.pose.y, 0);  // removed: on the floor
 }
 
 Eigen::Quaterniond World::orientation(BodyId id) const {

@@ -49,6 +49,10 @@ class World {
 
   // Adds a robot body standing on the floor at `start`.
   BodyId addWheeledRobot(const WheeledBodySpec& spec, const Pose2& start);
+  // Takes the body out of the world for good: nothing collides with it or
+  // senses it any more; its id stays taken and its last pose readable.
+  void removeBody(BodyId body);
+  bool removed(BodyId body) const;
   // Every body's footprint centre on the floor, by BodyId, as of the last
   // step; valid until the next step() or addWheeledRobot().
   std::span<const Vec2> centres() const;

@@ -25,18 +25,18 @@ TEST(Allocation, RatioAndShareOfStorersAndHarvesters) {
   EXPECT_FALSE(storerShare(0, 0));
 }
 
-TEST(Allocation, AStepChangeConvergesOneWindowAfterTheStep) {
-  // Share 0 until 200 s, then 0.5: the 60 s trailing average is within 0.05
-  // of 0.5 once less than a tenth of the window still holds zeros.
+TEST(Allocation, AStepChangeConvergesWhenTheWindowHoldsLittleOfTheOldShare) {
+  // Share 0 until 200 s, then 0.5: the average over a 60 s window centred
+  // on t is within 0.05 of 0.5 once at most a tenth of it holds zeros.
   const Series s(0, 1000, [](double t) { return t < 200 ? 0.0 : 0.5; });
   const auto t = convergenceTime(s.times, s.shares, 0, 1000, {0.05, 60});
   ASSERT_TRUE(t);
-  EXPECT_NEAR(*t, 254, 1.0);
+  EXPECT_NEAR(*t, 224, 1.0);
 }
 
-TEST(Allocation, AlreadySettledConvergesAfterOneWindow) {
+TEST(Allocation, AlreadySettledConvergesAfterHalfAWindow) {
   const Series s(0, 1000, [](double) { return 0.3; });
-  EXPECT_DOUBLE_EQ(*convergenceTime(s.times, s.shares, 0, 1000, {0.05, 60}), 60);
+  EXPECT_DOUBLE_EQ(*convergenceTime(s.times, s.shares, 0, 1000, {0.05, 60}), 30);
 }
 
 TEST(Allocation, AShareThatKeepsSwingingNeverConverges) {
@@ -47,7 +47,7 @@ TEST(Allocation, AShareThatKeepsSwingingNeverConverges) {
 TEST(Allocation, SegmentsAreMeasuredFromTheirOwnStart) {
   // A population change at 500 s moves the share from 0.5 to 0.2.
   const Series s(0, 1000, [](double t) { return t < 500 ? 0.5 : (t < 600 ? 0.35 : 0.2); });
-  EXPECT_DOUBLE_EQ(*convergenceTime(s.times, s.shares, 0, 500, {0.05, 60}), 60);
+  EXPECT_DOUBLE_EQ(*convergenceTime(s.times, s.shares, 0, 500, {0.05, 60}), 30);
   const auto after = convergenceTime(s.times, s.shares, 500, 1000, {0.05, 60});
   ASSERT_TRUE(after);
   EXPECT_GT(*after, 100);
@@ -62,7 +62,7 @@ TEST(Allocation, TooShortASegmentHasNoConvergenceTime) {
 TEST(Allocation, SamplesWithoutRobotsCountInNoAverage) {
   Series s(0, 1000, [](double) { return 0.4; });
   for (std::size_t i = 300; i < 320; ++i) s.shares[i] = std::nan("");
-  EXPECT_DOUBLE_EQ(*convergenceTime(s.times, s.shares, 0, 1000, {0.05, 60}), 60);
+  EXPECT_DOUBLE_EQ(*convergenceTime(s.times, s.shares, 0, 1000, {0.05, 60}), 30);
 }
 
 }  // namespace

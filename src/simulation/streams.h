@@ -1,0 +1,32 @@
+#pragma once
+// The random streams of a run, one per robot and purpose, derived from the
+// run seed, so that every tier draws each robot's numbers the same way.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "control/random.h"
+
+namespace swarmsim::simulation {
+
+enum class Stream : std::uint64_t { placement = 1, sensor_noise = 2, controller = 3, events = 4 };
+
+inline std::uint64_t streamSeed(std::uint64_t run_seed, Stream purpose, std::uint64_t robot) {
+  return mixSeed(mixSeed(run_seed ^ mixSeed(static_cast<std::uint64_t>(purpose))) + robot);
+}
+
+// `count` of `candidates` (or all of them, if fewer), by a partial
+// Fisher-Yates shuffle: the same draw for the same stream in every tier.
+template <class T>
+std::vector<T> drawWithoutReplacement(std::vector<T> candidates, std::size_t count,
+                                      RandomStream& random) {
+  count = std::min(count, candidates.size());
+  for (std::size_t k = 0; k < count; ++k)
+    std::swap(candidates[k],
+              candidates[static_cast<std::size_t>(random.uniformInt(
+                  static_cast<std::int64_t>(k), static_cast<std::int64_t>(candidates.size() - 1)))]);
+  candidates.resize(count);
+  return candidates;
+}
+
+}  // namespace swarmsim::simulation

@@ -1,0 +1,43 @@
+#pragma once
+// One run of a scenario at the tier of detail it asks for (docs/tiers.md):
+// the physics Simulation or the AbstractSimulation. The step loop, the
+// result files and the sweeps see only this.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/result.h"
+#include "control/registry.h"
+#include "scenario/scenario_loader.h"
+#include "simulation/metrics.h"
+#include "simulation/prepared_scenario.h"
+
+namespace swarmsim::simulation {
+
+class SwarmRun {
+ public:
+  virtual ~SwarmRun() = default;
+  virtual void step() = 0;
+  virtual long stepsDone() const = 0;
+  virtual const Metrics& metrics() const = 0;
+  virtual const PreparedScenario& scenario() const = 0;
+  // Robots neither removed nor disabled.
+  virtual long workingRobots() const = 0;
+  // Why the run cannot go on (an event's robots did not fit), once it cannot.
+  virtual const std::optional<Diagnostic>& failure() const = 0;
+
+  // At the end, or unable to go on.
+  bool finished() const {
+    return stepsDone() >= scenario().definition.control_steps || failure().has_value();
+  }
+  double time() const { return stepsDone() * scenario().definition.world.physics.control_step; }
+};
+
+// The scenario's run at its tier.
+Result<std::unique_ptr<SwarmRun>> buildRun(std::shared_ptr<const PreparedScenario> scenario);
+// Loads, checks and prepares `file`, then builds its run: everything that
+// can fail because of the input. `controllers`: nullptr = the built-in ones.
+Result<std::unique_ptr<SwarmRun>> buildRun(const std::string& file,
+                                           const scenario::LoadOptions& options);
+
+}  // namespace swarmsim::simulation
