@@ -114,7 +114,7 @@ DIR/index.csv lists every run with its seed, status and key metrics.
 Exit status: 0 all runs done, 1 some failed, 2 bad input, 130 interrupted.
 )";
 
-const std::string kReportUsage = R"(usage: swarmsim report DIR [--map PARAMETER=VALUE] [--no-figures]
+const std::string kReportUsage = R"(usage: swarmsim report DIR [--map PARAMETER=VALUE] [--timeseries N] [--no-figures]
 
 Summarises the finished runs of the sweep folder DIR into DIR/report/:
   summary.csv   per scenario and parameter combination: runs, and for every
@@ -122,8 +122,12 @@ Summarises the finished runs of the sweep folder DIR into DIR/report/:
                 (half-width and bounds, Student's t)
   maps/         interference maps summed over the runs with PARAMETER=VALUE
                 (default robots=18), one per scenario and other parameters
+  timeseries/   for sequential tasks: r(t), storer share and share of prey
+                gathered per combination, mean and 95 % band over the runs;
+                only for sweeps of at most N combinations (default 32)
   figures/      PNG and SVG: P and P/N vs N with 95 % bands, strategy cost
-                C = T_int + T_part as stacked bars, the interference maps
+                C = T_int + T_part as stacked bars, the interference maps,
+                r(t) and the share gathered with r_t marked
                 (needs Debian's python3-matplotlib; without it the CSVs are
                 still written)
 )";
@@ -174,6 +178,7 @@ struct Arguments {
   int jobs = 0;
   bool extend = false, retry_failed = false;
   std::string map_parameter = "robots", map_value = "18";
+  long timeseries_limit = experiment::ReportOptions{}.timeseries_limit;
   std::optional<std::string> emit_jobs, emit_slurm;
   std::vector<std::string> sources;  // collect
   bool figures = true;
@@ -292,6 +297,11 @@ Arguments parseArguments(int argc, char** argv) {
         badUsage("--map expects PARAMETER=VALUE, got '" + pair + "'", usage);
       a.map_parameter = pair.substr(0, equals);
       a.map_value = pair.substr(equals + 1);
+    } else if (a.command == "report" && arg == "--timeseries") {
+      const std::string text = value();
+      const auto limit = parseInteger(text);
+      if (!limit || *limit < 0) badUsage("--timeseries expects a count >= 0, got '" + text + "'", usage);
+      a.timeseries_limit = *limit;
     } else if (a.command == "report" && arg == "--no-figures") {
       a.figures = false;
     } else if (a.command == "sweep" && arg == "--emit-jobs") {
@@ -669,6 +679,7 @@ int report(const Arguments& a) {
   options.map_parameter = a.map_parameter;
   options.map_value = a.map_value;
   options.figures = a.figures;
+  options.timeseries_limit = a.timeseries_limit;
   const auto outcome = experiment::writeReport(options);
   if (!outcome) {
     std::cerr << formatAll(outcome.errors());
@@ -679,6 +690,7 @@ int report(const Arguments& a) {
                outcome->figures_drawn ? ", figures in " : "",
                outcome->figures_drawn ? (outcome->directory + "/figures").c_str() : "");
   if (!outcome->figures_drawn) std::fprintf(stderr, "%s\n", outcome->figures_note.c_str());
+  if (!outcome->timeseries_note.empty()) std::fprintf(stderr, "%s\n", outcome->timeseries_note.c_str());
   return kOk;
 }
 

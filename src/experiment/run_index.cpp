@@ -1,5 +1,6 @@
 #include "experiment/run_index.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -12,15 +13,6 @@ namespace swarmsim::experiment {
 namespace fs = std::filesystem;
 
 namespace {
-
-
-// CSV fields with a comma, quote or line break are quoted.
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 // The first of the run's parameters whose value in metrics.json is another
 // one, as "name=value, expected value"; empty when all agree.
@@ -35,6 +27,52 @@ std::string otherParameter(const Json& metrics, const RunSpec& run) {
 }
 
 }  // namespace
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::vector<std::vector<std::string>> readCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, any = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    any = true;
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      row.push_back(std::move(field));
+      field.clear();
+    } else if (c == '\n') {
+      row.push_back(std::move(field));
+      field.clear();
+      rows.push_back(std::move(row));
+      row.clear();
+      any = false;
+    } else if (c != '\r') {
+      field += c;
+    }
+  }
+  if (any) {
+    row.push_back(std::move(field));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
 
 const char* statusName(RunRecord::Status status) {
   switch (status) {
@@ -51,6 +89,12 @@ const std::vector<std::string>& indexedMetrics() {
                                               "individual_efficiency", "prey_passed",
                                               "interference_steps", "partition_steps",
                                               "strategy_cost"};
+  return names;
+}
+
+const std::vector<std::string>& allocationMetrics() {
+  static const std::vector<std::string> names{"optimal_ratio", "prey_bound",    "ratio",
+                                              "ratio_error",   "storer_share", "convergence_time"};
   return names;
 }
 
@@ -76,8 +120,10 @@ RunRecord readRun(const RunSpec& run, const std::string& folder) {
       record.message = "metrics.json is of another run (" + other + ")";
     } else {
       record.status = RunRecord::Status::done;
-      for (const auto& [name, value] : parsed.value->members)
+      for (const auto& [name, value] : parsed.value->members) {
         if (value.type == Json::Type::number) record.metrics[name] = value.number;
+        if (value.type == Json::Type::null) record.metrics[name] = std::nullopt;
+      }
     }
     return record;
   }
@@ -92,11 +138,16 @@ RunRecord readRun(const RunSpec& run, const std::string& folder) {
 
 Result<bool> writeIndex(const SweepDefinition& sweep, const std::vector<RunSpec>& runs,
                         const std::vector<RunRecord>& records, const std::string& sweep_folder) {
+  std::vector<std::string> metrics = indexedMetrics();
+  for (const auto& m : allocationMetrics())
+    if (std::any_of(records.begin(), records.end(),
+                    [&](const RunRecord& r) { return r.metrics.contains(m); }))
+      metrics.push_back(m);
   std::ostringstream csv;
   csv << "run,scenario";
   for (const auto& axis : sweep.grid) csv << "," << csvField("param_" + axis.parameter);
   csv << ",repetition,seed,status";
-  for (const auto& m : indexedMetrics()) csv << "," << m;
+  for (const auto& m : metrics) csv << "," << m;
   csv << ",message\n";
   csv.precision(17);
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -105,9 +156,10 @@ Result<bool> writeIndex(const SweepDefinition& sweep, const std::vector<RunSpec>
     csv << csvField(run.id) << "," << csvField(run.scenario->name);
     for (const auto& [name, value] : run.grid_point) csv << "," << csvField(value);
     csv << "," << run.repetition << "," << run.seed << "," << statusName(record.status);
-    for (const auto& m : indexedMetrics()) {
+    for (const auto& m : metrics) {
       csv << ",";
-      if (const auto found = record.metrics.find(m); found != record.metrics.end()) csv << found->second;
+      if (const auto found = record.metrics.find(m); found != record.metrics.end() && found->second)
+        csv << *found->second;
     }
     csv << "," << csvField(record.message) << "\n";
   }

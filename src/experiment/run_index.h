@@ -3,6 +3,7 @@
 // whose seed is the run's), which failed (failure.json) and which are
 // missing, and the index.csv that lists them all with their key metrics.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,10 +16,18 @@ struct RunRecord {
   enum class Status { done, failed, missing, corrupt };
   Status status = Status::missing;
   std::string message;  // why it failed, or what is wrong with its folder
-  std::map<std::string, double> metrics;  // the numbers of metrics.json
+  // The numbers of metrics.json; nullopt for a null, such as the
+  // convergence_time of a run whose allocation never settled.
+  std::map<std::string, std::optional<double>> metrics;
 };
 
 const char* statusName(RunRecord::Status status);
+
+// A CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string csvField(const std::string& text);
+// CSV text as rows of fields; quoted fields may hold commas, doubled quotes
+// and line breaks.
+std::vector<std::vector<std::string>> readCsv(const std::string& text);
 
 // Reads one run's folder.
 RunRecord readRun(const RunSpec& run, const std::string& folder);
@@ -27,11 +36,16 @@ RunRecord readRun(const RunSpec& run, const std::string& folder);
 std::string runFolder(const std::string& sweep_folder, const RunSpec& run);
 
 // index.csv: one row per run, in sweep order, written atomically. Grid
-// parameters are the columns param_NAME; metrics keep metrics.json's names.
+// parameters are the columns param_NAME; metrics keep metrics.json's names;
+// a null is an empty field.
 Result<bool> writeIndex(const SweepDefinition& sweep, const std::vector<RunSpec>& runs,
                         const std::vector<RunRecord>& records, const std::string& sweep_folder);
 
 // The metrics every index row shows, in this order.
 const std::vector<std::string>& indexedMetrics();
+// The allocation metrics of a sequential task (E2), indexed after those:
+// each a column only when some run has it (a number or null), so that
+// sweeps whose runs lack them get no empty columns.
+const std::vector<std::string>& allocationMetrics();
 
 }  // namespace swarmsim::experiment

@@ -93,13 +93,17 @@ void AbstractSimulation::count(const Agent& agent, int sign) {
     carrying_ += sign;
 }
 
+void AbstractSimulation::setState(Agent& agent, State state) {
+  count(agent, -1);
+  agent.state = state;
+  count(agent, +1);
+}
+
 // Sets off towards `to` at the group's speed; arrives a whole number of
 // control steps later, as a stepped robot would notice.
 void AbstractSimulation::travel(long id, State state, double to) {
   Agent& agent = agents_[static_cast<std::size_t>(id)];
-  count(agent, -1);
-  agent.state = state;
-  count(agent, +1);
+  setState(agent, state);
   const double speed = params_[agent.group].speed;
   const double steps = std::ceil(std::abs(to - agent.x) / (speed * dt_) - 1e-9);
   agent.x = to;
@@ -113,85 +117,97 @@ void AbstractSimulation::arrive(long id) {
     case State::fetching:  // picks prey up on the source's edge
       return travel(id, State::bringing, lane_.exchange_near);
     case State::bringing:
-      return startWaiting(id, State::offering);
+      setState(agent, State::offering);
+      offering_.push_back({id, steps_, 0, agent.x});
+      return;
     case State::delivering:  // drops it on the nest's edge
       metrics_.countPreyEvents(1, 0);
       return travel(id, State::returning, lane_.exchange_far);
     case State::returning:
-      return startWaiting(id, State::seeking);
+      setState(agent, State::seeking);
+      seeking_.push_back({id, steps_, 0, agent.x});
+      return;
     case State::offering:
     case State::seeking:
       return;
   }
 }
 
-void AbstractSimulation::startWaiting(long id, State state) {
-  Agent& agent = agents_[static_cast<std::size_t>(id)];
-  count(agent, -1);
-  agent.state = state;
-  count(agent, +1);
-  agent.waited = 0;
-  agent.partner = -1;
-  waiting_.push_back(id);
+// The rule is asked once per waiting step, as the controller asks it.
+bool AbstractSimulation::waitAndMaybeSwitch(Waiter& waiter, int subtask) {
+  Agent& agent = agents_[static_cast<std::size_t>(waiter.agent)];
+  if (!agent.working) return true;  // removed: leaves the queue
+  ++waiter.waited;
+  if (!agent.rule->shouldSwitch(waiter.waited, subtask)) return false;
+  switchSubtask(waiter, subtask);
+  return true;
 }
 
-// Ends a wait; the agent leaves waiting_ when it is next compacted.
-void AbstractSimulation::stopWaiting(long id) {
-  Agent& agent = agents_[static_cast<std::size_t>(id)];
-  if (agent.partner >= 0) agents_[static_cast<std::size_t>(agent.partner)].partner = -1;
-  agent.partner = -1;
-  agent.waited = 0;
-}
-
-void AbstractSimulation::switchSubtask(long id) {
-  Agent& agent = agents_[static_cast<std::size_t>(id)];
-  const bool offering = agent.state == State::offering;
-  agent.rule->waitEnded(agent.waited, offering ? 0 : 1);
-  stopWaiting(id);
-  if (offering)
-    travel(id, State::delivering, lane_.nest_edge);  // a storer now, with its own prey
+void AbstractSimulation::switchSubtask(const Waiter& waiter, int subtask) {
+  Agent& agent = agents_[static_cast<std::size_t>(waiter.agent)];
+  agent.rule->waitEnded(waiter.waited, subtask);
+  agent.x = waiter.x;
+  if (subtask == 0)
+    travel(waiter.agent, State::delivering, lane_.nest_edge);  // a storer now, with its own prey
   else
-    travel(id, State::fetching, lane_.source_edge);
+    travel(waiter.agent, State::fetching, lane_.source_edge);
 }
 
-void AbstractSimulation::handOver(long harvester, long storer) {
-  for (long id : {harvester, storer}) {
-    Agent& agent = agents_[static_cast<std::size_t>(id)];
-    agent.rule->waitEnded(agent.waited, id == harvester ? 0 : 1);
-    stopWaiting(id);
+void AbstractSimulation::handOver(const Pair& pair) {
+  for (const Waiter* w : {&pair.harvester, &pair.storer}) {
+    Agent& agent = agents_[static_cast<std::size_t>(w->agent)];
+    agent.rule->waitEnded(w->waited, w == &pair.harvester ? 0 : 1);
+    agent.x = w->x;
   }
   metrics_.countPreyEvents(0, 1);
-  travel(harvester, State::fetching, lane_.source_edge);
-  travel(storer, State::delivering, lane_.nest_edge);
+  travel(pair.harvester.agent, State::fetching, lane_.source_edge);
+  travel(pair.storer.agent, State::delivering, lane_.nest_edge);
 }
 
-// Offering harvesters creep on through the zone; each storer closes in on
-// the harvester it is paired with, first come first paired.
-void AbstractSimulation::meet() {
-  std::vector<long> offering, seeking;
-  for (long id : waiting_) {
-    const Agent& agent = agents_[static_cast<std::size_t>(id)];
-    if (agent.partner >= 0) continue;
-    (agent.state == State::offering ? offering : seeking).push_back(id);
-  }
-  for (std::size_t k = 0; k < std::min(offering.size(), seeking.size()); ++k) {
-    agents_[static_cast<std::size_t>(offering[k])].partner = seeking[k];
-    agents_[static_cast<std::size_t>(seeking[k])].partner = offering[k];
-  }
-  for (long id : waiting_) {
-    Agent& agent = agents_[static_cast<std::size_t>(id)];
-    if (agent.state == State::offering)
-      agent.x = std::min(agent.x + params_[agent.group].offer_speed * dt_, lane_.exchange_far);
-  }
-  for (std::size_t k = 0; k < waiting_.size(); ++k) {
-    const long id = waiting_[k];
-    Agent& storer = agents_[static_cast<std::size_t>(id)];
-    if (storer.state != State::seeking || storer.partner < 0) continue;
-    const long partner = storer.partner;
-    const Agent& harvester = agents_[static_cast<std::size_t>(partner)];
-    storer.x = std::max(storer.x - params_[storer.group].seek_speed * dt_, harvester.x);
-    if (storer.x - harvester.x <= contact_[storer.group]) handOver(partner, id);
-  }
+// A partner that switched or left: back in its queue, in arrival order.
+void AbstractSimulation::requeue(const Waiter& waiter, std::vector<Waiter>& queue) {
+  if (!agents_[static_cast<std::size_t>(waiter.agent)].working) return;
+  const auto at = std::upper_bound(queue.begin(), queue.end(), waiter,
+                                   [](const Waiter& a, const Waiter& b) { return a.since < b.since; });
+  queue.insert(at, waiter);
+}
+
+// One step in the exchange zone: every waiter asks its switching rule; the
+// first unpaired harvesters and storers pair up; offering harvesters creep
+// on through the zone and each paired storer closes in on its harvester.
+void AbstractSimulation::exchange() {
+  const auto keepWaiting = [&](std::vector<Waiter>& queue, int subtask) {
+    std::erase_if(queue, [&](Waiter& w) { return waitAndMaybeSwitch(w, subtask); });
+  };
+  keepWaiting(offering_, 0);
+  keepWaiting(seeking_, 1);
+  std::vector<Waiter> back_offering, back_seeking;
+  std::erase_if(pairs_, [&](Pair& p) {
+    const bool harvester_left = waitAndMaybeSwitch(p.harvester, 0);
+    const bool storer_left = waitAndMaybeSwitch(p.storer, 1);
+    if (harvester_left && !storer_left) back_seeking.push_back(p.storer);
+    if (storer_left && !harvester_left) back_offering.push_back(p.harvester);
+    return harvester_left || storer_left;
+  });
+  for (const Waiter& w : back_offering) requeue(w, offering_);
+  for (const Waiter& w : back_seeking) requeue(w, seeking_);
+  const std::size_t paired = std::min(offering_.size(), seeking_.size());
+  for (std::size_t k = 0; k < paired; ++k) pairs_.push_back({offering_[k], seeking_[k]});
+  offering_.erase(offering_.begin(), offering_.begin() + static_cast<long>(paired));
+  seeking_.erase(seeking_.begin(), seeking_.begin() + static_cast<long>(paired));
+  const auto creep = [&](Waiter& harvester) {
+    const auto group = agents_[static_cast<std::size_t>(harvester.agent)].group;
+    harvester.x = std::min(harvester.x + params_[group].offer_speed * dt_, lane_.exchange_far);
+  };
+  for (Waiter& w : offering_) creep(w);
+  std::erase_if(pairs_, [&](Pair& p) {
+    creep(p.harvester);
+    const auto group = agents_[static_cast<std::size_t>(p.storer.agent)].group;
+    p.storer.x = std::max(p.storer.x - params_[group].seek_speed * dt_, p.harvester.x);
+    if (p.storer.x - p.harvester.x > contact_[group]) return false;
+    handOver(p);
+    return true;
+  });
 }
 
 void AbstractSimulation::fire(const scenario::EventDefinition& event) {
@@ -217,11 +233,11 @@ void AbstractSimulation::fire(const scenario::EventDefinition& event) {
     chosen = drawWithoutReplacement(std::move(chosen), static_cast<std::size_t>(event.count),
                                     event_random_);
   }
-  // Without a body, a robot that broke down is as gone as one that left.
+  // Without a body, a robot that broke down is as gone as one that left;
+  // it leaves the exchange zone's queues when they next ask it to wait.
   for (long id : chosen) {
     Agent& agent = agents_[static_cast<std::size_t>(id)];
     if (!agent.working) continue;
-    stopWaiting(id);
     count(agent, -1);
     agent.working = false;
     --working_;
@@ -237,31 +253,12 @@ void AbstractSimulation::step() {
     arrivals_.pop();
     arrive(id);
   }
-  // The switching rule, asked once per waiting step as in the controller.
-  for (std::size_t k = 0; k < waiting_.size(); ++k) {
-    Agent& agent = agents_[static_cast<std::size_t>(waiting_[k])];
-    if (!agent.working || (agent.state != State::offering && agent.state != State::seeking))
-      continue;
-    ++agent.waited;
-    if (agent.rule->shouldSwitch(agent.waited, agent.state == State::offering ? 0 : 1))
-      switchSubtask(waiting_[k]);
-  }
-  const auto stillWaiting = [&](long id) {
-    const Agent& agent = agents_[static_cast<std::size_t>(id)];
-    return agent.working && (agent.state == State::offering || agent.state == State::seeking);
-  };
-  waiting_.erase(std::remove_if(waiting_.begin(), waiting_.end(),
-                                [&](long id) { return !stillWaiting(id); }),
-                 waiting_.end());
-  meet();
-  long offering = 0, seeking = 0;
-  for (long id : waiting_) {
-    if (!stillWaiting(id)) continue;
-    (agents_[static_cast<std::size_t>(id)].state == State::offering ? offering : seeking) += 1;
-  }
+  exchange();
   ++steps_;
-  metrics_.countRobots(behaviours::kHarvest, harvesters_, offering, carrying_);
-  metrics_.countRobots(behaviours::kStore, storers_, seeking, 0);
+  const auto waiting = static_cast<long>(pairs_.size());
+  metrics_.countRobots(behaviours::kHarvest, harvesters_,
+                       static_cast<long>(offering_.size()) + waiting, carrying_);
+  metrics_.countRobots(behaviours::kStore, storers_, static_cast<long>(seeking_.size()) + waiting, 0);
   metrics_.endStep(steps_, finished());
 }
 

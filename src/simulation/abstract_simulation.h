@@ -6,8 +6,7 @@
 // seeking storers pair up in the order they arrived and close the gap
 // between them, and each waiting step asks the same SwitchingRule as the
 // physics controller whether to switch. No interference: agents never meet
-// except to pass prey. Travel is scheduled, not stepped, so thousands of
-// agents run in well under a second an hour.
+// except to pass prey. Travel is scheduled, not stepped; only waits are.
 #include <memory>
 #include <optional>
 #include <queue>
@@ -40,9 +39,18 @@ class AbstractSimulation final : public SwarmRun {
     std::unique_ptr<behaviours::SwitchingRule> rule;
     State state = State::fetching;
     bool working = true;
-    double x = 0;        // m along the arena
-    long waited = 0;     // t_w, control steps
-    long partner = -1;   // the agent it is meeting in the exchange zone
+    double x = 0;  // m along the arena, where it is (travelling: where it is going)
+  };
+  // An agent waiting in the exchange zone; kept apart from Agent, in small
+  // arrays walked every step, so that thousands of waits stay cheap.
+  struct Waiter {
+    long agent;
+    long since;   // control step it began to wait: queue order
+    long waited;  // t_w, control steps
+    double x;     // m
+  };
+  struct Pair {  // a storer closing in on a harvester
+    Waiter harvester, storer;
   };
   struct Arrival {
     long step;
@@ -55,13 +63,15 @@ class AbstractSimulation final : public SwarmRun {
 
   AbstractSimulation(std::shared_ptr<const PreparedScenario> scenario, Lane lane);
   void addAgent(std::size_t group, const world::Polygon& region, RandomStream& placement);
+  void setState(Agent& agent, State state);
   void travel(long agent, State state, double to);
   void arrive(long agent);
-  void startWaiting(long agent, State state);
-  void switchSubtask(long agent);
-  void handOver(long harvester, long storer);
-  void stopWaiting(long agent);
-  void meet();
+  // One waiting step of the switching rule; true when the agent switched.
+  bool waitAndMaybeSwitch(Waiter& waiter, int subtask);
+  void switchSubtask(const Waiter& waiter, int subtask);
+  void handOver(const Pair& pair);
+  void requeue(const Waiter& waiter, std::vector<Waiter>& queue);
+  void exchange();
   void fire(const scenario::EventDefinition& event);
   void count(const Agent& agent, int sign);
 
@@ -71,7 +81,10 @@ class AbstractSimulation final : public SwarmRun {
   std::vector<behaviours::HarvesterStorerParams> params_;  // per group, as events set them
   std::vector<double> contact_;  // per group: centre distance at which prey passes (m)
   std::vector<Agent> agents_;
-  std::vector<long> waiting_;    // offering and seeking agents, in the order they arrived
+  // Unpaired offering harvesters and seeking storers, in the order they
+  // arrived; and the pairs meeting.
+  std::vector<Waiter> offering_, seeking_;
+  std::vector<Pair> pairs_;
   std::priority_queue<Arrival, std::vector<Arrival>, std::greater<>> arrivals_;
   RandomStream event_random_;
   std::size_t next_event_ = 0;
