@@ -441,26 +441,20 @@ std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulatio
   return media;
 }
 
-// Videos and recordings film bodies: the physics tier's, with a fixed cast.
+// Videos and recordings film bodies: the physics tier's.
 std::optional<RunMedia> mediaOf(const Arguments& a, const simulation::SwarmRun& run,
                                 const std::string& out) {
   const auto& definition = run.scenario().definition;
-  const bool asked = a.media.video || !a.media.snapshots.empty() || a.record;
-  const bool scenario_video = definition.outputs.video && !a.media.no_video;
-  const char* problem = nullptr;
-  if (definition.tier == scenario::Tier::abstract)
-    problem = "the abstract tier has no bodies to film";
-  for (const auto& event : definition.events)
-    if (event.action != scenario::EventDefinition::Action::set)
-      problem = "videos and recordings of runs whose robots leave, break down or join are not "
-                "supported yet";
-  if (!problem) return runMedia(a, static_cast<const simulation::Simulation&>(run), out);
-  if (asked) {
+  if (definition.tier == scenario::Tier::physics)
+    return runMedia(a, static_cast<const simulation::Simulation&>(run), out);
+  const char* problem = "the abstract tier has no bodies to film";
+  if (a.media.video || !a.media.snapshots.empty() || a.record) {
     std::cerr << formatAll({Diagnostic{{"command line", 0, 0, a.record ? "--record" : "--video"},
                                        problem}});
     return std::nullopt;
   }
-  if (scenario_video && !a.quiet) std::cerr << "note: no video: " << problem << "\n";
+  if (definition.outputs.video && !a.media.no_video && !a.quiet)
+    std::cerr << "note: no video: " << problem << "\n";
   return RunMedia{};
 }
 

@@ -38,8 +38,14 @@ double SigmoidThreshold::onset(int subtask) const {
 }
 
 bool SigmoidThreshold::shouldSwitch(long waited, int subtask) {
-  return random_->uniform() <
-         probability(static_cast<double>(waited), onset(subtask), p_.a, p_.c);
+  const double u = random_->uniform();
+  const double onset_steps = onset(subtask);
+  // Most waiting steps are far below the threshold: there a cheap upper
+  // bound of p, from e^x >= 1 + x + x^2/2 + x^3/6 (x >= 0), decides without
+  // exp, and decides exactly as p itself would.
+  const double x = -((static_cast<double>(waited) - onset_steps) / p_.a - p_.c);
+  if (x > 0.01 && u * (2 + x * (1 + x * (0.5 + x / 6))) >= 1) return false;
+  return u < probability(static_cast<double>(waited), onset_steps, p_.a, p_.c);
 }
 
 void SigmoidThreshold::waitEnded(long waited, int subtask) {

@@ -125,13 +125,19 @@ Scene captureScene(const simulation::Simulation& simulation) {
     scene.lights.push_back({light.position.cast<float>(), static_cast<float>(light.intensity)});
   std::map<const robots::RobotModel*, std::uint32_t> kind_index;
   std::map<const robots::Mesh*, std::uint32_t> mesh_index;
-  for (const auto& robot : simulation.robots()) {
-    const auto& model = *robot.group->hardware->model;
+  // Every robot the run may have, in id order: events add robots after
+  // the groups' own.
+  const auto cast = [&](const simulation::PreparedGroup& group, long count) {
+    const auto& model = *group.hardware->model;
     const auto [at, fresh] =
         kind_index.emplace(&model, static_cast<std::uint32_t>(scene.kinds.size()));
     if (fresh) scene.kinds.push_back(bodyKind(model, scene, mesh_index));
-    scene.robots.push_back({at->second, robot.group->definition->name});
-  }
+    for (long k = 0; k < count; ++k) scene.robots.push_back({at->second, group.definition->name});
+  };
+  const auto& groups = simulation.scenario().groups;
+  for (const auto& group : groups) cast(group, group.definition->count);
+  for (const auto& event : definition.events)
+    if (event.action == scenario::EventDefinition::Action::add) cast(groups[event.group], event.count);
   scene.cameras = definition.cameras;
   scene.overlay = definition.overlay;
   return scene;
@@ -143,7 +149,11 @@ void captureFrame(const simulation::Simulation& simulation, Frame& frame) {
   const auto& signals = simulation.signals();
   frame.step = simulation.stepsDone();
   frame.delivered = simulation.metrics().preyDelivered();
-  frame.robots.resize(robots.size());
+  // Robots not yet added stay absent.
+  RobotState absent;
+  absent.present = false;
+  frame.robots.assign(static_cast<std::size_t>(simulation.scenario().definition.robotCapacity()),
+                      absent);
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const auto& robot = robots[i];
     RobotState& state = frame.robots[i];
@@ -156,8 +166,9 @@ void captureFrame(const simulation::Simulation& simulation, Frame& frame) {
     state.leds = signals[i].leds;
     state.carrying = signals[i].carrying_prey;
     state.subtask = -1;
+    state.present = robot.presence != simulation::Presence::removed;
     const auto subtask = robot.status.subtask;
-    if (subtask.empty()) continue;
+    if (subtask.empty() || robot.presence != simulation::Presence::working) continue;
     auto known = std::find(frame.subtasks.begin(), frame.subtasks.end(), subtask);
     if (known == frame.subtasks.end()) known = frame.subtasks.emplace(frame.subtasks.end(), subtask);
     state.subtask = static_cast<std::int16_t>(known - frame.subtasks.begin());

@@ -20,6 +20,8 @@ struct RobotState {
   Colour leds;
   bool carrying = false;
   std::int16_t subtask = -1;  // index into Frame::subtasks, -1 = none reported
+  // False before an event adds the robot and after one removes it.
+  bool present = true;
 
   Eigen::Vector3f position() const {
     return Eigen::Vector3f(x, y, z) * static_cast<float>(kPositionUnit);

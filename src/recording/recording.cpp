@@ -530,9 +530,9 @@ void encodeFrame(const Frame* previous, const Frame& frame, std::vector<std::uin
     if (moved)
       for (int f = 0; f < kPoseFields; ++f) bits.put(c[f], widths[f]);
     const bool leds = a.leds != b.leds, carrying = a.carrying != b.carrying,
-               subtask = a.subtask != b.subtask;
-    bits.put(leds || carrying || subtask, 1);
-    if (!(leds || carrying || subtask)) continue;
+               subtask = a.subtask != b.subtask, presence = a.present != b.present;
+    bits.put(leds || carrying || subtask || presence, 1);
+    if (!(leds || carrying || subtask || presence)) continue;
     bits.put(leds, 1);
     if (leds) {
       bits.put(b.leds.r, 8);
@@ -542,6 +542,7 @@ void encodeFrame(const Frame* previous, const Frame& frame, std::vector<std::uin
     bits.put(carrying, 1);
     bits.put(subtask, 1);
     if (subtask) bits.put(static_cast<std::uint32_t>(b.subtask + 1), subtask_width);
+    bits.put(presence, 1);
   }
   bits.flush();
 }
@@ -621,6 +622,7 @@ void decodeFrame(std::span<const std::uint8_t> bytes, const RecordHead& head, st
                std::to_string(frame.subtasks.size()) + " names");
       s.subtask = static_cast<std::int16_t>(static_cast<int>(subtask) - 1);
     }
+    if (bits.flag()) s.present = !s.present;
   }
   bits.finish();
   if (r.remaining() != 0) r.fail("a frame record has bytes left over");

@@ -39,7 +39,8 @@ std::vector<std::string> overlayLines(const recording::Scene& scene, const recor
                                           [](const recording::RobotState& r) { return r.carrying; }));
         break;
       case Value::robots:
-        line(counter.label, static_cast<long>(frame.robots.size()));
+        line(counter.label, std::count_if(frame.robots.begin(), frame.robots.end(),
+                                          [](const recording::RobotState& r) { return r.present; }));
         break;
       case Value::subtask: {
         const auto known = std::find(frame.subtasks.begin(), frame.subtasks.end(), counter.subtask);

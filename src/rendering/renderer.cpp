@@ -330,6 +330,7 @@ struct Renderer::Impl {
     const std::size_t count = std::min(frame.robots.size(), scene.robots.size());
     for (std::size_t i = 0; i < count; ++i) {
       const auto& state = frame.robots[i];
+      if (!state.present) continue;
       const auto& kind = scene.kinds.at(scene.robots[i].kind);
       const Matrix4f body = transform(state.position(), state.orientation());
       for (const auto& part : kind.parts) {

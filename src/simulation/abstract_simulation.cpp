@@ -58,6 +58,7 @@ AbstractSimulation::AbstractSimulation(std::shared_ptr<const PreparedScenario> s
   }
   // Each agent's rule keeps a pointer to its stream: agents_ never moves.
   agents_.reserve(static_cast<std::size_t>(d.robotCapacity()));
+  arrivals_.resize(static_cast<std::size_t>(d.control_steps) + 1);
 }
 
 // Robots start as harvesters on their way to the source, as the controller does.
@@ -107,7 +108,8 @@ void AbstractSimulation::travel(long id, State state, double to) {
   const double speed = params_[agent.group].speed;
   const double steps = std::ceil(std::abs(to - agent.x) / (speed * dt_) - 1e-9);
   agent.x = to;
-  arrivals_.push({steps_ + std::max(1L, static_cast<long>(steps)), id});
+  const long at = steps_ + std::max(1L, static_cast<long>(steps));
+  if (at < static_cast<long>(arrivals_.size())) arrivals_[static_cast<std::size_t>(at)].push_back(id);
 }
 
 void AbstractSimulation::arrive(long id) {
@@ -248,11 +250,9 @@ void AbstractSimulation::step() {
   const auto& events = scenario_->definition.events;
   while (next_event_ < events.size() && events[next_event_].step <= steps_)
     fire(events[next_event_++]);
-  while (!arrivals_.empty() && arrivals_.top().step <= steps_) {
-    const long id = arrivals_.top().agent;
-    arrivals_.pop();
-    arrive(id);
-  }
+  // arrive() schedules later steps only, so this step's list stays put.
+  std::vector<long> arriving = std::move(arrivals_[static_cast<std::size_t>(steps_)]);
+  for (long id : arriving) arrive(id);
   exchange();
   ++steps_;
   const auto waiting = static_cast<long>(pairs_.size());

@@ -9,7 +9,6 @@
 // except to pass prey. Travel is scheduled, not stepped; only waits are.
 #include <memory>
 #include <optional>
-#include <queue>
 #include <vector>
 
 #include "behaviours/harvester_storer.h"
@@ -52,11 +51,6 @@ class AbstractSimulation final : public SwarmRun {
   struct Pair {  // a storer closing in on a harvester
     Waiter harvester, storer;
   };
-  struct Arrival {
-    long step;
-    long agent;
-    bool operator>(const Arrival& o) const { return step != o.step ? step > o.step : agent > o.agent; }
-  };
   struct Lane {  // the stretch of x where the subtasks happen
     double source_edge, exchange_near, exchange_far, nest_edge;
   };
@@ -85,7 +79,8 @@ class AbstractSimulation final : public SwarmRun {
   // arrived; and the pairs meeting.
   std::vector<Waiter> offering_, seeking_;
   std::vector<Pair> pairs_;
-  std::priority_queue<Arrival, std::vector<Arrival>, std::greater<>> arrivals_;
+  // Per control step, the agents that arrive then, in the order they set off.
+  std::vector<std::vector<long>> arrivals_;
   RandomStream event_random_;
   std::size_t next_event_ = 0;
   long harvesters_ = 0, storers_ = 0, carrying_ = 0, working_ = 0;

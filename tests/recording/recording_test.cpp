@@ -333,6 +333,9 @@ TEST_F(RecordingFile, RoundTripsTheSceneAndEveryFrameExactly) {
   for (int i = 20; i < 40; ++i) frames[i].robots[2] = frames[19].robots[2];
   frames[30].delivered = -7;
   frames[31].delivered = std::numeric_limits<long>::max();
+  // Robot 3 leaves over a keyframe and comes back (events).
+  for (std::size_t i = kKeyframeInterval - 5; i < kKeyframeInterval + 5; ++i)
+    frames[i].robots[3].present = false;
   std::vector<std::string> all_names = frames.back().subtasks;
   all_names.push_back("late");
   for (std::size_t i = kKeyframeInterval; i < frames.size(); ++i) frames[i].subtasks = all_names;
@@ -446,9 +449,11 @@ TEST_F(RecordingFile, AForeignFileIsNotARecording) {
 
 TEST_F(RecordingFile, ANewerVersionIsRefusedByNumber) {
   std::vector<std::uint8_t> bytes = smallRecording();
-  bytes[8] = 2;
-  const std::string m = openError("v2.rec", bytes);
-  EXPECT_NE(m.find("unsupported recording version 2"), std::string::npos) << m;
+  bytes[8] = kFormatVersion + 1;
+  const std::string m = openError("newer.rec", bytes);
+  EXPECT_NE(m.find("unsupported recording version " + std::to_string(kFormatVersion + 1)),
+            std::string::npos)
+      << m;
 }
 
 TEST_F(RecordingFile, AMissingFileIsNamed) {
