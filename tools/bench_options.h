@@ -1,11 +1,15 @@
 #pragma once
-// The command line both benchmark programs share, and their median.
+// What the benchmark programs share: their command line, the median, a
+// stopwatch, and leaving on an input error.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include "common/result.h"
 
 namespace swarmsim::bench {
 
@@ -36,6 +40,22 @@ inline Options parseOptions(int argc, char** argv, const char* program) {
     }
   }
   return o;
+}
+
+using Clock = std::chrono::steady_clock;
+
+inline double since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The value, or the errors on stderr and exit status 2.
+template <class T>
+T orExit(Result<T> result) {
+  if (!result) {
+    std::fputs(formatAll(result.errors()).c_str(), stderr);
+    std::exit(2);
+  }
+  return std::move(result.value());
 }
 
 inline double median(std::vector<double> v) {

@@ -17,20 +17,9 @@
 namespace {
 
 using namespace swarmsim;
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-template <class T>
-T orExit(Result<T> result) {
-  if (!result) {
-    std::fputs(formatAll(result.errors()).c_str(), stderr);
-    std::exit(2);
-  }
-  return std::move(result.value());
-}
+using bench::Clock;
+using bench::orExit;
+using bench::since;
 
 scenario::ScenarioDefinition e2(const std::string& file, long robots, long steps,
                                 std::uint64_t seed) {

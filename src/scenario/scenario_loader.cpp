@@ -260,9 +260,14 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
       r.error(item["placement"], "only an 'add' event places robots");
     read.emplace_back(std::move(event), item);
   }
-  // Events fire in time order; events at the same time, in file order.
-  std::stable_sort(read.begin(), read.end(),
-                   [](const auto& a, const auto& b) { return a.first.step < b.first.step; });
+  // Events fire in time order; events at the same time, in file order. The
+  // order is sorted, not the items: assigning a Field rebinds its YAML node
+  // inside the document.
+  std::vector<std::size_t> order(read.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return read[a].first.step < read[b].first.step;
+  });
   Roster roster;
   std::vector<std::vector<ParamEntry>> params;
   for (std::size_t g = 0; g < s.groups.size(); ++g) {
@@ -270,7 +275,8 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
     roster.owner.insert(roster.owner.end(), static_cast<std::size_t>(s.groups[g].count), g);
     params.push_back(s.groups[g].controller.params);
   }
-  for (auto& [event, item] : read) {
+  for (const std::size_t k : order) {
+    auto& [event, item] = read[k];
     const bool by_id = item["remove"].node.IsSequence() || item["disable"].node.IsSequence();
     if (item["group"].present()) {
       std::string name;
@@ -321,7 +327,11 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
     // Zero robots (a parameter's default) is no event at all.
     const bool nobody = event.action != Action::set && event.robots.empty() && event.count == 0;
     if (nobody) continue;
-    if (event.at > length) r.error(item["at"], "the run ends at " + formatNumber(length) + " s");
+    // An event fires before a control step; the run's last is at length - step.
+    if (event.step >= s.control_steps)
+      r.error(item["at"], "must come before the run ends at " + formatNumber(length) +
+                              " s (the last control step starts at " +
+                              formatNumber(length - control_step) + " s)");
     s.events.push_back(std::move(event));
   }
 }

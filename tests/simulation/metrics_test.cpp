@@ -7,28 +7,9 @@
 namespace swarmsim::simulation {
 namespace {
 
+using testing::kCorridor;
 using testing::prepareText;
 using testing::runToEnd;
-
-// A 2 m corridor: source at the far left, nest at the right, the light
-// behind the nest. Two homing robots start in the source.
-const std::string kCorridor = R"(name: corridor
-seed: 5
-control_steps: ${steps}
-parameters: {steps: 300}
-arena: {rectangle: [2, 0.5]}
-zones:
-  - {name: source, role: source, ground: 0.0, stripe: [0, 0.3]}
-  - {name: nest, role: nest, ground: 0.25, stripe: [1.7, 2]}
-lights:
-  - {position: [2.2, 0.25, 0.1]}
-robots:
-  - group: couriers
-    model: sbot
-    count: 2
-    placement: {stripe: [0, 0.3]}
-    controller: {name: homing}
-)";
 
 TEST(Metrics, TwoCouriersDeliverTwoPrey) {
   const auto run = runToEnd(prepareText(kCorridor));

@@ -90,6 +90,27 @@ inline std::unique_ptr<Simulation> runToEnd(std::shared_ptr<const PreparedScenar
   return std::move(*simulation);
 }
 
+// A 2 m corridor: source at the far left, nest at the right, the light
+// behind the nest. Two homing couriers start in the source; `steps`
+// control steps (default 300).
+inline const std::string kCorridor = R"(name: corridor
+seed: 5
+control_steps: ${steps}
+parameters: {steps: 300}
+arena: {rectangle: [2, 0.5]}
+zones:
+  - {name: source, role: source, ground: 0.0, stripe: [0, 0.3]}
+  - {name: nest, role: nest, ground: 0.25, stripe: [1.7, 2]}
+lights:
+  - {position: [2.2, 0.25, 0.1]}
+robots:
+  - group: couriers
+    model: sbot
+    count: 2
+    placement: {stripe: [0, 0.3]}
+    controller: {name: homing}
+)";
+
 inline std::string e1(const std::string& arena) {
   return SWARMSIM_SOURCE_DIR "/scenarios/interference/" + arena + ".yaml";
 }
