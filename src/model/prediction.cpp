@@ -84,6 +84,9 @@ std::string describe(const ModelPrediction& prediction, const scenario::Scenario
     out += "  not converged within the run";
   append(out, " (storer share within %g of its settled value, %g s averages)\n", rule.tolerance,
          rule.window);
+  if (!s.events.empty())
+    append(out, "  the scenario's %zu event(s) are not modelled: this is the run without them\n",
+           s.events.size());
   return out;
 }
 
@@ -109,7 +112,9 @@ std::string predictionJson(const ModelPrediction& prediction,
   out << "  \"tier\": \"model\",\n";
   out << "  \"robots\": " << flow.robots << ",\n";
   out << "  \"optimal_ratio\": " << number(flow.ratio) << ",\n";
-  out << "  \"prey_bound\": " << number(flow.prey_per_run);
+  out << "  \"prey_bound\": " << number(flow.prey_per_run) << ",\n";
+  // Tier 1 predicts the run as if nothing happened to the population.
+  out << "  \"events_ignored\": " << scenario.events.size();
   if (const auto& d = prediction.dynamics) {
     out << ",\n  \"ratio\": " << number(d->settled_ratio) << ",\n";
     out << "  \"storer_share\": " << number(d->settled_share) << ",\n";
