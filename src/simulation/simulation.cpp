@@ -1,9 +1,11 @@
 #include "simulation/simulation.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "simulation/prey_handling.h"
 #include "simulation/streams.h"
+#include "simulation/watchdog.h"
 
 namespace swarmsim::simulation {
 
@@ -181,7 +183,27 @@ void Simulation::step() {
   metrics_.countPreyEvents(prey.delivered, prey.passed);
   world_.step();
   ++steps_;
+  watch();
+  if (failure_) return;
   observe();
+}
+
+// Ends the run at the first body that left the world: its metrics would be
+// garbage from then on.
+void Simulation::watch() {
+  const world::Box2 arena = scenario_->definition.world.arena.outline.bounds();
+  for (std::size_t id = 0; id < robots_.size(); ++id) {
+    if (robots_[id].presence == Presence::removed) continue;
+    const auto problem = outOfWorld(world_.position(robots_[id].body), arena);
+    if (!problem) continue;
+    char when[48];
+    std::snprintf(when, sizeof when, "%.1f s (control step %ld)", world_.time(), steps_);
+    failure_ = fileError(scenario_->definition.file,
+                         "the physics broke down: robot " + std::to_string(id) + " of group '" +
+                             robots_[id].group->definition->name + "' at " + when + ": " +
+                             *problem);
+    return;
+  }
 }
 
 }  // namespace swarmsim::simulation

@@ -7,6 +7,7 @@
 //   act     - actuators apply the buffered commands (wheels, LEDs, messages)
 //   prey    - pick-ups at sources, drops at nests, hand-overs
 //   physics - the world advances one control step
+//   watch   - a body that left the world ends the run with an error
 //   observe - metrics see a read-only view
 // Because commands are buffered and each robot has its own random streams,
 // the order in which robots are processed never changes the result.
@@ -77,6 +78,7 @@ class Simulation final : public SwarmRun {
   void sense();
   void decide();
   void act();
+  void watch();
   void observe();
 
   std::shared_ptr<const PreparedScenario> scenario_;
