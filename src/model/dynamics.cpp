@@ -51,6 +51,11 @@ class Journey {
     return robots;
   }
   double travelling() const { return travelling_; }
+  // A share of every cohort leaves (robots removed at random).
+  void scale(double factor) {
+    for (double& robots : arriving_) robots *= factor;
+    travelling_ *= factor;
+  }
 
  private:
   std::vector<double> arriving_;  // ring buffer by arrival step, a power of two long
@@ -87,6 +92,10 @@ class Waiting {
     while (ages_ > 0 && robots(ages_ - 1) == 0) --ages_;
   }
   double total() const { return total_; }
+  void scale(double factor) {
+    for (double& robots : by_wait_) robots *= factor;
+    total_ *= factor;
+  }
 
  private:
   static constexpr std::size_t kSlots = kLongestWait + 1, kMask = kSlots - 1;
@@ -140,6 +149,7 @@ class MeanOnset {
   MeanOnset(const behaviours::HarvesterStorerParams& p, double robots)
       : rule_(p.onset),
         exponent_(p.ratio_exponent),
+        window_(p.window),
         weight_(1 / (robots * p.window)),
         fixed_(p.onset_steps),
         average_{p.onset_steps, p.onset_steps},
@@ -157,6 +167,8 @@ class MeanOnset {
     ended_[subtask].robots += robots;
     ended_[subtask].steps += steps;
   }
+  // The population changed: each wait now weighs on fewer or more robots.
+  void setRobots(double robots) { weight_ = 1 / (robots * window_); }
   // Applies this step's ended waits.
   void update() {
     double robots = 0, steps = 0;
@@ -173,7 +185,7 @@ class MeanOnset {
     double robots = 0, steps = 0;  // robots, and robots x their waits
   };
   std::string rule_;
-  double exponent_, weight_, fixed_;
+  double exponent_, window_, weight_, fixed_;
   double average_[2];  // per subtask
   double overall_;
   Ended ended_[2];
@@ -200,18 +212,42 @@ class MeanField {
       offerer_to_nest_.push_back(toNest(offererAt(waited)));
     for (std::size_t waited = 0; waited <= waitsToCross(seek_step_); ++waited)
       seeker_to_zone_.push_back(toZone(seekerAt(waited)));
-    // All start as empty harvesters, spread evenly over their placement:
-    // slices one step's travel wide.
-    for (const auto& g : s.groups) {
-      const auto area = g.placement.bounds();
-      const double width = area.max.x() - area.min.x();
-      const long slices = std::max(1L, static_cast<long>(std::ceil(width / step_length_)));
-      for (long i = 0; i < slices; ++i) {
-        const double x =
-            area.min.x() + width * (static_cast<double>(i) + 0.5) / static_cast<double>(slices);
-        to_zone_.depart(static_cast<double>(g.count) / static_cast<double>(slices), toZone(x));
-      }
+    for (const auto& g : s.groups) place(static_cast<double>(g.count), g.placement);
+    robots_ = static_cast<double>(flow.robots);
+  }
+
+  // Robots join as empty harvesters, spread evenly over `region`: slices
+  // one step's travel wide.
+  void place(double robots, const world::Polygon& region) {
+    const auto area = region.bounds();
+    const double width = area.max.x() - area.min.x();
+    const long slices = std::max(1L, static_cast<long>(std::ceil(width / step_length_)));
+    for (long i = 0; i < slices; ++i) {
+      const double x =
+          area.min.x() + width * (static_cast<double>(i) + 0.5) / static_cast<double>(slices);
+      to_zone_.depart(robots / static_cast<double>(slices), toZone(x));
     }
+  }
+
+  // An event that removes, disables or adds robots; false for others. A
+  // random draw removes the same share of every state in expectation.
+  bool change(const scenario::EventDefinition& event) {
+    using Action = scenario::EventDefinition::Action;
+    if (event.action == Action::set) return false;
+    if (event.action == Action::add) {
+      place(static_cast<double>(event.count), event.placement);
+      robots_ += static_cast<double>(event.count);
+    } else {
+      const double leaving = static_cast<double>(event.robots.empty() ? event.count
+                                                                      : static_cast<long>(event.robots.size()));
+      const double factor = robots_ > 0 ? std::max(0.0, robots_ - leaving) / robots_ : 0.0;
+      for (Journey* journey : {&to_zone_, &to_nest_, &back_to_zone_}) journey->scale(factor);
+      offering_.scale(factor);
+      seeking_.scale(factor);
+      robots_ *= factor;
+    }
+    if (robots_ > 0) onset_.setRobots(robots_);
+    return true;
   }
 
   void step() {
@@ -332,6 +368,7 @@ class MeanField {
   // last entry: the zone's other edge): loaded to the nest, empty to the zone.
   std::vector<double> offerer_to_nest_, seeker_to_zone_;
   double delivered_ = 0;
+  double robots_ = 0;  // working robots
 };
 
 }  // namespace
@@ -349,26 +386,44 @@ Result<AllocationDynamics> predictAllocation(const scenario::ScenarioDefinition&
   MeanField swarm(s, flow, *params);
   const double dt = s.world.physics.control_step;
   AllocationDynamics d;
+  std::size_t next_event = 0;
+  std::vector<double> starts{0};
   for (long step = 1; step <= s.control_steps; ++step) {
+    // Events fire before control step `event.step`, i.e. after that many.
+    for (; next_event < s.events.size() && s.events[next_event].step <= step - 1; ++next_event) {
+      if (swarm.change(s.events[next_event]))
+        starts.push_back(static_cast<double>(step - 1) * dt);
+      else
+        ++d.events_ignored;
+    }
     swarm.step();
     if (step % s.outputs.timeseries_every == 0 || step == s.control_steps)
       d.samples.push_back({step, static_cast<double>(step) * dt, swarm.harvesters(),
                            swarm.storers(), swarm.delivered()});
   }
   d.prey = swarm.delivered();
-  // Settled: the second half, as convergenceTime takes it.
+  // Settled: the last segment's second half; converged: per segment, as the
+  // simulated tiers measure it (simulation/outputs.cpp).
   const double length = static_cast<double>(s.control_steps) * dt;
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
   std::vector<double> times, shares;
   double harvesters = 0, storers = 0;
+  const double half = (starts.back() + length) / 2;
   for (const auto& sample : d.samples) {
     times.push_back(sample.time);
-    shares.push_back(sample.storers / (sample.harvesters + sample.storers));
-    if (sample.time >= length / 2) harvesters += sample.harvesters, storers += sample.storers;
+    const double robots = sample.harvesters + sample.storers;
+    shares.push_back(robots > 0 ? sample.storers / robots : NAN);
+    if (sample.time >= half) harvesters += sample.harvesters, storers += sample.storers;
   }
   d.settled_share = storers / (harvesters + storers);
   d.settled_ratio = storers / harvesters;
   d.convergence_rule = s.outputs.convergence;
-  d.convergence_time = convergenceTime(times, shares, 0, length, d.convergence_rule);
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const double to = k + 1 < starts.size() ? starts[k + 1] : length;
+    d.segments.push_back(
+        {starts[k], convergenceTime(times, shares, starts[k], to, d.convergence_rule)});
+  }
+  d.convergence_time = d.segments.front().convergence_time;
   return d;
 }
 

@@ -30,6 +30,13 @@ struct AllocationDynamics {
   // The scenario's (outputs.convergence), as the simulation tiers use it.
   ConvergenceRule convergence_rule;
   std::optional<double> convergence_time;  // s, by convergence_rule from the start
+  // From the start and from each event that removes, disables or adds robots.
+  struct Segment {
+    double from;                          // s
+    std::optional<double> convergence_time;  // s after `from`
+  };
+  std::vector<Segment> segments;
+  long events_ignored = 0;  // `set` events: parameter changes are not modelled
 };
 
 // Needs a scenario predictFlow accepts, whose robots switch by the sigmoid

@@ -78,15 +78,18 @@ std::string describe(const ModelPrediction& prediction, const scenario::Scenario
          d.settled_ratio, d.settled_share, std::abs(d.settled_ratio - f.ratio));
   append(out, "  P = %.0f prey (%.0f %% of the balance)\n", d.prey, 100 * d.prey / f.prey_per_run);
   const ConvergenceRule& rule = d.convergence_rule;
-  if (d.convergence_time)
-    append(out, "  converged after %.0f s", *d.convergence_time);
-  else
-    out += "  not converged within the run";
-  append(out, " (storer share within %g of its settled value, %g s averages)\n", rule.tolerance,
-         rule.window);
-  if (!s.events.empty())
-    append(out, "  the scenario's %zu event(s) are not modelled: this is the run without them\n",
-           s.events.size());
+  for (const auto& segment : d.segments) {
+    out += segment.from > 0 ? "  after the population change at " + std::to_string(static_cast<long>(segment.from)) + " s," : "";
+    if (segment.convergence_time)
+      append(out, "  converged after %.0f s", *segment.convergence_time);
+    else
+      out += "  not converged within the segment";
+    append(out, " (storer share within %g of its settled value, %g s averages)\n",
+           rule.tolerance, rule.window);
+  }
+  if (d.events_ignored > 0)
+    append(out, "  %ld parameter change(s) not modelled: the rule stays as it starts\n",
+           d.events_ignored);
   return out;
 }
 
@@ -112,15 +115,20 @@ std::string predictionJson(const ModelPrediction& prediction,
   out << "  \"tier\": \"model\",\n";
   out << "  \"robots\": " << flow.robots << ",\n";
   out << "  \"optimal_ratio\": " << number(flow.ratio) << ",\n";
-  out << "  \"prey_bound\": " << number(flow.prey_per_run) << ",\n";
-  // Tier 1 predicts the run as if nothing happened to the population.
-  out << "  \"events_ignored\": " << scenario.events.size();
+  out << "  \"prey_bound\": " << number(flow.prey_per_run);
   if (const auto& d = prediction.dynamics) {
+    const auto orNull = [&](const std::optional<double>& v) { return v ? number(*v) : "null"; };
     out << ",\n  \"ratio\": " << number(d->settled_ratio) << ",\n";
     out << "  \"storer_share\": " << number(d->settled_share) << ",\n";
     out << "  \"prey_delivered\": " << number(d->prey) << ",\n";
-    out << "  \"convergence_time\": "
-        << (d->convergence_time ? number(*d->convergence_time) : "null");
+    out << "  \"convergence_time\": " << orNull(d->convergence_time) << ",\n";
+    out << "  \"convergence\": [";
+    for (std::size_t k = 0; k < d->segments.size(); ++k)
+      out << (k ? ", " : "") << "{\"from\": " << number(d->segments[k].from)
+          << ", \"time\": " << orNull(d->segments[k].convergence_time) << "}";
+    out << "],\n";
+    // Parameter changes (`set` events) are not modelled.
+    out << "  \"events_ignored\": " << d->events_ignored;
   }
   out << "\n}\n";
   return out.str();

@@ -115,6 +115,43 @@ TEST(AllocationDynamics, EveryOnsetRuleSettles) {
   }
 }
 
+TEST(AllocationDynamics, RemovingRobotsShrinksEveryStateAlikeAndStartsASegment) {
+  // Half the swarm leaves at 1800 s: the split stays, the delivery rate halves.
+  const auto d = dynamicsOf(e2("asymmetric", {{"removed", "5"}}));
+  const auto whole = dynamicsOf(e2("asymmetric"));
+  ASSERT_EQ(d.segments.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.segments[1].from, 1800);
+  const auto at = [](const AllocationDynamics& x, double t) {
+    return *std::find_if(x.samples.begin(), x.samples.end(),
+                         [&](const auto& sample) { return sample.time >= t; });
+  };
+  const auto before = at(d, 1799), after = at(d, 1801);
+  EXPECT_NEAR(after.harvesters + after.storers, 5, 1e-9);
+  EXPECT_NEAR(after.storers / 5, before.storers / 10, 0.02);
+  const double rate_before = at(d, 1790).delivered - at(d, 1490).delivered;
+  const double rate_after = at(d, 2400).delivered - at(d, 2100).delivered;
+  EXPECT_NEAR(rate_after / rate_before, 0.5, 0.02);
+  EXPECT_LT(d.prey, whole.prey);
+  EXPECT_NEAR(d.settled_share, whole.settled_share, 0.01);
+}
+
+TEST(AllocationDynamics, AddedRobotsJoinAsHarvesters) {
+  auto s = e2("symmetric");
+  scenario::EventDefinition add;
+  add.action = scenario::EventDefinition::Action::add;
+  add.step = 9000;
+  add.count = 10;
+  add.placement = s.groups[0].placement;
+  s.events.push_back(add);
+  const auto d = dynamicsOf(s);
+  ASSERT_EQ(d.segments.size(), 2u);
+  const auto after = *std::find_if(d.samples.begin(), d.samples.end(),
+                                   [](const auto& sample) { return sample.step > 9000; });
+  EXPECT_NEAR(after.harvesters + after.storers, 20, 1e-9);
+  EXPECT_GT(after.harvesters, 14);  // the ten newcomers among them
+  EXPECT_NEAR(d.settled_share, 0.5, 0.05);
+}
+
 TEST(AllocationDynamics, CoverTheSigmoidRuleOnly) {
   auto s = e2("symmetric");
   setControllerParam(s, "switching", "deterministic");
