@@ -94,6 +94,15 @@ def main():
     runs = read_runs(args.folder)
     rows = {}  # (scenario, robots, tier) -> row
     resolved = {}
+    # Runs compared side by side must differ in tier and N only.
+    others = {}
+    for m in runs:
+        rest = tuple(sorted((k, v) for k, v in m["parameters"].items() if k not in ("tier", "robots")))
+        others.setdefault(m["scenario"], set()).add(rest)
+    for scenario, variants in others.items():
+        if len(variants) > 1:
+            sys.exit(f"compare_tiers: the runs of {scenario} differ in more than tier and robots: "
+                     f"{sorted(variants)}")
     for m in runs:
         key = (m["scenario"], m["_robots"], m.get("tier", "physics"))
         rows.setdefault(key, []).append(m)

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
+#include <utility>
 
 #include "behaviours/steering.h"
 
@@ -49,6 +51,14 @@ std::unique_ptr<SwitchingRule> makeSwitchingRule(const HarvesterStorerParams& p,
       DeterministicThreshold::drawn(p.theta_max, random));
 }
 
+bool switchingRuleChanges(const HarvesterStorerParams& before, const HarvesterStorerParams& after) {
+  const auto rule = [](const HarvesterStorerParams& p) {
+    return std::tuple(p.strategy, p.switching, p.theta_max, p.a, p.c, p.onset, p.onset_steps,
+                      p.window, p.ratio_exponent);
+  };
+  return rule(before) != rule(after);
+}
+
 ParamSchema<HarvesterStorerParams> HarvesterStorerParams::schema() {
   using P = HarvesterStorerParams;
   return ParamSchema<P>()
@@ -91,12 +101,20 @@ HarvesterStorer::HarvesterStorer(const HarvesterStorerParams& params,
       avoidance_(params.avoidance_threshold, *context.random),
       switching_(makeSwitchingRule(params, *context.random)) {}
 
+// Only what the new parameters change is rebuilt, so that a robot keeps its
+// drawn threshold, the zone it is on and an avoidance turn under way.
 void HarvesterStorer::reconfigure(const HarvesterStorerParams& params) {
-  params_ = params;
-  zones_ = ZoneRecogniser({params.floor_level, params.exchange_level, params.nest_level,
-                           params.source_level});
-  avoidance_ = Avoidance(params.avoidance_threshold, *random_);
-  switching_ = makeSwitchingRule(params, *random_, switching_.get());
+  const auto levels = [](const HarvesterStorerParams& p) {
+    return std::tuple(p.floor_level, p.exchange_level, p.nest_level, p.source_level);
+  };
+  const HarvesterStorerParams before = std::exchange(params_, params);
+  if (levels(params) != levels(before))
+    zones_ = ZoneRecogniser({params.floor_level, params.exchange_level, params.nest_level,
+                             params.source_level});
+  if (params.avoidance_threshold != before.avoidance_threshold)
+    avoidance_ = Avoidance(params.avoidance_threshold, *random_);
+  if (switchingRuleChanges(before, params))
+    switching_ = makeSwitchingRule(params, *random_, switching_.get());
 }
 
 void HarvesterStorer::step(const Readings& in, Commands& out) {

@@ -52,6 +52,11 @@ std::unique_ptr<SwitchingRule> makeSwitchingRule(const HarvesterStorerParams& pa
                                                  RandomStream& random,
                                                  const SwitchingRule* previous = nullptr);
 
+// Whether `after` asks for another switching rule than `before` (a
+// parameter change during the run): otherwise the rule, its drawn threshold
+// and what it learnt stay.
+bool switchingRuleChanges(const HarvesterStorerParams& before, const HarvesterStorerParams& after);
+
 // The subtasks' names in ControllerStatus, in their order in the sequence.
 inline constexpr std::string_view kHarvest = "harvest";
 inline constexpr std::string_view kStore = "store";

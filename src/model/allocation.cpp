@@ -20,9 +20,9 @@ std::optional<double> convergenceTime(std::span<const double> times, std::span<c
   if (to - from < 2 * rule.window) return std::nullopt;
   // The segment's samples, [first, last).
   std::size_t first = 0;
-  while (first < times.size() && times[first] < from) ++first;
+  while (first < times.size() && times[first] <= from) ++first;
   std::size_t last = first;
-  while (last < times.size() && times[last] < to) ++last;
+  while (last < times.size() && times[last] <= to) ++last;
   double settled_sum = 0;
   long settled_count = 0;
   const double half = (from + to) / 2;

@@ -35,23 +35,28 @@ Result<behaviours::HarvesterStorerParams> harvesterStorerParams(
   return diagnostics;
 }
 
-Result<FlowPrediction> predictFlow(const scenario::ScenarioDefinition& s) {
+std::optional<Lane> laneOf(const scenario::ScenarioDefinition& s) {
   const auto source = zoneOf(s, world::ZoneRole::source);
   const auto exchange = zoneOf(s, world::ZoneRole::exchange);
   const auto nest = zoneOf(s, world::ZoneRole::nest);
-  if (!source || !exchange || !nest)
-    return fileError(s.file, "the flow model needs a source, an exchange and a nest zone");
+  if (!source || !exchange || !nest) return std::nullopt;
+  // Prey is picked up on reaching the source and dropped on reaching the nest.
+  const Lane lane{source->max.x(), exchange->min.x(), exchange->max.x(), nest->min.x()};
+  if (!(lane.source_edge < lane.exchange_near && lane.exchange_far < lane.nest_edge))
+    return std::nullopt;
+  return lane;
+}
+
+Result<FlowPrediction> predictFlow(const scenario::ScenarioDefinition& s) {
+  const auto lane = laneOf(s);
+  if (!lane) return fileError(s.file, kLaneNeeded);
   const auto params = harvesterStorerParams(s);
   if (!params) return params.errors();
   FlowPrediction p;
-  // Prey is picked up on reaching the source and dropped on reaching the nest.
-  p.source_edge = source->max.x();
-  p.exchange_near = exchange->min.x();
-  p.exchange_far = exchange->max.x();
-  p.nest_edge = nest->min.x();
-  if (!(p.source_edge < p.exchange_near && p.exchange_far < p.nest_edge))
-    return fileError(s.file,
-                     "the flow model needs source, exchange zone and nest in that order along x");
+  p.source_edge = lane->source_edge;
+  p.exchange_near = lane->exchange_near;
+  p.exchange_far = lane->exchange_far;
+  p.nest_edge = lane->nest_edge;
   p.speed = params->speed;
   p.offer_speed = params->offer_speed;
   p.seek_speed = params->seek_speed;

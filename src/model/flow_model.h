@@ -5,6 +5,7 @@
 // nest, and the two meet inside the zone; at the best allocation both deliver
 // at the same rate, which fixes the storer/harvester ratio r_t and the
 // delivery rate without interference or waiting.
+#include <optional>
 #include <string>
 
 #include "behaviours/harvester_storer.h"
@@ -12,6 +13,16 @@
 #include "scenario/scenario.h"
 
 namespace swarmsim::model {
+
+// Where along x (m) prey is picked up (the source's far edge), the exchange
+// zone begins and ends, and prey is dropped (the nest's near edge).
+struct Lane {
+  double source_edge, exchange_near, exchange_far, nest_edge;
+};
+inline constexpr const char* kLaneNeeded =
+    "needs a source, an exchange zone and a nest, in that order along x and apart";
+// nullopt unless the scenario has one zone of each role in that order.
+std::optional<Lane> laneOf(const scenario::ScenarioDefinition& scenario);
 
 struct FlowPrediction {
   // Where along x (m) prey is picked up (the source's far edge), the exchange

@@ -48,7 +48,7 @@ Result<ModelPrediction> predict(const scenario::ScenarioDefinition& s) {
 std::string describe(const ModelPrediction& prediction, const scenario::ScenarioDefinition& s) {
   const FlowPrediction& f = prediction.flow;
   const double length = static_cast<double>(s.control_steps) * s.world.physics.control_step;
-  const double share = f.storers / static_cast<double>(f.robots);
+  const double share = f.robots > 0 ? f.storers / static_cast<double>(f.robots) : 0.0;
   std::string out;
   append(out, "%s: %ld harvester_storer robots at %g m/s (offering %g m/s, seeking %g m/s)\n",
          s.name.c_str(), f.robots, f.speed, f.offer_speed, f.seek_speed);
@@ -68,8 +68,11 @@ std::string describe(const ModelPrediction& prediction, const scenario::Scenario
          f.ratio, f.storers, f.harvesters, share);
   append(out, "  rate N / (T_h + T_s) = %.4f prey/s: %.0f prey in %.0f s\n", f.delivery_rate,
          f.prey_per_run, length);
-  if (!prediction.dynamics)
-    return out + "allocation dynamics not modelled: " + prediction.dynamics_missing + "\n";
+  if (!prediction.dynamics) {
+    out += "allocation dynamics not modelled: " + prediction.dynamics_missing + "\n";
+    if (!s.events.empty()) append(out, "  nor the scenario's %zu event(s)\n", s.events.size());
+    return out;
+  }
   const AllocationDynamics& d = *prediction.dynamics;
   const auto& c = prediction.controller;
   append(out, "allocation dynamics (mean field, all start as harvesters; a = %g, c = %g, %s):\n",

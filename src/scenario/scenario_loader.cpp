@@ -183,19 +183,32 @@ struct Roster {
   std::vector<long> working;     // per group: present, not disabled
   std::vector<std::size_t> owner;  // per robot id so far: its group
   std::set<long> named;          // ids already removed or disabled by name
+  // Per group: whether an earlier event drew its robots at random. Robots
+  // named after that might have been drawn already.
+  std::vector<bool> drawn;
 };
 
 // remove: 3 (a seeded draw among the group's working robots) or remove: [0, 4] (ids).
 void readAffectedRobots(Reader& r, const Field& f, const ScenarioDefinition& s, Roster& roster,
                         EventDefinition& event) {
   const std::string verb = event.action == EventDefinition::Action::remove ? "remove" : "disable";
+  const auto mixed = [&](std::size_t group) {
+    return "robots of group '" + s.groups[group].name +
+           "' were drawn at random by an earlier event, which may have taken this one; name "
+           "robots by id before drawing any";
+  };
   if (f.node.IsSequence()) {
     for (const auto& item : f.items()) {
       long id = 0;
       if (!r.read(item, id, Range::atLeast(0))) continue;
       if (id >= static_cast<long>(roster.owner.size())) {
-        r.error(item, "no robot " + std::to_string(id) + " at " + formatNumber(event.at) + " s (ids 0 to " +
-                          std::to_string(roster.owner.size() - 1) + ")");
+        r.error(item, "no robot " + std::to_string(id) + " at " + formatNumber(event.at) + " s" +
+                          (roster.owner.empty() ? " (there are none)"
+                                                : " (ids 0 to " +
+                                                      std::to_string(roster.owner.size() - 1) + ")"));
+      } else if (const auto group = roster.owner[static_cast<std::size_t>(id)];
+                 roster.drawn[group]) {
+        r.error(item, mixed(group));
       } else if (!roster.named.insert(id).second) {
         r.error(item, "robot " + std::to_string(id) + " is already removed or disabled by then");
       } else {
@@ -206,6 +219,8 @@ void readAffectedRobots(Reader& r, const Field& f, const ScenarioDefinition& s, 
     return;
   }
   if (!r.read(f, event.count, Range::atLeast(0))) return;
+  if (event.count == 0) return;
+  roster.drawn[event.group] = true;
   long& working = roster.working[event.group];
   if (event.count > working)
     return r.error(f, "cannot " + verb + " " + std::to_string(event.count) + " robots: group '" +
@@ -249,7 +264,8 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
     EventDefinition event;
     event.where = r.where(item);
     r.read(item["at"], event.at, Range::atLeast(0));
-    event.step = std::lround(event.at / control_step);
+    // Clamped: a time far past any run must not wrap round to step 0.
+    event.step = std::lround(std::min(event.at / control_step, 1e15));
     const auto action = r.oneOf(item, {"remove", "disable", "add", "set"});
     if (!action) continue;
     event.action = *action == "remove"    ? Action::remove
@@ -272,6 +288,7 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
   std::vector<std::vector<ParamEntry>> params;
   for (std::size_t g = 0; g < s.groups.size(); ++g) {
     roster.working.push_back(s.groups[g].count);
+    roster.drawn.push_back(false);
     roster.owner.insert(roster.owner.end(), static_cast<std::size_t>(s.groups[g].count), g);
     params.push_back(s.groups[g].controller.params);
   }

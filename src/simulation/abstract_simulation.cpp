@@ -1,8 +1,10 @@
 #include "simulation/abstract_simulation.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
+#include "model/flow_model.h"
 #include "simulation/streams.h"
 
 namespace swarmsim::simulation {
@@ -11,11 +13,6 @@ namespace {
 
 constexpr int kPlacementAttempts = 100000;
 
-std::optional<world::Box2> zoneOf(const scenario::ScenarioDefinition& s, world::ZoneRole role) {
-  for (const auto& zone : s.world.zones)
-    if (zone.role == role) return zone.area.bounds();
-  return std::nullopt;
-}
 
 }  // namespace
 
@@ -26,16 +23,9 @@ Result<std::unique_ptr<AbstractSimulation>> AbstractSimulation::create(
     if (group.controller.name != "harvester_storer")
       return Diagnostic{d.tier_where, "the abstract tier models harvester_storer robots; group '" +
                                           group.name + "' runs '" + group.controller.name + "'"};
-  const auto source = zoneOf(d, world::ZoneRole::source);
-  const auto exchange = zoneOf(d, world::ZoneRole::exchange);
-  const auto nest = zoneOf(d, world::ZoneRole::nest);
-  if (!source || !exchange || !nest)
-    return Diagnostic{d.tier_where, "the abstract tier needs a source, an exchange and a nest zone"};
-  const Lane lane{source->max.x(), exchange->min.x(), exchange->max.x(), nest->min.x()};
-  if (!(lane.source_edge <= lane.exchange_near && lane.exchange_far <= lane.nest_edge))
-    return Diagnostic{d.tier_where,
-                      "the abstract tier needs source, exchange zone and nest in that order along x"};
-  std::unique_ptr<AbstractSimulation> run(new AbstractSimulation(std::move(scenario), lane));
+  const auto lane = model::laneOf(d);
+  if (!lane) return Diagnostic{d.tier_where, std::string("the abstract tier ") + model::kLaneNeeded};
+  std::unique_ptr<AbstractSimulation> run(new AbstractSimulation(std::move(scenario), *lane));
   RandomStream placement(streamSeed(d.seed, Stream::placement, 0));
   for (std::size_t g = 0; g < d.groups.size(); ++g)
     for (long k = 0; k < d.groups[g].count; ++k) run->addAgent(g, d.groups[g].placement, placement);
@@ -58,7 +48,7 @@ AbstractSimulation::AbstractSimulation(std::shared_ptr<const PreparedScenario> s
   }
   // Each agent's rule keeps a pointer to its stream: agents_ never moves.
   agents_.reserve(static_cast<std::size_t>(d.robotCapacity()));
-  arrivals_.resize(static_cast<std::size_t>(d.control_steps) + 1);
+  arrivals_.resize(1024);
 }
 
 // Robots start as harvesters on their way to the source, as the controller does.
@@ -108,8 +98,24 @@ void AbstractSimulation::travel(long id, State state, double to) {
   const double speed = params_[agent.group].speed;
   const double steps = std::ceil(std::abs(to - agent.x) / (speed * dt_) - 1e-9);
   agent.x = to;
-  const long at = steps_ + std::max(1L, static_cast<long>(steps));
-  if (at < static_cast<long>(arrivals_.size())) arrivals_[static_cast<std::size_t>(at)].push_back(id);
+  const long run_end = scenario_->definition.control_steps;
+  if (steps > static_cast<double>(run_end - steps_)) return;  // arrives after the run
+  schedule(steps_ + std::max(1L, static_cast<long>(steps)), id);
+}
+
+// arrivals_ is a ring over the next arrivals_.size() steps, grown (a power
+// of two) when a journey reaches beyond it.
+void AbstractSimulation::schedule(long at, long id) {
+  const auto ahead = static_cast<std::size_t>(at - steps_);
+  if (ahead >= arrivals_.size()) {
+    std::vector<std::vector<long>> ring(std::bit_ceil(ahead + 1));
+    for (std::size_t k = 0; k < arrivals_.size(); ++k) {
+      const auto step = static_cast<std::size_t>(steps_) + k;
+      ring[step & (ring.size() - 1)] = std::move(arrivals_[step & (arrivals_.size() - 1)]);
+    }
+    arrivals_ = std::move(ring);
+  }
+  arrivals_[static_cast<std::size_t>(at) & (arrivals_.size() - 1)].push_back(id);
 }
 
 void AbstractSimulation::arrive(long id) {
@@ -215,16 +221,19 @@ void AbstractSimulation::exchange() {
 void AbstractSimulation::fire(const scenario::EventDefinition& event) {
   using Action = scenario::EventDefinition::Action;
   if (event.action == Action::set) {
-    auto& p = params_[event.group] = {};
+    behaviours::HarvesterStorerParams p;
     behaviours::HarvesterStorerParams::schema().apply(event.params, p);
+    const bool new_rule = behaviours::switchingRuleChanges(params_[event.group], p);
+    params_[event.group] = p;
     for (Agent& agent : agents_)
-      if (agent.group == event.group)
+      if (agent.group == event.group && new_rule)
         agent.rule = behaviours::makeSwitchingRule(p, agent.random, agent.rule.get());
     return;
   }
   metrics_.populationChanged(time());
   if (event.action == Action::add) {
-    for (long k = 0; k < event.count; ++k) addAgent(event.group, event.placement, event_random_);
+    RandomStream placement = additionPlacement(scenario_->definition, event);
+    for (long k = 0; k < event.count; ++k) addAgent(event.group, event.placement, placement);
     return;
   }
   std::vector<long> chosen = event.robots;
@@ -251,7 +260,9 @@ void AbstractSimulation::step() {
   while (next_event_ < events.size() && events[next_event_].step <= steps_)
     fire(events[next_event_++]);
   // arrive() schedules later steps only, so this step's list stays put.
-  std::vector<long> arriving = std::move(arrivals_[static_cast<std::size_t>(steps_)]);
+  auto& due = arrivals_[static_cast<std::size_t>(steps_) & (arrivals_.size() - 1)];
+  std::vector<long> arriving;
+  arriving.swap(due);
   for (long id : arriving) arrive(id);
   exchange();
   ++steps_;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "behaviours/harvester_storer.h"
+#include "model/flow_model.h"
 #include "simulation/swarm_run.h"
 
 namespace swarmsim::simulation {
@@ -51,14 +52,13 @@ class AbstractSimulation final : public SwarmRun {
   struct Pair {  // a storer closing in on a harvester
     Waiter harvester, storer;
   };
-  struct Lane {  // the stretch of x where the subtasks happen
-    double source_edge, exchange_near, exchange_far, nest_edge;
-  };
+  using Lane = model::Lane;
 
   AbstractSimulation(std::shared_ptr<const PreparedScenario> scenario, Lane lane);
   void addAgent(std::size_t group, const world::Polygon& region, RandomStream& placement);
   void setState(Agent& agent, State state);
   void travel(long agent, State state, double to);
+  void schedule(long step, long agent);
   void arrive(long agent);
   // One waiting step of the switching rule; true when the agent switched.
   bool waitAndMaybeSwitch(Waiter& waiter, int subtask);
@@ -79,7 +79,8 @@ class AbstractSimulation final : public SwarmRun {
   // arrived; and the pairs meeting.
   std::vector<Waiter> offering_, seeking_;
   std::vector<Pair> pairs_;
-  // Per control step, the agents that arrive then, in the order they set off.
+  // Per control step, the agents that arrive then, in the order they set
+  // off: a ring indexed by step modulo its (power of two) size.
   std::vector<std::vector<long>> arrivals_;
   RandomStream event_random_;
   std::size_t next_event_ = 0;

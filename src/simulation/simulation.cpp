@@ -98,8 +98,9 @@ void Simulation::fire(const scenario::EventDefinition& event) {
   }
   metrics_.populationChanged(world_.time());
   if (event.action == Action::add) {
+    RandomStream placement = additionPlacement(scenario_->definition, event);
     for (long k = 0; k < event.count; ++k)
-      if (auto added = addRobot(group, event.placement, {event.where, k, event.count}, event_random_);
+      if (auto added = addRobot(group, event.placement, {event.where, k, event.count}, placement);
           !added) {
         failure_ = added.errors().front();
         return;

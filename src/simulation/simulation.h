@@ -86,7 +86,7 @@ class Simulation final : public SwarmRun {
   std::vector<Robot> robots_;
   std::vector<robots::Signals> signals_;  // indexed by BodyId == robot index
   std::vector<std::vector<ParamEntry>> group_params_;  // per group, as events set them
-  RandomStream event_random_;  // draws of robots to remove, places of robots to add
+  RandomStream event_random_;  // draws of robots to remove or disable
   std::size_t next_event_ = 0;
   Metrics metrics_;
   long steps_ = 0;

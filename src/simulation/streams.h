@@ -1,11 +1,14 @@
 #pragma once
 // The random streams of a run, one per robot and purpose, derived from the
 // run seed, so that every tier draws each robot's numbers the same way.
+// Stream::placement with index 0 places the groups' robots; index 1 + k
+// the robots event k adds.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "control/random.h"
+#include "scenario/scenario.h"
 
 namespace swarmsim::simulation {
 
@@ -17,6 +20,15 @@ inline std::uint64_t streamSeed(std::uint64_t run_seed, Stream purpose, std::uin
 
 // `count` of `candidates` (or all of them, if fewer), by a partial
 // Fisher-Yates shuffle: the same draw for the same stream in every tier.
+// Where the robots an event adds are placed: a stream of its own per event,
+// so that placing them (which takes more draws in some tiers) leaves the
+// draws of robots to remove the same in every tier.
+inline RandomStream additionPlacement(const scenario::ScenarioDefinition& scenario,
+                                      const scenario::EventDefinition& event) {
+  const auto index = static_cast<std::uint64_t>(&event - scenario.events.data());
+  return RandomStream(streamSeed(scenario.seed, Stream::placement, 1 + index));
+}
+
 template <class T>
 std::vector<T> drawWithoutReplacement(std::vector<T> candidates, std::size_t count,
                                       RandomStream& random) {

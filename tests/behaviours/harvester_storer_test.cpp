@@ -155,6 +155,29 @@ TEST_F(HarvesterStorerTest, BecomesStorerOnceItWaitedLongerThanTheta) {
   EXPECT_TRUE(turnsLeft(storer)) << "carries its own prey towards the nest";
 }
 
+TEST_F(HarvesterStorerTest, NewParametersKeepTheDrawnThresholdUnlessTheRuleChanges) {
+  auto& c = makeWithThetaMax(kSmallThetaMax);
+  const long theta = drawnTheta(kSmallThetaMax);
+  HarvesterStorerParams slower;
+  slower.theta_max = kSmallThetaMax;
+  slower.speed = 0.05;
+  c.reconfigure(slower);
+  const Commands ahead = step(c, Senses().lightAt(0).holding(true));
+  EXPECT_DOUBLE_EQ(ahead.left_wheel_speed, 0.05);
+  arriveWithPrey();  // t_w = 1
+  for (long waited = 2; waited <= theta; ++waited)
+    step(c, Senses().on(kExchange).lightAt(0).holding(true));
+  EXPECT_EQ(subtask(), "harvest");  // the same theta: not yet
+  step(c, Senses().on(kExchange).lightAt(0).holding(true));
+  EXPECT_EQ(subtask(), "store");
+  EXPECT_TRUE(switchingRuleChanges(slower, HarvesterStorerParams{}));
+  EXPECT_FALSE(switchingRuleChanges(slower, [&] {
+    auto p = slower;
+    p.speed = 0.2;
+    return p;
+  }()));
+}
+
 TEST_F(HarvesterStorerTest, PassingPreyResetsTheWait) {
   auto& c = makeWithThetaMax(kSmallThetaMax);
   const long theta = drawnTheta(kSmallThetaMax);

@@ -75,7 +75,7 @@ TEST(FlowModel, NeedsTheThreeZones) {
   s.world.zones.pop_back();  // the nest
   const auto p = predictFlow(s);
   ASSERT_FALSE(p.ok());
-  EXPECT_NE(formatAll(p.errors()).find("needs a source, an exchange and a nest"),
+  EXPECT_NE(formatAll(p.errors()).find("needs a source, an exchange zone and a nest"),
             std::string::npos);
 }
 

@@ -156,11 +156,20 @@ TEST(EventErrors, SeveralGroupsNeedTheGroupNamed) {
                        "events[0].remove",
                        "cannot remove 3 robots: group 'runners' has 2 working at 1 s"));
   const auto s = loadValid(twoGroups("  - {at: 1, remove: 2, group: runners}\n"
-                                     "  - {at: 1, remove: [0, 4]}\n"));
+                                     "  - {at: 1, remove: [0, 1]}\n"));
   ASSERT_EQ(s.events.size(), 2u);
   EXPECT_EQ(s.events[0].group, 1u);
   EXPECT_EQ(s.events[0].count, 2);
-  EXPECT_EQ(s.events[1].robots, (std::vector<long>{0, 4}));
+  EXPECT_EQ(s.events[1].robots, (std::vector<long>{0, 1}));
+  // Runners were drawn: naming one after that could name one already gone.
+  EXPECT_TRUE(hasError(load(twoGroups("  - {at: 1, remove: 1, group: runners}\n"
+                                      "  - {at: 2, remove: [4]}\n")),
+                       19, 22, "events[1].remove[0]",
+                       "robots of group 'runners' were drawn at random by an earlier event"));
+  // Named first, drawn after: the draw takes only robots still working.
+  EXPECT_TRUE(load(twoGroups("  - {at: 1, remove: [4]}\n"
+                             "  - {at: 2, remove: 1, group: runners}\n"))
+                  .ok());
   EXPECT_TRUE(hasError(load(twoGroups("  - {at: 1, remove: [0], group: runners}\n")), 18, 33,
                        "events[0].group", "robots named by id need no group"));
 }
@@ -206,7 +215,7 @@ TEST(EventLists, AValidListLoadsWithStepsAndWhatEachDoes) {
   const auto s = loadValid(withEvents("  - {at: 1.25, remove: 1}\n"
                                       "  - {at: 1.35, disable: 1}\n"
                                       "  - {at: 12, add: 2, placement: {stripe: [1, 2]}}\n"
-                                      "  - {at: 12, disable: [0]}\n"
+                                      "  - {at: 12, disable: 1}\n"
                                       "  - {at: 12, remove: 1}\n"));
   ASSERT_EQ(s.events.size(), 5u);
   // step = round(at / 0.2): 6.25 -> 6, 6.75 -> 7.
@@ -226,8 +235,7 @@ TEST(EventLists, AValidListLoadsWithStepsAndWhatEachDoes) {
   EXPECT_EQ(s.events[2].count, 2);
   EXPECT_TRUE(s.events[2].placement.contains({1.5, 0.5}));
   EXPECT_FALSE(s.events[2].placement.contains({0.25, 0.5}));
-  EXPECT_EQ(s.events[3].robots, std::vector<long>{0});
-  EXPECT_EQ(s.events[3].count, 0);
+  EXPECT_EQ(s.events[3].count, 1);
   EXPECT_EQ(s.robotCount(), 3);
   EXPECT_EQ(s.robotCapacity(), 5);
 }
@@ -235,7 +243,7 @@ TEST(EventLists, AValidListLoadsWithStepsAndWhatEachDoes) {
 TEST(EventLists, EventsWrittenOutOfOrderComeSortedByStep) {
   const auto s = loadValid(withEvents("  - {at: 12, add: 2, placement: {stripe: [1, 2]}}\n"
                                       "  - {at: 1.25, remove: 1}\n"
-                                      "  - {at: 12, disable: [0]}\n"
+                                      "  - {at: 12, disable: 1}\n"
                                       "  - {at: 1.35, disable: 1}\n"
                                       "  - {at: 12, remove: 1}\n"));
   ASSERT_EQ(s.events.size(), 5u);
@@ -251,7 +259,7 @@ TEST(EventLists, EventsWrittenOutOfOrderComeSortedByStep) {
     EXPECT_EQ(s.events[k].where.line, std::get<2>(expected[k])) << k;
   }
   EXPECT_EQ(s.events[2].count, 2);
-  EXPECT_EQ(s.events[3].robots, std::vector<long>{0});
+  EXPECT_EQ(s.events[3].count, 1);
   // The document as written, not rewritten by the sort.
   EXPECT_EQ(s.resolved_yaml.find('&'), std::string::npos) << s.resolved_yaml;
   EXPECT_NE(s.resolved_yaml.find("{at: 12, add: 2"), std::string::npos) << s.resolved_yaml;

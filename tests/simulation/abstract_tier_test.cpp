@@ -331,7 +331,7 @@ TEST(AbstractTier, NeedsSourceExchangeAndNestInThatOrderAlongX) {
     const auto run = buildRun(prepared);
     ASSERT_FALSE(run.ok());
     EXPECT_EQ(run.errors().front().where.key_path, "tier");
-    EXPECT_NE(run.errors().front().message.find("a source, an exchange and a nest zone"),
+    EXPECT_NE(run.errors().front().message.find("a source, an exchange zone and a nest"),
               std::string::npos)
         << run.errors().front().message;
   }

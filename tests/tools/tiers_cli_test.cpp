@@ -83,7 +83,7 @@ TEST(TiersCli, AnArenaWithoutExchangeZoneIsRefusedAtTheTierKey) {
   const auto result = cli::swarmsim("validate " SWARMSIM_TEST_DATA "/cli/abstract_without_exchange.yaml");
   EXPECT_EQ(result.status, 2);
   EXPECT_NE(result.output.find("abstract_without_exchange.yaml:5:7: tier: the abstract tier needs a "
-                               "source, an exchange and a nest zone"),
+                               "source, an exchange zone and a nest"),
             std::string::npos)
       << result.output;
 }
