@@ -194,6 +194,10 @@ def allocation_figures(report, summary, figures):
             band(top, time, series, "ratio", label="r(t), mean and 95 % band")
             if not np.isnan(r_t):
                 top.axhline(r_t, color="black", linestyle="--", linewidth=1, label="r_t")
+            for k, at in enumerate(t for t in row.get("population_changes", "").split(";") if t):
+                for ax in (top, bottom):
+                    ax.axvline(float(at), color="tab:red", linestyle=":", linewidth=1,
+                               label="robots left or joined" if ax is top and k == 0 else None)
             top.set_ylim(bottom=0)  # a band below 0 is the normal approximation's, not a ratio
             top.set_ylabel("r: storers / harvesters")
             top.legend(fontsize=8)

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "common/files.h"
+#include "common/json.h"
 #include "experiment/run_index.h"
 #include "experiment/statistics.h"
 #include "scenario/scenario_loader.h"
@@ -93,6 +94,22 @@ std::string label(const Named& values) {
 const std::vector<std::string>& allocationSeries() {
   static const std::vector<std::string> names{"ratio", "storer_share", "gathered_share"};
   return names;
+}
+
+// When robots left, broke down or joined in `run` (its metrics.json's later
+// convergence segments), as "1800;2400"; the same in every run of a
+// combination, since events come from the scenario.
+std::string populationChanges(const fs::path& folder, const std::string& run) {
+  const auto text = readFile((folder / "runs" / run / "metrics.json").string());
+  if (!text) return "";
+  const JsonParse parsed = parseJson(*text);
+  const Json* segments = parsed.value ? parsed.value->find("convergence") : nullptr;
+  std::string times;
+  if (!segments) return times;
+  for (const Json& segment : segments->items)
+    if (const Json* from = segment.find("from"); from && from->number > 0)
+      times += (times.empty() ? "" : ";") + from->text;
+  return times;
 }
 
 // The allocation columns of the runs' timeseries.csv per row (rows matched
@@ -245,6 +262,7 @@ Result<ReportOutcome> writeReport(const ReportOptions& options) {
 
   // Allocation over time, per combination of a sequential task.
   std::map<Key, std::string> timeseries_file;  // relative to the report folder
+  std::map<Key, std::string> population_changes;  // "1800;2400": s, from a run's metrics.json
   if (static_cast<long>(groups.size()) > options.timeseries_limit)
     outcome.timeseries_note = "allocation over time skipped: " + std::to_string(groups.size()) +
                               " combinations, more than --timeseries " +
@@ -259,6 +277,7 @@ Result<ReportOutcome> writeReport(const ReportOptions& options) {
     if (auto written = simulation::writeAtomically((out / name).string(), csv); !written)
       return written.errors();
     timeseries_file[key] = name;
+    population_changes[key] = populationChanges(folder, group.runs.front());
   }
 
   // Allocation metrics may be null (a run that never settled has no
@@ -275,7 +294,7 @@ Result<ReportOutcome> writeReport(const ReportOptions& options) {
     summary << "," << m << "_mean," << m << "_sd," << m << "_ci95," << m << "_ci_low," << m << "_ci_high";
     if (counted(m)) summary << "," << m << "_n";
   }
-  if (!timeseries_file.empty()) summary << ",timeseries";
+  if (!timeseries_file.empty()) summary << ",timeseries,population_changes";
   summary << "\n";
   for (const auto& [key, group] : groups) {
     for (std::size_t i = 0; i < key.size(); ++i) summary << (i ? "," : "") << csvField(key[i]);
@@ -290,7 +309,8 @@ Result<ReportOutcome> writeReport(const ReportOptions& options) {
     }
     if (!timeseries_file.empty()) {
       const auto file = timeseries_file.find(key);
-      summary << "," << (file == timeseries_file.end() ? "" : csvField(file->second));
+      summary << "," << (file == timeseries_file.end() ? "" : csvField(file->second)) << ","
+              << population_changes[key];
     }
     summary << "\n";
   }

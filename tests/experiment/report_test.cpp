@@ -134,7 +134,7 @@ void writeAllocationSweep(const fs::path& folder) {
         << runs[i].parameters.at("a") << R"(", "c": "5"}, "tier": "physics", "robots": 4, )"
         << R"("prey_delivered": 10, "optimal_ratio": 1, "prey_bound": 40, )" << hand[i].settled
         << R"(, "convergence_time": )" << hand[i].convergence << R"(, "convergence": [{"from": 0, "time": )"
-        << hand[i].convergence << "}]}";
+        << hand[i].convergence << R"(}, {"from": 150, "time": null}]})";
     std::ofstream(run / "timeseries.csv")
         << "step,time,harvest,store,carrying,delivered,ratio,storer_share,gathered_share\n" << hand[i].rows;
     records.push_back(readRun(runs[i], run.string()));
@@ -221,6 +221,7 @@ TEST(Report, SummaryOfAllocationMetricsCountsTheRunsWithAValue) {
   EXPECT_EQ(a10.at("strategy_cost_mean"), "");
   EXPECT_EQ(a10.at("strategy_cost_ci_high"), "");
   EXPECT_EQ(a10.at("timeseries"), "timeseries/symmetric__a=10,c=5.csv");
+  EXPECT_EQ(a10.at("population_changes"), "150");  // for the figures' event lines
   EXPECT_EQ(a30.at("timeseries"), "timeseries/symmetric__a=30,c=5.csv");
 }
 
