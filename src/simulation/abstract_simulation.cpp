@@ -11,8 +11,8 @@ namespace swarmsim::simulation {
 
 namespace {
 
+// Rejection sampling of a start inside the region (bodies need no room).
 constexpr int kPlacementAttempts = 100000;
-
 
 }  // namespace
 

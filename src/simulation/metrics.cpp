@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace swarmsim::simulation {
 
 Metrics::Metrics(const world::Box2& arena, double map_cell, bool keep_map, long timeseries_every)

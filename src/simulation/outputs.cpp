@@ -19,11 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string number(double v) { return jsonNumber(v); }
-
-
-std::string numberOrNull(const std::optional<double>& v) { return v ? number(*v) : "null"; }
-std::string numberOrEmpty(const std::optional<double>& v) { return v ? number(*v) : ""; }
+std::string numberOrNull(const std::optional<double>& v) { return v ? jsonNumber(*v) : "null"; }
+std::string numberOrEmpty(const std::optional<double>& v) { return v ? jsonNumber(*v) : ""; }
 
 // The split between harvesters and storers over the run, in scenarios whose
 // robots report those subtasks (docs/outputs.md, "Allocation").
@@ -85,8 +82,8 @@ std::string interferenceCsv(const InterferenceMap& map) {
     for (long column = 0; column < map.columns; ++column) {
       const auto count = map.counts[static_cast<std::size_t>(row * map.columns + column)];
       if (count == 0) continue;
-      out << column << ',' << row << ',' << number(map.origin.x() + column * map.cell) << ','
-          << number(map.origin.y() + row * map.cell) << ',' << count << '\n';
+      out << column << ',' << row << ',' << jsonNumber(map.origin.x() + column * map.cell) << ','
+          << jsonNumber(map.origin.y() + row * map.cell) << ',' << count << '\n';
     }
   return out.str();
 }
@@ -130,10 +127,10 @@ std::string metricsJson(const SwarmRun& run) {
   out << "  \"robots\": " << robots << ",\n";
   out << "  \"robots_working_at_end\": " << run.workingRobots() << ",\n";
   out << "  \"control_steps\": " << run.stepsDone() << ",\n";
-  out << "  \"simulated_seconds\": " << number(run.time()) << ",\n";
+  out << "  \"simulated_seconds\": " << jsonNumber(run.time()) << ",\n";
   out << "  \"prey_delivered\": " << m.preyDelivered() << ",\n";
   out << "  \"individual_efficiency\": "
-      << number(robots ? static_cast<double>(m.preyDelivered()) / static_cast<double>(robots) : 0.0)
+      << jsonNumber(robots ? static_cast<double>(m.preyDelivered()) / static_cast<double>(robots) : 0.0)
       << ",\n";
   out << "  \"prey_passed\": " << m.preyPassed() << ",\n";
   out << "  \"interference_steps\": " << m.interferenceSteps() << ",\n";
@@ -142,8 +139,8 @@ std::string metricsJson(const SwarmRun& run) {
     const auto flow = model::predictFlow(definition);
     std::optional<double> error;
     if (flow) {
-      out << "  \"optimal_ratio\": " << number(flow->ratio) << ",\n";
-      out << "  \"prey_bound\": " << number(flow->prey_per_run) << ",\n";
+      out << "  \"optimal_ratio\": " << jsonNumber(flow->ratio) << ",\n";
+      out << "  \"prey_bound\": " << jsonNumber(flow->prey_per_run) << ",\n";
       if (a.ratio) error = std::abs(*a.ratio - flow->ratio);
     }
     out << "  \"ratio\": " << numberOrNull(a.ratio) << ",\n";
@@ -152,7 +149,7 @@ std::string metricsJson(const SwarmRun& run) {
     out << "  \"convergence_time\": " << numberOrNull(a.segments.front().convergence_time) << ",\n";
     out << "  \"convergence\": [";
     for (std::size_t k = 0; k < a.segments.size(); ++k)
-      out << (k ? ", " : "") << "{\"from\": " << number(a.segments[k].from)
+      out << (k ? ", " : "") << "{\"from\": " << jsonNumber(a.segments[k].from)
           << ", \"time\": " << numberOrNull(a.segments[k].convergence_time) << "}";
     out << "],\n";
   }
@@ -175,13 +172,13 @@ std::string timeseriesCsv(const SwarmRun& run) {
   const auto& rows = m.timeseries();
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& row = rows[i];
-    out << row.step << ',' << number(static_cast<double>(row.step) * dt);
+    out << row.step << ',' << jsonNumber(static_cast<double>(row.step) * dt);
     for (long count : row.robots_per_subtask) out << ',' << count;
     out << ',' << row.carrying << ',' << row.delivered;
     if (a.reported) {
       out << ',' << numberOrEmpty(model::storerHarvesterRatio(a.storers[i], a.harvesters[i])) << ','
           << numberOrEmpty(model::storerShare(a.storers[i], a.harvesters[i])) << ','
-          << (final_delivered > 0 ? number(static_cast<double>(row.delivered) / final_delivered) : "");
+          << (final_delivered > 0 ? jsonNumber(static_cast<double>(row.delivered) / final_delivered) : "");
     }
     out << '\n';
   }
