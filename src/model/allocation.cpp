@@ -54,4 +54,28 @@ std::optional<double> convergenceTime(std::span<const double> times, std::span<c
   return converged;
 }
 
+SettledAllocation settleAllocation(std::span<const double> times, std::span<const double> storers,
+                                   std::span<const double> harvesters,
+                                   std::span<const double> changes, double end,
+                                   const ConvergenceRule& rule) {
+  std::vector<double> shares;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    shares.push_back(storerShare(storers[i], harvesters[i]).value_or(NAN));
+  std::vector<double> starts{0};
+  for (double t : changes)
+    if (t > starts.back()) starts.push_back(t);
+  SettledAllocation settled;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const double to = k + 1 < starts.size() ? starts[k + 1] : end;
+    settled.segments.push_back({starts[k], convergenceTime(times, shares, starts[k], to, rule)});
+  }
+  double storer_sum = 0, harvester_sum = 0;
+  const double half = (starts.back() + end) / 2;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    if (times[i] >= half) storer_sum += storers[i], harvester_sum += harvesters[i];
+  settled.ratio = storerHarvesterRatio(storer_sum, harvester_sum);
+  settled.share = storerShare(storer_sum, harvester_sum);
+  return settled;
+}
+
 }  // namespace swarmsim::model

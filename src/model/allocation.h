@@ -5,6 +5,7 @@
 // convergence the same way.
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "scenario/scenario.h"
 
@@ -25,6 +26,24 @@ using scenario::ConvergenceRule;
 // half a window. `times` (s, increasing) and `shares` are samples; a sample
 // without robots (NaN) counts in no average. nullopt when the segment is
 // shorter than two windows or the share never settles.
+// How a run's allocation settled, by the rules above.
+struct SettledAllocation {
+  // From the mean counts over the second half of the last segment.
+  std::optional<double> ratio, share;
+  struct Segment {
+    double from;                             // s
+    std::optional<double> convergence_time;  // s after `from`
+  };
+  std::vector<Segment> segments;  // from the start and from each population change
+};
+
+// `storers` and `harvesters` sampled at `times`; `changes`: when robots left
+// or joined (s, increasing; one at 0 starts no segment); `end`: the run's.
+SettledAllocation settleAllocation(std::span<const double> times, std::span<const double> storers,
+                                   std::span<const double> harvesters,
+                                   std::span<const double> changes, double end,
+                                   const ConvergenceRule& rule);
+
 std::optional<double> convergenceTime(std::span<const double> times, std::span<const double> shares,
                                       double from, double to, const ConvergenceRule& rule);
 

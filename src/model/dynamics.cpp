@@ -387,12 +387,12 @@ Result<AllocationDynamics> predictAllocation(const scenario::ScenarioDefinition&
   const double dt = s.world.physics.control_step;
   AllocationDynamics d;
   std::size_t next_event = 0;
-  std::vector<double> starts{0};
+  std::vector<double> changes;  // s, population changes
   for (long step = 1; step <= s.control_steps; ++step) {
     // Events fire before control step `event.step`, i.e. after that many.
     for (; next_event < s.events.size() && s.events[next_event].step <= step - 1; ++next_event) {
       if (swarm.change(s.events[next_event]))
-        starts.push_back(static_cast<double>(step - 1) * dt);
+        changes.push_back(static_cast<double>(step - 1) * dt);
       else
         ++d.events_ignored;
     }
@@ -402,27 +402,20 @@ Result<AllocationDynamics> predictAllocation(const scenario::ScenarioDefinition&
                            swarm.storers(), swarm.delivered()});
   }
   d.prey = swarm.delivered();
-  // Settled: the last segment's second half; converged: per segment, as the
-  // simulated tiers measure it (simulation/outputs.cpp).
-  const double length = static_cast<double>(s.control_steps) * dt;
-  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
-  std::vector<double> times, shares;
-  double harvesters = 0, storers = 0;
-  const double half = (starts.back() + length) / 2;
+  // As the simulated tiers measure it (simulation/outputs.cpp).
+  std::vector<double> times, storers, harvesters;
   for (const auto& sample : d.samples) {
     times.push_back(sample.time);
-    const double robots = sample.harvesters + sample.storers;
-    shares.push_back(robots > 0 ? sample.storers / robots : NAN);
-    if (sample.time >= half) harvesters += sample.harvesters, storers += sample.storers;
+    storers.push_back(sample.storers);
+    harvesters.push_back(sample.harvesters);
   }
-  d.settled_share = storers / (harvesters + storers);
-  d.settled_ratio = storers / harvesters;
   d.convergence_rule = s.outputs.convergence;
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    const double to = k + 1 < starts.size() ? starts[k + 1] : length;
-    d.segments.push_back(
-        {starts[k], convergenceTime(times, shares, starts[k], to, d.convergence_rule)});
-  }
+  const SettledAllocation settled =
+      settleAllocation(times, storers, harvesters, changes,
+                       static_cast<double>(s.control_steps) * dt, d.convergence_rule);
+  d.settled_share = settled.share.value_or(NAN);
+  d.settled_ratio = settled.ratio.value_or(INFINITY);
+  d.segments = settled.segments;
   d.convergence_time = d.segments.front().convergence_time;
   return d;
 }

@@ -31,11 +31,7 @@ struct AllocationDynamics {
   ConvergenceRule convergence_rule;
   std::optional<double> convergence_time;  // s, by convergence_rule from the start
   // From the start and from each event that removes, disables or adds robots.
-  struct Segment {
-    double from;                          // s
-    std::optional<double> convergence_time;  // s after `from`
-  };
-  std::vector<Segment> segments;
+  std::vector<SettledAllocation::Segment> segments;
   long events_ignored = 0;  // `set` events: parameter changes are not modelled
 };
 

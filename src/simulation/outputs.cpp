@@ -26,13 +26,8 @@ std::string numberOrEmpty(const std::optional<double>& v) { return v ? jsonNumbe
 // robots report those subtasks (docs/outputs.md, "Allocation").
 struct Allocation {
   bool reported = false;
-  std::vector<double> times, storers, harvesters, shares;  // one per timeseries row
-  std::optional<double> ratio, share;  // settled: the last segment's second half
-  struct Segment {
-    double from;
-    std::optional<double> convergence_time;  // s after `from`
-  };
-  std::vector<Segment> segments;  // from the start and from each population change
+  std::vector<double> times, storers, harvesters;  // one per timeseries row
+  model::SettledAllocation settled;
 };
 
 Allocation allocationOf(const SwarmRun& run) {
@@ -55,23 +50,9 @@ Allocation allocationOf(const SwarmRun& run) {
     a.times.push_back(static_cast<double>(row.step) * dt);
     a.storers.push_back(count(store));
     a.harvesters.push_back(count(harvest));
-    a.shares.push_back(model::storerShare(a.storers.back(), a.harvesters.back()).value_or(NAN));
   }
-  const auto& rule = run.scenario().definition.outputs.convergence;
-  std::vector<double> starts{0};
-  for (double t : m.populationChanges())
-    if (t > 0) starts.push_back(t);
-  const double end = run.time();
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    const double to = k + 1 < starts.size() ? starts[k + 1] : end;
-    a.segments.push_back({starts[k], model::convergenceTime(a.times, a.shares, starts[k], to, rule)});
-  }
-  double storers = 0, harvesters = 0;
-  const double half = (starts.back() + end) / 2;
-  for (std::size_t i = 0; i < a.times.size(); ++i)
-    if (a.times[i] >= half) storers += a.storers[i], harvesters += a.harvesters[i];
-  a.ratio = model::storerHarvesterRatio(storers, harvesters);
-  a.share = model::storerShare(storers, harvesters);
+  a.settled = model::settleAllocation(a.times, a.storers, a.harvesters, m.populationChanges(),
+                                      run.time(), run.scenario().definition.outputs.convergence);
   return a;
 }
 
@@ -141,16 +122,16 @@ std::string metricsJson(const SwarmRun& run) {
     if (flow) {
       out << "  \"optimal_ratio\": " << jsonNumber(flow->ratio) << ",\n";
       out << "  \"prey_bound\": " << jsonNumber(flow->prey_per_run) << ",\n";
-      if (a.ratio) error = std::abs(*a.ratio - flow->ratio);
+      if (a.settled.ratio) error = std::abs(*a.settled.ratio - flow->ratio);
     }
-    out << "  \"ratio\": " << numberOrNull(a.ratio) << ",\n";
+    out << "  \"ratio\": " << numberOrNull(a.settled.ratio) << ",\n";
     out << "  \"ratio_error\": " << numberOrNull(error) << ",\n";
-    out << "  \"storer_share\": " << numberOrNull(a.share) << ",\n";
-    out << "  \"convergence_time\": " << numberOrNull(a.segments.front().convergence_time) << ",\n";
+    out << "  \"storer_share\": " << numberOrNull(a.settled.share) << ",\n";
+    out << "  \"convergence_time\": " << numberOrNull(a.settled.segments.front().convergence_time) << ",\n";
     out << "  \"convergence\": [";
-    for (std::size_t k = 0; k < a.segments.size(); ++k)
-      out << (k ? ", " : "") << "{\"from\": " << jsonNumber(a.segments[k].from)
-          << ", \"time\": " << numberOrNull(a.segments[k].convergence_time) << "}";
+    for (std::size_t k = 0; k < a.settled.segments.size(); ++k)
+      out << (k ? ", " : "") << "{\"from\": " << jsonNumber(a.settled.segments[k].from)
+          << ", \"time\": " << numberOrNull(a.settled.segments[k].convergence_time) << "}";
     out << "],\n";
   }
   out << "  \"strategy_cost\": " << cost << "\n";
