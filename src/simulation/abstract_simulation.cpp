@@ -9,13 +9,6 @@
 
 namespace swarmsim::simulation {
 
-namespace {
-
-// Rejection sampling of a start inside the region (bodies need no room).
-constexpr int kPlacementAttempts = 100000;
-
-}  // namespace
-
 Result<std::unique_ptr<AbstractSimulation>> AbstractSimulation::create(
     std::shared_ptr<const PreparedScenario> scenario) {
   const auto& d = scenario->definition;
@@ -54,16 +47,11 @@ AbstractSimulation::AbstractSimulation(std::shared_ptr<const PreparedScenario> s
 // Robots start as harvesters on their way to the source, as the controller does.
 void AbstractSimulation::addAgent(std::size_t group, const world::Polygon& region,
                                   RandomStream& placement) {
+  // Bodies need no room: anywhere in the region will do.
   const world::Box2 box = region.bounds();
-  world::Vec2 at = (box.min + box.max) / 2;
-  for (int attempt = 0; attempt < kPlacementAttempts; ++attempt) {
-    const world::Vec2 p{placement.uniform(box.min.x(), box.max.x()),
-                        placement.uniform(box.min.y(), box.max.y())};
-    if (region.contains(p)) {
-      at = p;
-      break;
-    }
-  }
+  const world::Vec2 at =
+      drawPoint(region, placement, [](const world::Vec2&) { return true; })
+          .value_or((box.min + box.max) / 2);
   const auto index = static_cast<std::uint64_t>(agents_.size());
   Agent& agent = agents_.emplace_back(
       Agent{group, RandomStream(streamSeed(scenario_->definition.seed, Stream::controller, index)),

@@ -9,13 +9,6 @@
 
 namespace swarmsim::simulation {
 
-namespace {
-
-// Rejection sampling inside the region, clear of walls and placed robots.
-constexpr int kPlacementAttempts = 100000;
-
-}  // namespace
-
 Simulation::Simulation(std::shared_ptr<const PreparedScenario> scenario)
     : scenario_(std::move(scenario)),
       world_(scenario_->definition.world),
@@ -47,20 +40,17 @@ Result<std::unique_ptr<Simulation>> Simulation::create(
 
 Result<bool> Simulation::addRobot(const PreparedGroup& group, const world::Polygon& region,
                                   const Placing& placing, RandomStream& placement) {
-  const world::Box2 box = region.bounds();
-  int attempt = 0;
-  world::Vec2 at;
-  do {
-    if (++attempt > kPlacementAttempts)
-      return Diagnostic{placing.where, "cannot place robot " + std::to_string(placing.k + 1) +
-                                           " of " + std::to_string(placing.count) + " of group '" +
-                                           group.definition->name +
-                                           "': the region is too small, full, or outside the arena"};
-    at = {placement.uniform(box.min.x(), box.max.x()), placement.uniform(box.min.y(), box.max.y())};
-  } while (!region.contains(at) || !world_.isFree(at, group.body.radius));
+  const auto at = drawPoint(region, placement, [&](const world::Vec2& p) {
+    return world_.isFree(p, group.body.radius);
+  });
+  if (!at)
+    return Diagnostic{placing.where, "cannot place robot " + std::to_string(placing.k + 1) + " of " +
+                                         std::to_string(placing.count) + " of group '" +
+                                         group.definition->name +
+                                         "': the region is too small, full, or outside the arena"};
   const double yaw = placement.uniform(-M_PI, M_PI);
   const auto index = static_cast<std::uint64_t>(robots_.size());
-  const world::BodyId body = world_.addWheeledRobot(group.body, {at.x(), at.y(), yaw});
+  const world::BodyId body = world_.addWheeledRobot(group.body, {at->x(), at->y(), yaw});
   Robot& robot = robots_.emplace_back(
       Robot{body, &group, Presence::working,
             RandomStream(streamSeed(scenario_->definition.seed, Stream::sensor_noise, index)),

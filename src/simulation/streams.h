@@ -5,10 +5,12 @@
 // the robots event k adds.
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "control/random.h"
 #include "scenario/scenario.h"
+#include "world/geometry.h"
 
 namespace swarmsim::simulation {
 
@@ -27,6 +29,21 @@ inline RandomStream additionPlacement(const scenario::ScenarioDefinition& scenar
                                       const scenario::EventDefinition& event) {
   const auto index = static_cast<std::uint64_t>(&event - scenario.events.data());
   return RandomStream(streamSeed(scenario.seed, Stream::placement, 1 + index));
+}
+
+// A point drawn uniformly from `region` that `accept`s it (rejection
+// sampling over its bounding box), or nullopt after many tries.
+template <class Accept>
+std::optional<world::Vec2> drawPoint(const world::Polygon& region, RandomStream& random,
+                                     Accept accept) {
+  constexpr int kAttempts = 100000;
+  const world::Box2 box = region.bounds();
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    const world::Vec2 p{random.uniform(box.min.x(), box.max.x()),
+                        random.uniform(box.min.y(), box.max.y())};
+    if (region.contains(p) && accept(p)) return p;
+  }
+  return std::nullopt;
 }
 
 template <class T>
