@@ -94,6 +94,13 @@ class World {
   // True when a disc of `radius` at `centre` lies inside the arena, clear
   // of the walls and of every body.
   bool isFree(const Vec2& centre, double radius) const;
+  // The ground's height at p (m; terrain.h), negative in a trough.
+  double groundHeight(const Vec2& p) const;
+
+  // Loose obstacles, indexed as in definition().obstacles: their centre of
+  // mass and orientation now.
+  Vec3 obstaclePosition(std::size_t index) const;
+  Eigen::Quaterniond obstacleOrientation(std::size_t index) const;
 
  private:
   struct Impl;

@@ -32,6 +32,63 @@ struct ArenaDefinition {
   double floor_ground = 1.0;    // grey level of the floor outside every zone
 };
 
+// The ground's shape. The floor is flat at z = 0 except where a terrain
+// feature says otherwise; features may overlap (the highest surface wins).
+
+// Heights on a regular grid (procedural bumps, a greyscale image), resting
+// on the floor: every height is >= 0.
+struct HeightField {
+  Vec2 origin{0, 0};   // m, the sample at the lowest x and y
+  double spacing = 0.01;  // m between neighbouring samples
+  int columns = 0, rows = 0;  // samples along x and along y, >= 2 each
+  std::vector<float> heights;  // m above the floor, heights[row * columns + column]
+  Box2 bounds() const {
+    return {origin, origin + Vec2((columns - 1) * spacing, (rows - 1) * spacing)};
+  }
+};
+
+// A raised block with vertical sides: a step up from the floor.
+struct Step {
+  Box2 area;
+  double height = 0.02;  // m
+};
+
+// A sloped plane from height `from` at one side of `area` to `to` at the
+// opposite side, along x or along y.
+struct Ramp {
+  Box2 area;
+  bool along_x = true;
+  double from = 0, to = 0.1;  // m, at the area's low and high side
+};
+
+// A hole in the floor with vertical sides and a flat bottom.
+struct Trough {
+  Box2 area;
+  double depth = 0.05;  // m below the floor
+};
+
+// A loose rigid body on the floor: a box or an upright cylinder.
+struct ObstacleDefinition {
+  std::string name;
+  bool cylinder = false;
+  Vec3 size{0.1, 0.1, 0.1};  // m: box extents; cylinder (diameter, diameter, height)
+  Vec2 position{0, 0};       // m, centre of its footprint
+  double yaw = 0;            // rad
+  double mass = 0.5;         // kg; 0: fixed in place
+  double friction = 0.5;     // against the floor
+  std::optional<Vec3> colour;  // RGB in [0, 1]; none: grey
+};
+
+struct TerrainDefinition {
+  std::vector<HeightField> height_fields;
+  std::vector<Step> steps;
+  std::vector<Ramp> ramps;
+  std::vector<Trough> troughs;
+  bool empty() const {
+    return height_fields.empty() && steps.empty() && ramps.empty() && troughs.empty();
+  }
+};
+
 struct PhysicsSettings {
   double control_step = 0.2;  // s
   int substeps = 20;          // physics steps per control step (dynamic bodies)
@@ -42,6 +99,8 @@ struct WorldDefinition {
   ArenaDefinition arena;
   std::vector<ZoneDefinition> zones;  // later zones lie on top of earlier ones
   std::vector<LightDefinition> lights;
+  TerrainDefinition terrain;
+  std::vector<ObstacleDefinition> obstacles;
   PhysicsSettings physics;
 };
 
