@@ -9,7 +9,9 @@
 #include <limits>
 
 #include "world/body_grid.h"
+#include "world/bullet_conversions.h"
 #include "world/dynamic_robot.h"
+#include "world/terrain.h"
 
 namespace swarmsim::world {
 
@@ -112,6 +114,7 @@ struct World::Impl {
   btDiscreteDynamicsWorld bullet{&dispatcher, &broadphase, &solver, &configuration};
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
+  std::vector<std::unique_ptr<btRigidBody>> obstacles;  // as definition.obstacles
 
   std::vector<Vec2> displacement;          // per body, one resolution pass
   std::vector<std::pair<BodyId, BodyId>> robot_pairs;
@@ -126,6 +129,8 @@ struct World::Impl {
     bullet.setGravity(btVector3(0, 0, -definition.physics.gravity));
     buildWalls();
     buildFloor();
+    buildObstacles();
+    has_dynamic = !obstacles.empty();
     for (const auto& zone : definition.zones) zone_bounds.push_back(zone.area.bounds());
     convex = isConvex(definition.arena.outline);
     grid.reset(definition.arena.outline.bounds(), kGridCell);
@@ -136,6 +141,7 @@ struct World::Impl {
       if (b.object) bullet.removeCollisionObject(b.object.get());
     bodies.clear();  // dynamic robots remove themselves from `bullet`
     for (auto& b : static_bodies) bullet.removeRigidBody(b.get());
+    for (auto& b : obstacles) bullet.removeRigidBody(b.get());
   }
 
   void addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& where) {
@@ -151,6 +157,30 @@ struct World::Impl {
 
   void buildFloor() {
     addStatic(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity());
+  }
+
+  // Loose obstacles stand on the ground; mass 0 fixes one in place.
+  void buildObstacles() {
+    for (const auto& o : definition.obstacles) {
+      std::unique_ptr<btCollisionShape> shape;
+      if (o.cylinder)
+        shape = std::make_unique<btCylinderShapeZ>(btVector3(o.size.x() / 2, o.size.x() / 2, o.size.z() / 2));
+      else
+        shape = std::make_unique<btBoxShape>(btVector3(o.size.x() / 2, o.size.y() / 2, o.size.z() / 2));
+      btVector3 inertia(0, 0, 0);
+      if (o.mass > 0) shape->calculateLocalInertia(o.mass, inertia);
+      const double base = highestGroundNear(definition.terrain, o.position, o.size.head<2>().norm() / 2);
+      btRigidBody::btRigidBodyConstructionInfo info(o.mass, nullptr, shape.get(), inertia);
+      info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 0, 1), o.yaw),
+                                               btVector3(o.position.x(), o.position.y(), base + o.size.z() / 2));
+      info.m_friction = o.friction;
+      auto body = std::make_unique<btRigidBody>(info);
+      body->setUserIndex(-1);
+      body->setActivationState(DISABLE_DEACTIVATION);
+      bullet.addRigidBody(body.get());
+      static_shapes.push_back(std::move(shape));
+      obstacles.push_back(std::move(body));
+    }
   }
 
   // Walls stand outside the outline, their inner faces on its edges.
@@ -494,6 +524,16 @@ bool World::isFree(const Vec2& centre, double radius) const {
   near.clear();
   bodiesNear(centre, radius, std::numeric_limits<BodyId>::max(), near);
   return near.empty();
+}
+
+double World::groundHeight(const Vec2& p) const { return world::groundHeight(impl_->definition.terrain, p); }
+
+Vec3 World::obstaclePosition(std::size_t index) const {
+  return fromBullet(impl_->obstacles.at(index)->getWorldTransform().getOrigin());
+}
+
+Eigen::Quaterniond World::obstacleOrientation(std::size_t index) const {
+  return fromBullet(impl_->obstacles.at(index)->getWorldTransform().getRotation());
 }
 
 }  // namespace swarmsim::world
