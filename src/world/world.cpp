@@ -2,6 +2,7 @@
 
 #include <btBulletCollisionCommon.h>
 #include <btBulletDynamicsCommon.h>
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
 #include <algorithm>
 #include <cassert>
@@ -46,6 +47,26 @@ bool isConvex(const Polygon& polygon) {
 }
 
 
+// Tracks and wheels adjust their contacts after collision detection and
+// just before the solver, the one moment every manifold is fresh.
+class DrivenSolver : public btSequentialImpulseConstraintSolver {
+ public:
+  btScalar solveGroup(btCollisionObject** bodies, int body_count, btPersistentManifold** manifolds,
+                      int manifold_count, btTypedConstraint** constraints, int constraint_count,
+                      const btContactSolverInfo& info, btIDebugDraw* debug, btDispatcher* dispatcher) override {
+    DynamicWheeledRobot::prepareContacts(manifolds, manifold_count);
+    return btSequentialImpulseConstraintSolver::solveGroup(bodies, body_count, manifolds, manifold_count,
+                                                           constraints, constraint_count, info, debug,
+                                                           dispatcher);
+  }
+};
+
+// Static bodies' friction; robots' wheels scale theirs to it.
+constexpr double kStaticFriction = 0.5;
+
+// A jaw touches a ring when it is this close to the ring's surface.
+constexpr double kJawTouch = 0.005;  // m
+
 struct Wall {
   Vec2 a, b;
   Vec2 inward;  // unit normal pointing into the arena
@@ -65,6 +86,16 @@ bool pokesThrough(const Vec2& rim_point, const Wall& w, double depth_limit) {
 struct Body {
   WheeledBodySpec spec;
   double left = 0, right = 0;
+  // Gripper and turret (dynamic bodies with a gripper).
+  bool gripper_closed = false;
+  bool grip_broke = false;  // in the current control step
+  TurretMode turret_mode = TurretMode::locked;
+  double turret_speed = 0;  // rad/s, TurretMode::speed
+  double turret_angle = 0;  // rad, while not gripping
+  // Sums over the control step's sub-steps (s), for DriveForces.
+  Vec2 traction_sum{0, 0};
+  double turret_torque_sum = 0;
+  DriveForces forces;
   Pose2 pose;  // kinematic and removed bodies only
   std::unique_ptr<btCollisionObject> object;  // kinematic bodies only
   std::unique_ptr<DynamicWheeledRobot> dynamic;
@@ -110,11 +141,20 @@ struct World::Impl {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
+  DrivenSolver solver;
   btDiscreteDynamicsWorld bullet{&dispatcher, &broadphase, &solver, &configuration};
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
   std::vector<std::unique_ptr<btRigidBody>> obstacles;  // as definition.obstacles
+
+  // A rigid joint from a gripper's turret axis to the body whose ring it holds.
+  struct Grip {
+    BodyId gripper, held;
+    double base_angle;  // turret angle when it closed
+    std::unique_ptr<btGeneric6DofSpring2Constraint> joint;
+    std::unique_ptr<btJointFeedback> feedback;
+  };
+  std::vector<Grip> grips;
 
   std::vector<Vec2> displacement;          // per body, one resolution pass
   std::vector<std::pair<BodyId, BodyId>> robot_pairs;
@@ -137,6 +177,8 @@ struct World::Impl {
   }
 
   ~Impl() {
+    for (auto& g : grips) bullet.removeConstraint(g.joint.get());
+    grips.clear();
     for (auto& b : bodies)
       if (b.object) bullet.removeCollisionObject(b.object.get());
     bodies.clear();  // dynamic robots remove themselves from `bullet`
@@ -147,7 +189,7 @@ struct World::Impl {
   void addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& where) {
     btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape.get());
     info.m_startWorldTransform = where;
-    info.m_friction = 0.5;
+    info.m_friction = kStaticFriction;
     auto body = std::make_unique<btRigidBody>(info);
     body->setUserIndex(-1);
     bullet.addRigidBody(body.get());
@@ -155,8 +197,62 @@ struct World::Impl {
     static_bodies.push_back(std::move(body));
   }
 
+  void addBox(const Box2& area, double bottom, double top) {
+    const Vec2 half = (area.max - area.min) / 2, centre = (area.max + area.min) / 2;
+    addStatic(std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), (top - bottom) / 2)),
+              btTransform(btQuaternion::getIdentity(), btVector3(centre.x(), centre.y(), (top + bottom) / 2)));
+  }
+
+  // A plane, unless troughs cut holes in it: then boxes around the holes,
+  // each hole with a bottom.
   void buildFloor() {
-    addStatic(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity());
+    const auto& terrain = definition.terrain;
+    if (terrain.troughs.empty()) {
+      addStatic(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btTransform::getIdentity());
+    } else {
+      Box2 bounds = definition.arena.outline.bounds();
+      const Vec2 margin = Vec2::Constant(definition.arena.wall_thickness + 1.0);
+      bounds = {bounds.min - margin, bounds.max + margin};
+      double deepest = 0;
+      for (const Trough& t : terrain.troughs) {
+        deepest = std::max(deepest, t.depth);
+        addBox(t.area, -t.depth - 0.05, -t.depth);
+      }
+      for (const Box2& tile : floorTiles(bounds, terrain.troughs)) addBox(tile, -deepest - 0.05, 0);
+    }
+    for (const Step& step : terrain.steps) addBox(step.area, -0.05, step.height);
+    for (const Ramp& r : terrain.ramps) addRamp(r);
+    for (const HeightField& f : terrain.height_fields) addHeightField(f);
+  }
+
+  // A slab whose top face is the ramp, tilted about the axis across it.
+  void addRamp(const Ramp& r) {
+    constexpr double kThickness = 0.05;
+    const Vec2 size = r.area.max - r.area.min, centre = (r.area.max + r.area.min) / 2;
+    const double run = r.along_x ? size.x() : size.y();
+    const double across = r.along_x ? size.y() : size.x();
+    const double angle = std::atan2(r.to - r.from, run);
+    const double length = std::hypot(run, r.to - r.from);
+    // Tilting about y lifts +x for a negative angle; about x lifts +y for a positive one.
+    const btQuaternion tilt = r.along_x ? btQuaternion(btVector3(0, 1, 0), -angle)
+                                        : btQuaternion(btVector3(1, 0, 0), angle);
+    const btVector3 top_centre(centre.x(), centre.y(), (r.from + r.to) / 2);
+    const btVector3 down = quatRotate(tilt, btVector3(0, 0, -kThickness / 2));
+    const btVector3 half = r.along_x ? btVector3(length / 2, across / 2, kThickness / 2)
+                                     : btVector3(across / 2, length / 2, kThickness / 2);
+    addStatic(std::make_unique<btBoxShape>(half), btTransform(tilt, top_centre + down));
+  }
+
+  void addHeightField(const HeightField& f) {
+    const auto [low, high] = std::minmax_element(f.heights.begin(), f.heights.end());
+    auto shape = std::make_unique<btHeightfieldTerrainShape>(f.columns, f.rows, f.heights.data(), 1.0, *low,
+                                                             *high, 2, PHY_FLOAT, false);
+    shape->setLocalScaling(btVector3(f.spacing, f.spacing, 1));
+    // Bullet centres a height field on its bounding box.
+    const Box2 b = f.bounds();
+    addStatic(std::move(shape), btTransform(btQuaternion::getIdentity(),
+                                            btVector3((b.min.x() + b.max.x()) / 2, (b.min.y() + b.max.y()) / 2,
+                                                      (*low + *high) / 2.0)));
   }
 
   // Loose obstacles stand on the ground; mass 0 fixes one in place.
@@ -331,11 +427,152 @@ struct World::Impl {
   void stepDynamic(double dt) {
     const int substeps = definition.physics.substeps;
     const double h = dt / substeps;
+    for (auto& b : bodies) {
+      if (!b.dynamic) continue;
+      b.dynamic->startControlStep();
+      b.traction_sum.setZero();
+      b.turret_torque_sum = 0;
+      b.grip_broke = false;
+    }
     for (int s = 0; s < substeps; ++s) {
       for (auto& b : bodies)
         if (b.dynamic) b.dynamic->applyMotors(h);
       bullet.stepSimulation(h, 0);
+      for (auto& b : bodies)
+        if (b.dynamic) b.dynamic->measure(h);
+      measureGrips(h);
     }
+    for (auto& b : bodies) {
+      if (!b.dynamic) continue;
+      b.forces.left_torque = b.dynamic->leftTorque();
+      b.forces.right_torque = b.dynamic->rightTorque();
+      b.forces.traction = b.traction_sum / dt;
+      b.forces.turret_torque = b.turret_torque_sum / dt;
+      if (b.turret_mode == TurretMode::speed && !gripOf(static_cast<BodyId>(&b - bodies.data())))
+        b.turret_angle += std::clamp(b.turret_speed, -b.spec.gripper.turret_speed, b.spec.gripper.turret_speed) * dt;
+    }
+  }
+
+  // Grip forces feed the traction sensors; a grip pulled beyond its
+  // gripper's limit breaks.
+  void measureGrips(double h) {
+    for (std::size_t i = 0; i < grips.size();) {
+      Grip& g = grips[i];
+      Body& gripper = bodies[g.gripper];
+      Body& held = bodies[g.held];
+      const btJointFeedback& f = *g.feedback;
+      const btTransform& ta = gripper.dynamic->chassis().getWorldTransform();
+      const btTransform& tb = held.dynamic->chassis().getWorldTransform();
+      auto horizontal = [](const btTransform& t, const btVector3& force) {
+        const btVector3 local = t.getBasis().transpose() * force;
+        return Vec2(local.x(), local.y());
+      };
+      gripper.traction_sum += horizontal(ta, f.m_appliedForceBodyA) * h;
+      held.traction_sum += horizontal(tb, f.m_appliedForceBodyB) * h;
+      gripper.turret_torque_sum += f.m_appliedTorqueBodyA.dot(ta.getBasis().getColumn(2)) * h;
+      if (f.m_appliedForceBodyA.length() > gripper.spec.gripper.break_force) {
+        gripper.turret_angle = turretAngle(g);
+        gripper.grip_broke = true;
+        release(i);
+      } else {
+        ++i;
+      }
+    }
+  }
+
+  const Grip* gripOf(BodyId gripper) const {
+    for (const Grip& g : grips)
+      if (g.gripper == gripper) return &g;
+    return nullptr;
+  }
+
+  double turretAngle(const Grip& g) const {
+    g.joint->calculateTransforms();
+    return g.base_angle + g.joint->getAngle(2);
+  }
+
+  void release(std::size_t index) {
+    bullet.removeConstraint(grips[index].joint.get());
+    grips.erase(grips.begin() + static_cast<std::ptrdiff_t>(index));
+  }
+
+  // The jaw's point in the world: on the turret, `reach` from the axis.
+  btVector3 jawPoint(const Body& b) const {
+    const GripperSpec& g = b.spec.gripper;
+    const btVector3 local(g.reach * std::cos(b.turret_angle), g.reach * std::sin(b.turret_angle),
+                          g.height - b.spec.wheel_radius);
+    return b.dynamic->chassis().getWorldTransform() * local;
+  }
+
+  // The body whose ring the jaw touches (the nearest to its surface), or none.
+  std::optional<BodyId> ringAtJaw(BodyId id) const {
+    const btVector3 jaw = jawPoint(bodies[id]);
+    std::optional<BodyId> best;
+    double best_gap = kJawTouch;
+    for (BodyId other = 0; other < bodies.size(); ++other) {
+      const Body& o = bodies[other];
+      if (other == id || !o.dynamic || !o.spec.ring.present) continue;
+      // In the other body's frame, from its footprint centre.
+      const btVector3 p = o.dynamic->chassis().getWorldTransform().invXform(jaw) +
+                          btVector3(0, 0, o.spec.wheel_radius);
+      const double gap = std::abs(std::hypot(p.x(), p.y()) - o.spec.ring.radius);
+      const bool level = std::abs(p.z() - o.spec.ring.height) <= o.spec.ring.thickness / 2 + kJawTouch;
+      if (level && gap <= best_gap) {
+        best_gap = gap;
+        best = other;
+      }
+    }
+    return best;
+  }
+
+  void grip(BodyId id, BodyId other) {
+    Body& b = bodies[id];
+    const btRigidBody& a = b.dynamic->chassis();
+    const btRigidBody& c = bodies[other].dynamic->chassis();
+    // Frame A on the turret axis at the jaw's height, turned to the jaw.
+    const btTransform frame_a(btQuaternion(btVector3(0, 0, 1), b.turret_angle),
+                              btVector3(0, 0, b.spec.gripper.height - b.spec.wheel_radius));
+    const btTransform frame_b = c.getWorldTransform().inverse() * a.getWorldTransform() * frame_a;
+    Grip g{id, other, b.turret_angle,
+           std::make_unique<btGeneric6DofSpring2Constraint>(b.dynamic->chassis(), bodies[other].dynamic->chassis(),
+                                                            frame_a, frame_b),
+           std::make_unique<btJointFeedback>()};
+    g.joint->setLinearLowerLimit(btVector3(0, 0, 0));
+    g.joint->setLinearUpperLimit(btVector3(0, 0, 0));
+    g.joint->setJointFeedback(g.feedback.get());
+    bullet.addConstraint(g.joint.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+    grips.push_back(std::move(g));
+    driveTurret(grips.back());
+  }
+
+  // A grip's turret axis (angular z) as the turret is driven.
+  void driveTurret(Grip& g) const {
+    const Body& b = bodies[g.gripper];
+    btGeneric6DofSpring2Constraint& j = *g.joint;
+    j.setAngularLowerLimit(btVector3(0, 0, 0));
+    j.setAngularUpperLimit(btVector3(0, 0, 0));
+    j.enableMotor(5, false);
+    if (b.turret_mode == TurretMode::locked) {
+      const double angle = turretAngle(g) - g.base_angle;
+      j.setAngularLowerLimit(btVector3(0, 0, angle));
+      j.setAngularUpperLimit(btVector3(0, 0, angle));
+      return;
+    }
+    j.setAngularLowerLimit(btVector3(0, 0, 1));  // lower above upper: free
+    j.setAngularUpperLimit(btVector3(0, 0, -1));
+    if (b.turret_mode == TurretMode::speed) {
+      j.enableMotor(5, true);
+      j.setTargetVelocity(5, std::clamp(b.turret_speed, -b.spec.gripper.turret_speed, b.spec.gripper.turret_speed));
+      j.setMaxMotorForce(5, b.spec.gripper.turret_torque);
+    }
+  }
+
+  void releaseAllOf(BodyId id) {
+    for (std::size_t i = 0; i < grips.size();)
+      if (grips[i].gripper == id || grips[i].held == id)
+        release(i);
+      else
+        ++i;
   }
 
   void refreshQueries() {
@@ -362,7 +599,8 @@ BodyId World::addWheeledRobot(const WheeledBodySpec& spec, const Pose2& start) {
   body.spec = spec;
   body.pose = start;
   if (spec.level_of_detail == LevelOfDetail::dynamic) {
-    body.dynamic = std::make_unique<DynamicWheeledRobot>(impl.bullet, spec, start, kDynamicGroup,
+    const double ground = highestGroundNear(impl.definition.terrain, {start.x, start.y}, spec.radius);
+    body.dynamic = std::make_unique<DynamicWheeledRobot>(impl.bullet, spec, start, ground, kDynamicGroup,
                                                          kDynamicMask, static_cast<int>(id));
     impl.has_dynamic = true;
   } else {
@@ -386,6 +624,7 @@ void World::removeBody(BodyId id) {
   auto& impl = *impl_;
   Body& b = impl.bodies.at(id);
   if (b.removed) return;
+  impl.releaseAllOf(id);
   b.pose = pose(id);
   if (b.object) impl.bullet.removeCollisionObject(b.object.get());
   b.object.reset();
@@ -524,6 +763,53 @@ bool World::isFree(const Vec2& centre, double radius) const {
   near.clear();
   bodiesNear(centre, radius, std::numeric_limits<BodyId>::max(), near);
   return near.empty();
+}
+
+void World::setGripper(BodyId id, bool closed) {
+  auto& impl = *impl_;
+  Body& b = impl.bodies.at(id);
+  if (!b.dynamic || !b.spec.gripper.present || closed == b.gripper_closed) return;
+  b.gripper_closed = closed;
+  if (!closed) {
+    if (const auto* g = impl.gripOf(id)) {
+      b.turret_angle = impl.turretAngle(*g);
+      impl.release(static_cast<std::size_t>(g - impl.grips.data()));
+    }
+    return;
+  }
+  if (const auto other = impl.ringAtJaw(id)) impl.grip(id, *other);
+}
+
+void World::setTurret(BodyId id, TurretMode mode, double speed) {
+  auto& impl = *impl_;
+  Body& b = impl.bodies.at(id);
+  if (!b.dynamic || !b.spec.gripper.present) return;
+  if (mode == b.turret_mode && speed == b.turret_speed) return;
+  b.turret_mode = mode;
+  b.turret_speed = std::isfinite(speed) ? speed : 0.0;
+  for (auto& g : impl.grips)
+    if (g.gripper == id) impl.driveTurret(g);
+}
+
+GripperState World::gripper(BodyId id) const {
+  const auto& impl = *impl_;
+  const Body& b = impl.bodies.at(id);
+  GripperState state;
+  state.closed = b.gripper_closed;
+  state.broke = b.grip_broke;
+  const auto* g = impl.gripOf(id);
+  state.gripping = g != nullptr;
+  state.turret_angle = g ? impl.turretAngle(*g) : b.turret_angle;
+  state.turret_angle = std::remainder(state.turret_angle, 2 * M_PI);
+  for (const auto& grip : impl.grips) state.gripped_by += grip.held == id;
+  return state;
+}
+
+DriveForces World::driveForces(BodyId id) const { return impl_->bodies.at(id).forces; }
+
+std::optional<BodyId> World::grippedBody(BodyId id) const {
+  const auto* g = impl_->gripOf(id);
+  return g ? std::optional<BodyId>(g->held) : std::nullopt;
 }
 
 double World::groundHeight(const Vec2& p) const { return world::groundHeight(impl_->definition.terrain, p); }

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,25 @@ enum class LevelOfDetail {
   dynamic,    // Bullet rigid bodies, wheel motors with torque limits, friction
 };
 
+// The ring around a body that other robots' grippers latch on to.
+struct GrippableRing {
+  bool present = false;
+  double radius = 0.06;   // m, of its outer surface
+  double height = 0.12;   // m, its centre above the floor
+  double thickness = 0.012;  // m, top to bottom
+};
+
+// A gripper on a turret that turns about the body's vertical axis (dynamic
+// bodies only). The jaw reaches `reach` from the axis, at `height`.
+struct GripperSpec {
+  bool present = false;
+  double reach = 0.07;         // m, from the body's axis to the jaw
+  double height = 0.12;        // m above the floor
+  double break_force = 20;     // N: a grip pulled harder than this breaks
+  double turret_speed = 1.0;   // rad/s, the turret motor's top speed
+  double turret_torque = 0.5;  // N m, the turret motor's limit
+};
+
 // A differential-drive robot body (foot-bot, s-bot).
 struct WheeledBodySpec {
   double radius = 0.058;           // m, footprint
@@ -31,9 +51,38 @@ struct WheeledBodySpec {
   double wheel_width = 0.015;      // m
   double wheel_mass = 0.05;        // kg each
   double max_wheel_speed = 0.1;    // m/s at the rim
-  double max_wheel_torque = 0.15;  // N m per wheel (dynamic)
+  double max_wheel_torque = 0.15;  // N m per wheel at rest (dynamic)
+  // m/s at the rim where a motor's torque has fallen to 0 (dynamic): the
+  // torque falls linearly with speed, as a DC motor's does.
+  double no_load_wheel_speed = 0.15;
   double friction = 1.0;           // wheel-floor friction coefficient (dynamic)
   LevelOfDetail level_of_detail = LevelOfDetail::kinematic;
+  GrippableRing ring;
+  GripperSpec gripper;
+};
+
+// What a dynamic body's torque and traction sensors measure, averaged over
+// the last control step. Zero for kinematic bodies.
+struct DriveForces {
+  double left_torque = 0, right_torque = 0;  // N m the motors apply to the wheels (+: forwards)
+  Vec2 traction{0, 0};  // N, horizontal force of the grips on the body, body frame
+  double turret_torque = 0;  // N m about the turret axis, from the grip it holds
+};
+
+// How a turret is driven.
+enum class TurretMode : std::uint8_t {
+  locked,  // held at its angle (a grip holds it too)
+  free,    // turns freely: a grip does not hold it
+  speed,   // turns at a target speed (rad/s), up to the motor's limits
+};
+
+// A gripper's state as its own sensors see it.
+struct GripperState {
+  double turret_angle = 0;  // rad, CCW from the body's front
+  bool closed = false;
+  bool gripping = false;    // holds another body's ring
+  bool broke = false;       // a grip broke in the last control step
+  int gripped_by = 0;       // how many grippers hold this body's ring
 };
 
 class World {
@@ -59,6 +108,16 @@ class World {
 
   // Wheel rim speeds (m/s), capped at the body's maximum; kept until changed.
   void setWheelSpeeds(BodyId body, double left, double right);
+
+  // Gripper and turret (bodies with a GripperSpec, dynamic only; ignored
+  // otherwise). Closing while the jaw touches another body's ring makes a
+  // rigid joint there; opening releases it; it breaks above break_force.
+  void setGripper(BodyId body, bool closed);
+  void setTurret(BodyId body, TurretMode mode, double speed = 0);
+  GripperState gripper(BodyId body) const;
+  DriveForces driveForces(BodyId body) const;
+  // The body that `body`'s gripper holds, if any.
+  std::optional<BodyId> grippedBody(BodyId body) const;
 
   // Advances one control step (definition().physics.control_step seconds).
   void step();
