@@ -118,13 +118,14 @@
     <origin xyz="0 0 0.147"/>
   </joint>
 
-  <!-- velocity = max_speed / wheel radius; the loader uses max_speed. -->
+  <!-- velocity: the motor's no-load speed, 1.5 x max_speed / wheel radius
+       (torque falls linearly to 0 there); max_speed caps the commands. -->
   <joint name="left_wheel_joint" type="continuous">
     <parent link="base_link"/>
     <child link="left_wheel"/>
     <origin xyz="0 0.07 0.029"/>
     <axis xyz="0 1 0"/>
-    <limit effort="0.4" velocity="10.34"/>
+    <limit effort="0.4" velocity="15.5"/>
   </joint>
 
   <joint name="right_wheel_joint" type="continuous">
@@ -132,7 +133,7 @@
     <child link="right_wheel"/>
     <origin xyz="0 -0.07 0.029"/>
     <axis xyz="0 1 0"/>
-    <limit effort="0.4" velocity="10.34"/>
+    <limit effort="0.4" velocity="15.5"/>
   </joint>
 
   <swarmsim>

@@ -93,13 +93,14 @@
     </collision>
   </link>
 
-  <!-- velocity = max_speed / wheel radius; the loader uses max_speed. -->
+  <!-- velocity: the motor's no-load speed, 1.5 x max_speed / wheel radius
+       (torque falls linearly to 0 there); max_speed caps the commands. -->
   <joint name="left_wheel_joint" type="continuous">
     <parent link="base_link"/>
     <child link="left_wheel"/>
     <origin xyz="0 0.0475 0.029"/>
     <axis xyz="0 1 0"/>
-    <limit effort="0.2" velocity="3.45"/>
+    <limit effort="0.2" velocity="5.17"/>
   </joint>
 
   <joint name="right_wheel_joint" type="continuous">
@@ -107,7 +108,7 @@
     <child link="right_wheel"/>
     <origin xyz="0 -0.0475 0.029"/>
     <axis xyz="0 1 0"/>
-    <limit effort="0.2" velocity="3.45"/>
+    <limit effort="0.2" velocity="5.17"/>
   </joint>
 
   <swarmsim>

@@ -92,13 +92,14 @@
     </collision>
   </link>
 
-  <!-- velocity = max_speed / wheel radius; the loader uses max_speed. -->
+  <!-- velocity: the motor's no-load speed, 1.5 x max_speed / wheel radius
+       (torque falls linearly to 0 there); max_speed caps the commands. -->
   <joint name="left_wheel_joint" type="continuous">
     <parent link="base_link"/>
     <child link="left_wheel"/>
     <origin xyz="0 0.05 0.02"/>
     <axis xyz="0 1 0"/>
-    <limit effort="0.15" velocity="5"/>
+    <limit effort="0.15" velocity="7.5"/>
   </joint>
 
   <joint name="right_wheel_joint" type="continuous">
@@ -106,7 +107,7 @@
     <child link="right_wheel"/>
     <origin xyz="0 -0.05 0.02"/>
     <axis xyz="0 1 0"/>
-    <limit effort="0.15" velocity="5"/>
+    <limit effort="0.15" velocity="7.5"/>
   </joint>
 
   <swarmsim>

@@ -192,6 +192,7 @@ const Geometry* largestCylinder(const std::vector<Geometry>& geometries) {
 // What the body model needs from one wheel; both wheels must agree.
 struct WheelSpec {
   double radius, width, mass, effort;
+  double velocity;  // rad/s, the motor's no-load speed; 0 = not given
   friend bool operator==(const WheelSpec&, const WheelSpec&) = default;
 };
 
@@ -498,7 +499,7 @@ class Loader {
     if (!(left->spec == right->spec))
       return error(
           attribute(drive, "right_joint"),
-          "differential_drive: the two wheels differ (collision cylinder, mass or effort); "
+          "differential_drive: the two wheels differ (collision cylinder, mass, effort or velocity); "
           "the body model needs identical wheels");
     world::WheeledBodySpec& body = model_.body;
     body.wheel_radius = left->spec.radius;
@@ -510,6 +511,16 @@ class Loader {
       body.max_wheel_speed = *max_speed;
     else
       error(attribute(drive, "max_speed"), "differential_drive needs max_speed (m/s)");
+    // The joint's velocity limit is the motor's no-load speed: its torque
+    // falls to 0 there. None given: an ideal motor, full torque at any speed.
+    if (left->spec.velocity > 0) {
+      body.no_load_wheel_speed = left->spec.velocity * body.wheel_radius;
+      if (body.no_load_wheel_speed <= body.max_wheel_speed)
+        error(*joints_.at(driveParam(drive, "left_joint")),
+              "wheel joint velocity " + formatNumber(left->spec.velocity) +
+                  " rad/s (the motor's no-load speed) must exceed max_speed / wheel radius = " +
+                  formatNumber(body.max_wheel_speed / body.wheel_radius) + " rad/s");
+    }
     checkBody(drive);
   }
 
@@ -553,7 +564,7 @@ class Loader {
       error(*links_.at(link.name), "wheel link '" + link.name + "' needs a collision cylinder");
       return std::nullopt;
     }
-    return Wheel{{tyre->shape.radius, tyre->shape.length, link.mass, joint->effort},
+    return Wheel{{tyre->shape.radius, tyre->shape.length, link.mass, joint->effort, joint->velocity},
                  positionInRoot(*joint)};
   }
 

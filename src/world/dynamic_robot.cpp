@@ -281,7 +281,10 @@ void DynamicWheeledRobot::prepareContacts(btPersistentManifold** manifolds, int 
       if (body->getUserIndex2() != kWheelTag || m.getNumContacts() == 0) continue;
       const btCollisionObject* other = body == m.getBody0() ? m.getBody1() : m.getBody0();
       auto* robot = static_cast<DynamicWheeledRobot*>(body->getUserPointer());
-      if (other->isStaticObject())
+      // (On a height field moving the points misplaced them among its
+      // triangles and the robot veered and reared: there Bullet's own
+      // points are kept.)
+      if (other->isStaticObject() && other->getCollisionShape()->isConvex())
         robot->rollWheelContacts(m, body == robot->left_.wheel.get() ? robot->left_ : robot->right_);
     }
   }

@@ -8,6 +8,8 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 #include "world/body_grid.h"
 #include "world/bullet_conversions.h"
@@ -60,6 +62,8 @@ class DrivenSolver : public btSequentialImpulseConstraintSolver {
                                                            dispatcher);
   }
 };
+
+constexpr double kHeightFieldMargin = 0.0;  // m
 
 // Static bodies' friction; robots' wheels scale theirs to it.
 constexpr double kStaticFriction = 0.5;
@@ -243,16 +247,32 @@ struct World::Impl {
     addStatic(std::make_unique<btBoxShape>(half), btTransform(tilt, top_centre + down));
   }
 
+  // Bullet reads the samples in place: padded copies live as long as the world.
+  std::vector<std::vector<float>> height_samples;
+
+  // The field gets a skirt: one more ring of samples sunk below the floor,
+  // so that nothing meets a thin triangle's free edge at floor level (a
+  // track's end touching one got a horizontal normal and stopped dead).
   void addHeightField(const HeightField& f) {
-    const auto [low, high] = std::minmax_element(f.heights.begin(), f.heights.end());
-    auto shape = std::make_unique<btHeightfieldTerrainShape>(f.columns, f.rows, f.heights.data(), 1.0, *low,
-                                                             *high, 2, PHY_FLOAT, false);
+    constexpr float kSkirt = -0.005f;  // m
+    const int columns = f.columns + 2, rows = f.rows + 2;
+    auto& samples = height_samples.emplace_back(static_cast<std::size_t>(columns * rows), kSkirt);
+    for (int j = 0; j < f.rows; ++j)
+      std::copy_n(f.heights.begin() + j * f.columns, f.columns, samples.begin() + (j + 1) * columns + 1);
+    const auto [low, high] = std::minmax_element(samples.begin(), samples.end());
+    // (The constructor taking PHY_FLOAT reads the samples as btScalar, i.e.
+    // double in this build: use the one typed for float.)
+    const float* data = samples.data();
+    auto shape = std::make_unique<btHeightfieldTerrainShape>(columns, rows, data, *low, *high, 2, false);
     shape->setLocalScaling(btVector3(f.spacing, f.spacing, 1));
+    // Thin triangles give contacts that penetrate them arbitrary normals: a
+    // margin makes them solid, and the field sinks by it to compensate.
+    shape->setMargin(kHeightFieldMargin);
     // Bullet centres a height field on its bounding box.
     const Box2 b = f.bounds();
     addStatic(std::move(shape), btTransform(btQuaternion::getIdentity(),
                                             btVector3((b.min.x() + b.max.x()) / 2, (b.min.y() + b.max.y()) / 2,
-                                                      (*low + *high) / 2.0)));
+                                                      (*low + *high) / 2.0 - kHeightFieldMargin)));
   }
 
   // Loose obstacles stand on the ground; mass 0 fixes one in place.
@@ -438,6 +458,14 @@ struct World::Impl {
       for (auto& b : bodies)
         if (b.dynamic) b.dynamic->applyMotors(h);
       bullet.stepSimulation(h, 0);
+      if (getenv("DBGC") && steps > 30) {
+        for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+          auto* m = dispatcher.getManifoldByIndexInternal(i);
+          for (int k = 0; k < m->getNumContacts(); ++k) { auto& p = m->getContactPoint(k); if (p.m_appliedImpulse > 1e-4)
+            fprintf(stderr, "m%d tags %d/%d shapes %d/%d idx %d/%d n=%.3f,%.3f,%.3f at %.3f,%.3f,%.3f imp %.4f lat %.4f %.4f d=%.4f\n", i, m->getBody0()->getUserIndex2(), m->getBody1()->getUserIndex2(), m->getBody0()->getCollisionShape()->getShapeType(), m->getBody1()->getCollisionShape()->getShapeType(), p.m_index0, p.m_index1, p.m_normalWorldOnB.x(), p.m_normalWorldOnB.y(), p.m_normalWorldOnB.z(), p.m_positionWorldOnB.x(), p.m_positionWorldOnB.y(), p.m_positionWorldOnB.z(), p.m_appliedImpulse, p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2, p.m_distance1); }
+        }
+        exit(0);
+      }
       for (auto& b : bodies)
         if (b.dynamic) b.dynamic->measure(h);
       measureGrips(h);
@@ -487,8 +515,10 @@ struct World::Impl {
   }
 
   double turretAngle(const Grip& g) const {
+    // The constraint's angle turns frame A against frame B: the turret
+    // (and the held body with it) turns the other way.
     g.joint->calculateTransforms();
-    return g.base_angle + g.joint->getAngle(2);
+    return g.base_angle - g.joint->getAngle(2);
   }
 
   void release(std::size_t index) {
@@ -553,7 +583,7 @@ struct World::Impl {
     j.setAngularUpperLimit(btVector3(0, 0, 0));
     j.enableMotor(5, false);
     if (b.turret_mode == TurretMode::locked) {
-      const double angle = turretAngle(g) - g.base_angle;
+      const double angle = g.base_angle - turretAngle(g);
       j.setAngularLowerLimit(btVector3(0, 0, angle));
       j.setAngularUpperLimit(btVector3(0, 0, angle));
       return;
@@ -562,7 +592,7 @@ struct World::Impl {
     j.setAngularUpperLimit(btVector3(0, 0, -1));
     if (b.turret_mode == TurretMode::speed) {
       j.enableMotor(5, true);
-      j.setTargetVelocity(5, std::clamp(b.turret_speed, -b.spec.gripper.turret_speed, b.spec.gripper.turret_speed));
+      j.setTargetVelocity(5, -std::clamp(b.turret_speed, -b.spec.gripper.turret_speed, b.spec.gripper.turret_speed));
       j.setMaxMotorForce(5, b.spec.gripper.turret_torque);
     }
   }

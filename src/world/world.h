@@ -4,6 +4,7 @@
 // Bullet; its public headers do not, so nothing above it can.
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -53,8 +54,9 @@ struct WheeledBodySpec {
   double max_wheel_speed = 0.1;    // m/s at the rim
   double max_wheel_torque = 0.15;  // N m per wheel at rest (dynamic)
   // m/s at the rim where a motor's torque has fallen to 0 (dynamic): the
-  // torque falls linearly with speed, as a DC motor's does.
-  double no_load_wheel_speed = 0.15;
+  // torque falls linearly with speed, as a DC motor's does. Infinite: an
+  // ideal motor.
+  double no_load_wheel_speed = std::numeric_limits<double>::infinity();
   double friction = 1.0;           // wheel-floor friction coefficient (dynamic)
   LevelOfDetail level_of_detail = LevelOfDetail::kinematic;
   GrippableRing ring;

@@ -111,7 +111,7 @@ EXTRA</robot>
       text, "MASS",
       R"(<inertial><mass value="0.05"/><inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial>)");
   replaceAll(text, "TYRE", tyre);
-  replaceAll(text, "AXLE", R"(<axis xyz="0 1 0"/><limit effort="0.1" velocity="5"/>)");
+  replaceAll(text, "AXLE", R"(<axis xyz="0 1 0"/><limit effort="0.1" velocity="7.5"/>)");
   replaceAll(text, "EXTRA", extra);
   return text;
 }
@@ -424,6 +424,19 @@ TEST_F(InlineModel, WheeledBodyIsDerivedWithTheRegistryDefaultSpeed) {
   EXPECT_DOUBLE_EQ(model->body.wheel_separation, 0.08);
   EXPECT_DOUBLE_EQ(model->body.max_wheel_speed, 0.1);  // DriveParams' default
   EXPECT_DOUBLE_EQ(model->body.max_wheel_torque, 0.1);
+  EXPECT_DOUBLE_EQ(model->body.no_load_wheel_speed, 7.5 * 0.02);  // joint velocity x wheel radius
+}
+
+// The joint velocity is the motor's no-load speed: a motor that could not
+// reach max_speed is refused at the joint.
+TEST_F(InlineModel, AMotorSlowerThanItsMaxSpeedIsRefused) {
+  std::string text = wheeledRobot(R"(  <swarmsim>
+    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint" max_speed="0.2"/>
+  </swarmsim>
+)");
+  const auto error = onlyError(load(text));
+  EXPECT_EQ(error.where.line, 4);
+  EXPECT_NE(error.message.find("must exceed max_speed / wheel radius = 10 rad/s"), std::string::npos) << error.message;
 }
 
 TEST_F(InlineModel, WithoutADriveOnlyFootprintAndMassAreDerived) {

@@ -104,18 +104,27 @@ TEST(DynamicRobot, StandsStillAndUprightWithoutCommands) {
   EXPECT_LT(std::abs(std::remainder(end.yaw - start.yaw, 2 * M_PI)), 0.001);
 }
 
+// Its motors out-push its traction, so against the wall the robot rears up
+// onto its rear track ends, as a tracked robot does; it neither enters the
+// wall nor tips over.
 TEST(DynamicRobot, StopsAtAWall) {
   World w(squareArena());
   const WheeledBodySpec spec = footBot();
   const BodyId id = w.addWheeledRobot(spec, {kArena - 0.5, 2.0, 0.0});
   w.setWheelSpeeds(id, 0.1, 0.1);
   double nearest = kArena;  // distance from the centre to the wall's inner face x = kArena
-  simulate(w, 20.0, [&] { nearest = std::min(nearest, kArena - w.position(id).x()); });
-  EXPECT_GE(nearest, spec.radius - 0.005);
-  // It did reach the wall, and still stands on the floor, upright.
-  EXPECT_LT(kArena - w.position(id).x(), spec.radius + 0.01);
-  EXPECT_NEAR(w.position(id).z(), 0, 0.005);
-  EXPECT_LT(tilt(w, id), 0.1);
+  double worst_tilt = 0;
+  simulate(w, 20.0, [&] {
+    nearest = std::min(nearest, kArena - w.position(id).x());
+    worst_tilt = std::max(worst_tilt, tilt(w, id));
+  });
+  EXPECT_GE(nearest, spec.radius - 0.01);
+  EXPECT_LT(kArena - w.position(id).x(), spec.radius + 0.01);  // it did reach the wall
+  EXPECT_LT(worst_tilt, 0.5);
+  w.setWheelSpeeds(id, -0.1, -0.1);
+  simulate(w, 2.0);
+  EXPECT_NEAR(w.position(id).z(), 0, 0.005);  // backing off, it is on its wheels again
+  EXPECT_LT(tilt(w, id), 0.05);
 }
 
 // Pushing head-on, the frictionless hulls slide off each other sooner or

@@ -1,0 +1,249 @@
+// Physical facts on terrain and about grippers, seen through the World API:
+// troughs stop single robots but not gripped pairs, weak motors climb
+// slowly, friction decides whether a robot holds on a slope, grips hold
+// and break.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "world/terrain.h"
+#include "world/world.h"
+
+namespace swarmsim::world {
+namespace {
+
+// The study foot-bot (models/urdf/footbot_study.urdf) with a ring and a gripper.
+WheeledBodySpec footBot(double torque = 0.2) {
+  WheeledBodySpec s;
+  s.radius = 0.058;
+  s.height = 0.147;
+  s.mass = 0.84;
+  s.wheel_radius = 0.029;
+  s.wheel_separation = 0.095;
+  s.wheel_width = 0.014;
+  s.wheel_mass = 0.05;
+  s.max_wheel_speed = 0.1;
+  s.max_wheel_torque = torque;
+  s.no_load_wheel_speed = 0.15;
+  s.level_of_detail = LevelOfDetail::dynamic;
+  s.ring = {true, 0.06, 0.1, 0.012};
+  s.gripper.present = true;
+  s.gripper.reach = 0.071;
+  s.gripper.height = 0.1;
+  s.gripper.break_force = 50;
+  return s;
+}
+
+// Centre distance of a gripped pair: the jaw reaches the other's ring.
+constexpr double kPairSpacing = 0.071 + 0.06;
+
+// Three troughs 7 cm wide and 6 cm deep across a 1 m wide corridor, from x = 1.
+WorldDefinition troughStrip() {
+  WorldDefinition d;
+  d.arena.outline = Polygon::rectangle({0, 0}, {3, 1});
+  for (int k = 0; k < 3; ++k) d.terrain.troughs.push_back({{{1.0 + 0.3 * k, -0.5}, {1.07 + 0.3 * k, 1.5}}, 0.06});
+  return d;
+}
+constexpr double kBeyondStrip = 1.07 + 0.6 + 0.3;
+
+int steps(const World& w, double seconds) {
+  return static_cast<int>(std::lround(seconds / w.definition().physics.control_step));
+}
+
+TEST(Terrain, GroundHeightFollowsTheFeatures) {
+  TerrainDefinition t;
+  t.troughs.push_back({{{1, 0}, {2, 1}}, 0.05});
+  t.steps.push_back({{{3, 0}, {4, 1}}, 0.03});
+  t.ramps.push_back({{{5, 0}, {6, 1}}, true, 0.0, 0.1});
+  HeightField f;
+  f.origin = {7, 0};
+  f.spacing = 0.5;
+  f.columns = f.rows = 3;
+  f.heights = {0, 0, 0, 0, 0.2f, 0, 0, 0, 0};
+  t.height_fields.push_back(f);
+  EXPECT_EQ(groundHeight(t, {0.5, 0.5}), 0);
+  EXPECT_EQ(groundHeight(t, {1.5, 0.5}), -0.05);
+  EXPECT_EQ(groundHeight(t, {3.5, 0.5}), 0.03);
+  EXPECT_NEAR(groundHeight(t, {5.25, 0.5}), 0.025, 1e-12);
+  EXPECT_NEAR(groundHeight(t, {7.5, 0.5}), 0.2, 1e-6);
+  EXPECT_NEAR(groundHeight(t, {7.25, 0.5}), 0.1, 1e-6);
+}
+
+TEST(Terrain, FloorTilesCoverAllButTheTroughs) {
+  const Box2 bounds{{0, 0}, {4, 2}};
+  const std::vector<Trough> troughs{{{{1, -1}, {1.5, 3}}, 0.05}, {{{2, 0.5}, {3, 1}}, 0.05}};
+  double area = 0;
+  for (const Box2& tile : floorTiles(bounds, troughs)) {
+    area += (tile.max - tile.min).prod();
+    for (const Trough& t : troughs) EXPECT_FALSE(t.area.contains((tile.min + tile.max) / 2));
+  }
+  EXPECT_NEAR(area, 8 - 0.5 * 2 - 0.5, 1e-12);
+}
+
+TEST(Terrain, ARobotStandsOnAStepAndInATrough) {
+  WorldDefinition d;
+  d.arena.outline = Polygon::rectangle({0, 0}, {3, 1});
+  d.terrain.steps.push_back({{{0.2, 0.2}, {0.8, 0.8}}, 0.03});
+  d.terrain.troughs.push_back({{{1.5, 0.2}, {2.1, 0.8}}, 0.04});
+  World w(d);
+  const BodyId up = w.addWheeledRobot(footBot(), {0.5, 0.5, 0});
+  const BodyId down = w.addWheeledRobot(footBot(), {1.8, 0.5, 0});
+  for (int i = 0; i < steps(w, 2); ++i) w.step();
+  EXPECT_NEAR(w.position(up).z(), 0.03, 0.002);
+  EXPECT_NEAR(w.position(down).z(), -0.04, 0.002);
+}
+
+// E3's physical premise: a single robot's treels drop into a trough wider
+// than half its track and it cannot climb out; a gripped pair is held up by
+// whichever robot stands on firm ground and crosses.
+TEST(RoughTerrain, ASingleRobotCannotCrossTheTroughsAGrippedPairCan) {
+  World single(troughStrip());
+  const BodyId alone = single.addWheeledRobot(footBot(), {0.6, 0.5, 0});
+  single.setWheelSpeeds(alone, 0.1, 0.1);
+  for (int i = 0; i < steps(single, 60); ++i) single.step();
+  EXPECT_LT(single.position(alone).x(), 1.2);  // stuck in the first trough
+  EXPECT_LT(single.position(alone).z(), 0.0);
+
+  World paired(troughStrip());
+  const BodyId front = paired.addWheeledRobot(footBot(), {0.6 + kPairSpacing, 0.5, 0});
+  const BodyId back = paired.addWheeledRobot(footBot(), {0.6, 0.5, 0});
+  paired.step();
+  paired.setGripper(back, true);
+  ASSERT_TRUE(paired.gripper(back).gripping);
+  for (BodyId id : {front, back}) paired.setWheelSpeeds(id, 0.1, 0.1);
+  double seconds = 0;
+  while (paired.position(back).x() < kBeyondStrip && seconds < 60) {
+    paired.step();
+    seconds = paired.time();
+  }
+  EXPECT_GT(paired.position(back).x(), kBeyondStrip);
+  EXPECT_TRUE(paired.gripper(back).gripping);
+  EXPECT_LT(seconds, 25);  // 1.4 m at 0.1 m/s is 14 s on flat ground
+}
+
+// A hill of 15 degrees: a weak motor (0.06 N m) gives 0.15 (1 - load / 0.06)
+// m/s on the slopes' way up, a strong one (0.2 N m) its full 0.1 m/s.
+TEST(RoughTerrain, AWeakRobotClimbsAHillMoreSlowlyThanAStrongOne) {
+  WorldDefinition d;
+  d.arena.outline = Polygon::rectangle({0, 0}, {3, 1});
+  const double rise = 0.5 * std::tan(15 * M_PI / 180);
+  d.terrain.ramps.push_back({{{0.8, 0}, {1.3, 1}}, true, 0.0, rise});
+  d.terrain.steps.push_back({{{1.3, 0}, {1.5, 1}}, rise});
+  d.terrain.ramps.push_back({{{1.5, 0}, {2.0, 1}}, true, rise, 0.0});
+  auto crossing = [&](double torque) {
+    World w(d);
+    const BodyId id = w.addWheeledRobot(footBot(torque), {0.5, 0.5, 0});
+    w.setWheelSpeeds(id, 0.1, 0.1);
+    while (w.position(id).x() < 2.2 && w.time() < 120) w.step();
+    return w.time();
+  };
+  const double strong = crossing(0.2), weak = crossing(0.06);
+  EXPECT_LT(strong, 19);  // 1.7 m at 0.1 m/s is 17 s
+  // Up the ramp at about 0.07 m/s instead of 0.1: at least 10 % slower overall.
+  EXPECT_GT(weak, 1.1 * strong);
+  EXPECT_LT(weak, 120);
+}
+
+// Braked wheels (commanded speed 0) hold on a 30 degree slope when their
+// friction exceeds tan 30 = 0.58, and slide down when it does not.
+TEST(RoughTerrain, ARobotOnA30DegreeSlopeHoldsOrSlidesAsItsFrictionSays) {
+  WorldDefinition d;
+  d.arena.outline = Polygon::rectangle({0, 0}, {3, 1});
+  const double run = 2.0, rise = run * std::tan(30 * M_PI / 180);
+  d.terrain.ramps.push_back({{{0.5, 0}, {0.5 + run, 1}}, true, 0.0, rise});
+  auto slid = [&](double friction) {
+    World w(d);
+    WheeledBodySpec s = footBot();
+    s.friction = friction;
+    const BodyId id = w.addWheeledRobot(s, {2.0, 0.5, M_PI / 2});  // across the slope
+    w.step();  // dropped onto it
+    const Vec3 start = w.position(id);
+    for (int i = 0; i < steps(w, 3); ++i) w.step();
+    return (w.position(id) - start).norm();
+  };
+  EXPECT_LT(slid(1.0), 0.01);
+  EXPECT_GT(slid(0.4), 0.1);
+}
+
+class Grippers : public ::testing::Test {
+ protected:
+  Grippers() : world_(arena()) {}
+  static WorldDefinition arena() {
+    WorldDefinition d;
+    d.arena.outline = Polygon::rectangle({0, 0}, {3, 3});
+    return d;
+  }
+  World world_;
+};
+
+TEST_F(Grippers, AGripperClosedAwayFromAnyRingGripsNothing) {
+  const BodyId a = world_.addWheeledRobot(footBot(), {1.0, 1.5, 0});
+  world_.addWheeledRobot(footBot(), {1.0 + kPairSpacing + 0.03, 1.5, 0});  // 3 cm out of reach
+  world_.step();
+  world_.setGripper(a, true);
+  EXPECT_TRUE(world_.gripper(a).closed);
+  EXPECT_FALSE(world_.gripper(a).gripping);
+  EXPECT_FALSE(world_.grippedBody(a).has_value());
+}
+
+TEST_F(Grippers, AGripClosedOnARingHoldsAndOpeningReleasesIt) {
+  const BodyId a = world_.addWheeledRobot(footBot(), {1.0, 1.5, 0});
+  const BodyId b = world_.addWheeledRobot(footBot(), {1.0 + kPairSpacing, 1.5, 0});
+  world_.step();
+  world_.setGripper(a, true);
+  ASSERT_TRUE(world_.gripper(a).gripping);
+  EXPECT_EQ(world_.grippedBody(a), b);
+  EXPECT_EQ(world_.gripper(b).gripped_by, 1);
+  // The held robot drives backwards: it drags the gripper along, the pair
+  // keeps its spacing, and both feel the pull.
+  world_.setWheelSpeeds(b, -0.1, -0.1);
+  for (int i = 0; i < 25; ++i) world_.step();
+  EXPECT_TRUE(world_.gripper(a).gripping);
+  EXPECT_NEAR((world_.position(a) - world_.position(b)).norm(), kPairSpacing, 0.005);
+  EXPECT_LT(world_.position(a).x(), 1.0 - 0.1);
+  EXPECT_LT(world_.driveForces(a).traction.x(), -1.0);  // pulled towards its front (b is ahead)... backwards
+  world_.setGripper(a, false);
+  world_.step();
+  EXPECT_FALSE(world_.gripper(a).gripping);
+  EXPECT_EQ(world_.gripper(b).gripped_by, 0);
+  const double x = world_.position(a).x();
+  for (int i = 0; i < 10; ++i) world_.step();
+  EXPECT_NEAR(world_.position(a).x(), x, 0.01);  // no longer dragged
+}
+
+TEST_F(Grippers, APullAboveTheLimitBreaksTheGripAndTheBreakIsReported) {
+  WheeledBodySpec fragile = footBot();
+  fragile.gripper.break_force = 2;  // N; the held robot pulls with up to about 4 N
+  const BodyId a = world_.addWheeledRobot(fragile, {1.0, 1.5, 0});
+  const BodyId b = world_.addWheeledRobot(footBot(), {1.0 + kPairSpacing, 1.5, 0});
+  world_.step();
+  world_.setGripper(a, true);
+  ASSERT_TRUE(world_.gripper(a).gripping);
+  world_.setWheelSpeeds(b, 0.1, 0.1);  // pulls away; a's wheels hold still
+  bool broke = false;
+  for (int i = 0; i < 25 && !broke; ++i) {
+    world_.step();
+    broke = world_.gripper(a).broke;
+  }
+  EXPECT_TRUE(broke);
+  EXPECT_FALSE(world_.gripper(a).gripping);
+  EXPECT_TRUE(world_.gripper(a).closed);
+  world_.step();
+  EXPECT_FALSE(world_.gripper(a).broke);  // reported for one control step
+}
+
+TEST_F(Grippers, AFreeTurretLetsTheHeldRobotSwingRound) {
+  const BodyId a = world_.addWheeledRobot(footBot(), {1.5, 1.5, 0});
+  const BodyId b = world_.addWheeledRobot(footBot(), {1.5 + kPairSpacing, 1.5, 0});
+  world_.step();
+  world_.setGripper(a, true);
+  ASSERT_TRUE(world_.gripper(a).gripping);
+  world_.setTurret(a, TurretMode::speed, 0.5);
+  for (int i = 0; i < 10; ++i) world_.step();  // 2 s at 0.5 rad/s
+  EXPECT_NEAR(world_.gripper(a).turret_angle, 1.0, 0.15) << world_.pose(a).yaw << " " << world_.pose(b).x << "," << world_.pose(b).y;
+  const Vec3 offset = world_.position(b) - world_.position(a);
+  EXPECT_NEAR(std::atan2(offset.y(), offset.x()) - world_.pose(a).yaw, 1.0, 0.15);
+}
+
+}  // namespace
+}  // namespace swarmsim::world
