@@ -2,6 +2,7 @@
 
 namespace swarmsim::scenario {
 
+using world::Box2;
 using world::Polygon;
 using world::Vec2;
 
@@ -35,7 +36,8 @@ std::vector<Vec2> withoutRepeats(const std::vector<Vec2>& points) {
   return out;
 }
 
-std::optional<Polygon> readStripe(Reader& r, const Field& f, const Polygon& arena) {
+// A stripe's [x_from, x_to]; nullopt after an error.
+std::optional<Vec2> readStripeRange(Reader& r, const Field& f) {
   Vec2 x{0, 0};
   if (!r.read(f, x)) return std::nullopt;
   if (!(x[0] < x[1])) {
@@ -43,8 +45,13 @@ std::optional<Polygon> readStripe(Reader& r, const Field& f, const Polygon& aren
                    formatNumber(x[1]) + "]");
     return std::nullopt;
   }
-  if (arena.points.empty()) return std::nullopt;
-  const Polygon stripe = clipStripe(arena, x[0], x[1]);
+  return x;
+}
+
+std::optional<Polygon> readStripe(Reader& r, const Field& f, const Polygon& arena) {
+  const auto x = readStripeRange(r, f);
+  if (!x || arena.points.empty()) return std::nullopt;
+  const Polygon stripe = clipStripe(arena, x->x(), x->y());
   if (stripe.points.size() < 3 || stripe.area() <= 0) {
     const auto box = arena.bounds();
     r.error(f, "the stripe does not overlap the arena, which spans x from " +
@@ -58,17 +65,17 @@ std::optional<Polygon> readStripe(Reader& r, const Field& f, const Polygon& aren
   return stripe;
 }
 
-std::optional<Polygon> readRectangle(Reader& r, const Field& f) {
+std::optional<Box2> readRectangle(Reader& r, const Field& f) {
   if (!r.map(f, {"min", "max"}, {"min", "max"})) return std::nullopt;
-  Vec2 min{0, 0}, max{0, 0};
-  const bool has_min = r.read(f["min"], min);
-  const bool has_max = r.read(f["max"], max);
+  Box2 box;
+  const bool has_min = r.read(f["min"], box.min);
+  const bool has_max = r.read(f["max"], box.max);
   if (!has_min || !has_max) return std::nullopt;
-  if (!(min.array() < max.array()).all()) {
+  if (!(box.min.array() < box.max.array()).all()) {
     r.error(f, "min must be below max in both x and y");
     return std::nullopt;
   }
-  return Polygon::rectangle(min, max);
+  return box;
 }
 
 }  // namespace
@@ -82,8 +89,22 @@ std::optional<Polygon> readRegion(Reader& r, const Field& f, const Polygon& aren
   const auto shape = r.oneOf(f, regionKeys());
   if (!shape) return std::nullopt;
   if (*shape == "stripe") return readStripe(r, f["stripe"], arena);
-  if (*shape == "rectangle") return readRectangle(r, f["rectangle"]);
+  if (*shape == "rectangle") {
+    const auto box = readRectangle(r, f["rectangle"]);
+    if (!box) return std::nullopt;
+    return Polygon::rectangle(box->min, box->max);
+  }
   return readPolygon(r, f["polygon"]);
+}
+
+std::optional<Box2> readBox(Reader& r, const Field& f, const Polygon& arena) {
+  const auto shape = r.oneOf(f, {"stripe", "rectangle"});
+  if (!shape) return std::nullopt;
+  if (*shape == "rectangle") return readRectangle(r, f["rectangle"]);
+  const auto x = readStripeRange(r, f["stripe"]);
+  if (!x || arena.points.empty()) return std::nullopt;
+  const Box2 bounds = arena.bounds();
+  return Box2{{x->x(), bounds.min.y()}, {x->y(), bounds.max.y()}};
 }
 
 std::optional<Polygon> readPolygon(Reader& r, const Field& f) {

@@ -1,6 +1,7 @@
 #pragma once
-// Regions of the floor (zones, robot placements) and the arena outline, as
-// written in a scenario: stripes across the arena, rectangles and polygons.
+// Regions of the floor (zones, robot placements, terrain areas) and the
+// arena outline, as written in a scenario: stripes across the arena,
+// rectangles and polygons.
 #include <optional>
 
 #include "scenario/yaml_reader.h"
@@ -15,6 +16,12 @@ const Keys& regionKeys();
 // cut from `arena` (nothing is reported when the arena itself was bad,
 // i.e. empty).
 std::optional<world::Polygon> readRegion(Reader& r, const Field& f, const world::Polygon& arena);
+
+// The axis-aligned rectangle that mapping f describes with `stripe` (from
+// x_from to x_to across the whole of `arena`'s bounding box in y) or
+// `rectangle`; nullopt after an error, or without one for a stripe when the
+// arena itself was bad.
+std::optional<world::Box2> readBox(Reader& r, const Field& f, const world::Polygon& arena);
 
 // A simple polygon of at least 3 points; nullopt after an error.
 std::optional<world::Polygon> readPolygon(Reader& r, const Field& f);

@@ -12,6 +12,7 @@
 #include "scenario/cameras.h"
 #include "scenario/parameters.h"
 #include "scenario/regions.h"
+#include "scenario/terrain_reader.h"
 #include "scenario/yaml_reader.h"
 
 namespace swarmsim::scenario {
@@ -96,6 +97,47 @@ void readLights(Reader& r, const Field& f, std::vector<world::LightDefinition>& 
     r.read(item["position"], light.position);
     r.read(item["intensity"], light.intensity, {0, 1e6});
     lights.push_back(light);
+  }
+}
+
+void readObstacles(Reader& r, const Field& f, const world::Polygon& arena,
+                   std::vector<world::ObstacleDefinition>& obstacles) {
+  if (!r.list(f)) return;
+  TakenNames taken;
+  const auto items = f.items();
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Field& item = items[i];
+    if (!r.map(item)) continue;
+    world::ObstacleDefinition obstacle;
+    r.choice(item["shape"], obstacle.cylinder, {{"box", false}, {"cylinder", true}});
+    const Keys size_keys = obstacle.cylinder ? Keys{"diameter", "height"} : Keys{"size"};
+    if (!r.map(item,
+               concat({"name", "shape", "position", "yaw", "mass", "friction", "colour"}, size_keys),
+               concat({"position"}, size_keys)))
+      continue;
+    if (item["name"].present()) {
+      readName(r, item["name"], obstacle.name, taken);
+    } else {
+      obstacle.name = "obstacle" + std::to_string(i);
+      if (const auto [first, fresh] = taken.emplace(obstacle.name, item.path); !fresh)
+        r.error(item, "its default name '" + obstacle.name + "' is already used by " +
+                          first->second + "; give it a name");
+    }
+    if (obstacle.cylinder) {
+      r.read(item["diameter"], obstacle.size.x(), Range::positive());
+      obstacle.size.y() = obstacle.size.x();
+      r.read(item["height"], obstacle.size.z(), Range::positive());
+    } else {
+      r.read(item["size"], obstacle.size, Range::positive());
+    }
+    if (r.read(item["position"], obstacle.position) && !arena.points.empty() &&
+        !arena.contains(obstacle.position))
+      r.error(item["position"], "the obstacle's centre must be inside the arena");
+    r.read(item["yaw"], obstacle.yaw);
+    r.read(item["mass"], obstacle.mass, Range::atLeast(0));
+    r.read(item["friction"], obstacle.friction, Range::atLeast(0));
+    if (world::Vec3 colour; r.read(item["colour"], colour, {0, 1})) obstacle.colour = colour;
+    obstacles.push_back(std::move(obstacle));
   }
 }
 
@@ -480,6 +522,29 @@ void readOutputs(Reader& r, const Field& f, ScenarioDefinition& s) {
   if (f["video"].present()) readVideo(r, f["video"], s, outputs.video.emplace());
 }
 
+// Terrain and obstacles are Bullet bodies: kinematic robots would glide
+// over a flat floor through them, and the abstract tier has no bodies.
+void checkBodiesForTerrain(Reader& r, const Field& doc, const ScenarioDefinition& s) {
+  const bool terrain = !s.world.terrain.empty(), obstacles = !s.world.obstacles.empty();
+  if (!terrain && !obstacles) return;
+  const std::string what = terrain && obstacles ? "terrain and obstacles, which need"
+                           : terrain            ? "terrain, which needs"
+                                                : "obstacles, which need";
+  if (s.tier == Tier::abstract)
+    r.error(doc[terrain ? "terrain" : "obstacles"],
+            "the scenario has " + what + " tier: physics (the abstract tier has no bodies)");
+  const auto items = doc["robots"].items();
+  if (items.size() != s.groups.size()) return;  // a group was bad: reported
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (s.groups[i].level_of_detail == world::LevelOfDetail::dynamic) continue;
+    const Field lod = items[i]["level_of_detail"];
+    r.error(lod.present() ? lod : items[i],
+            "the scenario has " + what + " level_of_detail: dynamic (" +
+                (lod.present() ? "" : "the default is kinematic; ") +
+                "kinematic robots move on a flat floor and pass through obstacles)");
+  }
+}
+
 void readScenario(Reader& r, const Field& doc, const LoadOptions& options, ScenarioDefinition& s) {
   r.read(doc["name"], s.name);
   r.read(doc["description"], s.description);
@@ -496,10 +561,13 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
   const GroupContext context{
       s.world.arena.outline, fs::path(s.file).parent_path(), options.model_path,
       options.controllers ? *options.controllers : behaviours::builtinControllers()};
+  readTerrain(r, doc["terrain"], s.world.arena.outline, context.scenario_dir, s.world.terrain);
+  readObstacles(r, doc["obstacles"], s.world.arena.outline, s.world.obstacles);
   readGroups(r, doc["robots"], context, s.groups);
   readEvents(r, doc["events"], context, s);
   if (doc["tier"].present()) s.tier_where = r.where(doc["tier"]);
   r.choice(doc["tier"], s.tier, {{"physics", Tier::physics}, {"abstract", Tier::abstract}});
+  checkBodiesForTerrain(r, doc, s);
   readCameras(r, doc["cameras"], s.world.arena.outline, s.robotCount(), s.cameras);
   readOverlay(r, doc["overlay"], s.overlay);
   readOutputs(r, doc["outputs"], s);
@@ -532,8 +600,8 @@ Result<ScenarioDefinition> load(const std::string& text, const std::string& file
   if (r.failed()) return r.diagnostics();
   r.map(doc,
         {"name", "description", "parameters", "seed", "control_steps", "sensor_noise", "physics",
-         "prey", "tier", "arena", "zones", "lights", "robots", "events", "cameras", "overlay",
-         "outputs"},
+         "prey", "tier", "arena", "zones", "lights", "terrain", "obstacles", "robots", "events",
+         "cameras", "overlay", "outputs"},
         {"name", "arena", "robots"});
   readScenario(r, doc, options, s);
   if (r.failed()) return r.diagnostics();

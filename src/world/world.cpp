@@ -289,7 +289,7 @@ struct World::Impl {
       btRigidBody::btRigidBodyConstructionInfo info(o.mass, nullptr, shape.get(), inertia);
       info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 0, 1), o.yaw),
                                                btVector3(o.position.x(), o.position.y(), base + o.size.z() / 2));
-      info.m_friction = o.friction;
+      info.m_friction = o.friction / kStaticFriction;  // Bullet multiplies the two coefficients
       auto body = std::make_unique<btRigidBody>(info);
       body->setUserIndex(-1);
       body->setActivationState(DISABLE_DEACTIVATION);
