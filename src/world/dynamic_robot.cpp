@@ -90,6 +90,9 @@ DynamicWheeledRobot::DynamicWheeledRobot(btDiscreteDynamicsWorld& world, const W
   chassis_->setUserIndex2(kChassisTag);
   chassis_->setUserPointer(this);
   chassis_->setActivationState(DISABLE_DEACTIVATION);
+  // Only points nearer than half the tracks' gap are solved: on flat floor
+  // the tracks hang 1 mm up, and solving their points halved a crowd's speed.
+  chassis_->setContactProcessingThreshold(kTrackGap / 2);
   world_.addRigidBody(chassis_.get(), group, mask);
 
   // A wheel is a disc with a rounded rim (its margin is half its width):
