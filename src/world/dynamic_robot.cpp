@@ -122,9 +122,8 @@ void DynamicWheeledRobot::addWheel(Side& side, double y_sign, int group) {
   btRigidBody::btRigidBodyConstructionInfo info(spec_.wheel_mass, nullptr, &wheel_shape_,
                                                 btVector3(spin, spin, spin));
   info.m_startWorldTransform = chassis_->getWorldTransform() * btTransform(btQuaternion::getIdentity(), pivot);
-  // Bullet multiplies the two bodies' coefficients; static bodies have 0.5
-  // (world.cpp), so wheel-ground contacts get spec.friction.
-  info.m_friction = spec_.friction / 0.5;
+  // Wheel-ground contacts get spec.friction.
+  info.m_friction = spec_.friction / kStaticFriction;
   side.wheel = std::make_unique<btRigidBody>(info);
   side.wheel->setUserIndex(-1);
   side.wheel->setUserIndex2(kWheelTag);
@@ -186,19 +185,10 @@ void DynamicWheeledRobot::measure(double dt) {
     s->wheel_torque = s->feedback.m_appliedTorqueBodyB.dot(axle);
     s->torque_sum += s->wheel_torque * dt;
   }
-  measured_time_ += dt;
 }
 
 void DynamicWheeledRobot::startControlStep() {
   left_.torque_sum = right_.torque_sum = 0;
-  measured_time_ = 0;
-}
-
-double DynamicWheeledRobot::leftTorque() const {
-  return measured_time_ > 0 ? left_.torque_sum / measured_time_ : 0;
-}
-double DynamicWheeledRobot::rightTorque() const {
-  return measured_time_ > 0 ? right_.torque_sum / measured_time_ : 0;
 }
 
 // Bullet keeps a contact point fixed on the wheel, so a rolling wheel

@@ -10,6 +10,10 @@
 
 namespace swarmsim::world {
 
+// Friction of every static body (floor, terrain, walls); parts that touch
+// them scale theirs by it, since Bullet multiplies the two.
+inline constexpr double kStaticFriction = 0.5;
+
 class DynamicWheeledRobot {
  public:
   // Adds the bodies and constraints to `world`, the robot standing with
@@ -28,9 +32,9 @@ class DynamicWheeledRobot {
   // Called before every physics sub-step of length `dt` (s): motor impulse
   // limits are per step, so they are scaled here.
   void applyMotors(double dt);
-  // Called after every sub-step: the torque sensors average over them.
+  // Called after every sub-step: adds the wheel torques times `dt` to the
+  // control step's sums, which startControlStep() clears.
   void measure(double dt);
-  // Forgets the last control step's measurements.
   void startControlStep();
 
   // The world's solver calls this with every contact manifold it is about
@@ -42,8 +46,8 @@ class DynamicWheeledRobot {
   Eigen::Quaterniond orientation() const;
   btRigidBody& chassis();
   const btRigidBody& chassis() const;
-  double leftTorque() const;   // N m, mean over the control step so far
-  double rightTorque() const;
+  double leftTorqueSum() const { return left_.torque_sum; }  // N m s, this control step
+  double rightTorqueSum() const { return right_.torque_sum; }
 
  private:
   struct Side {
@@ -72,7 +76,6 @@ class DynamicWheeledRobot {
   btCylinderShape wheel_shape_;
   std::unique_ptr<btRigidBody> chassis_;  // its frame: on the axis, at axle height
   Side left_, right_;                     // left at body +y
-  double measured_time_ = 0;
   double substep_ = 0.01;  // s, the current physics sub-step
 };
 

@@ -8,8 +8,6 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 #include "world/body_grid.h"
 #include "world/bullet_conversions.h"
@@ -64,9 +62,6 @@ class DrivenSolver : public btSequentialImpulseConstraintSolver {
 };
 
 constexpr double kHeightFieldMargin = 0.0;  // m
-
-// Static bodies' friction; robots' wheels scale theirs to it.
-constexpr double kStaticFriction = 0.5;
 
 // A jaw touches a ring when it is this close to the ring's surface.
 constexpr double kJawTouch = 0.005;  // m
@@ -289,7 +284,7 @@ struct World::Impl {
       btRigidBody::btRigidBodyConstructionInfo info(o.mass, nullptr, shape.get(), inertia);
       info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 0, 1), o.yaw),
                                                btVector3(o.position.x(), o.position.y(), base + o.size.z() / 2));
-      info.m_friction = o.friction / kStaticFriction;  // Bullet multiplies the two coefficients
+      info.m_friction = o.friction / kStaticFriction;
       auto body = std::make_unique<btRigidBody>(info);
       body->setUserIndex(-1);
       body->setActivationState(DISABLE_DEACTIVATION);
@@ -458,22 +453,14 @@ struct World::Impl {
       for (auto& b : bodies)
         if (b.dynamic) b.dynamic->applyMotors(h);
       bullet.stepSimulation(h, 0);
-      if (getenv("DBGC") && steps > 30) {
-        for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
-          auto* m = dispatcher.getManifoldByIndexInternal(i);
-          for (int k = 0; k < m->getNumContacts(); ++k) { auto& p = m->getContactPoint(k); if (p.m_appliedImpulse > 1e-4)
-            fprintf(stderr, "m%d tags %d/%d shapes %d/%d idx %d/%d n=%.3f,%.3f,%.3f at %.3f,%.3f,%.3f imp %.4f lat %.4f %.4f d=%.4f\n", i, m->getBody0()->getUserIndex2(), m->getBody1()->getUserIndex2(), m->getBody0()->getCollisionShape()->getShapeType(), m->getBody1()->getCollisionShape()->getShapeType(), p.m_index0, p.m_index1, p.m_normalWorldOnB.x(), p.m_normalWorldOnB.y(), p.m_normalWorldOnB.z(), p.m_positionWorldOnB.x(), p.m_positionWorldOnB.y(), p.m_positionWorldOnB.z(), p.m_appliedImpulse, p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2, p.m_distance1); }
-        }
-        exit(0);
-      }
       for (auto& b : bodies)
         if (b.dynamic) b.dynamic->measure(h);
       measureGrips(h);
     }
     for (auto& b : bodies) {
       if (!b.dynamic) continue;
-      b.forces.left_torque = b.dynamic->leftTorque();
-      b.forces.right_torque = b.dynamic->rightTorque();
+      b.forces.left_torque = b.dynamic->leftTorqueSum() / dt;
+      b.forces.right_torque = b.dynamic->rightTorqueSum() / dt;
       b.forces.traction = b.traction_sum / dt;
       b.forces.turret_torque = b.turret_torque_sum / dt;
       if (b.turret_mode == TurretMode::speed && !gripOf(static_cast<BodyId>(&b - bodies.data())))
