@@ -40,16 +40,13 @@ void AssemblyPhototaxis::step(const Readings& in, Commands& out) {
   }
   const bool on_zone = params_.disband_ground >= 0 && !in.ground.empty() &&
                        std::abs(in.ground.front().value - params_.disband_ground) < kGroundTolerance;
-  disbanding_ = disbanding_ || on_zone || !SelfAssembly::followsInLine(in);
+  disbanding_ = disbanding_ || on_zone;
   if (disbanding_) return SelfAssembly::disband(out);
-  SelfAssembly::lead(out);
   out.leds = colours::yellow;
   std::optional<Sector> follower;
   if (const auto bearing = SelfAssembly::followerBearing(in))
     follower = Sector{*bearing, kFollowerHalfWidth};
-  const WheelSpeeds wheels = wheelsToward(avoidance_.bearing(light, in.proximity, follower), params_.speed);
-  out.left_wheel_speed = wheels.left;
-  out.right_wheel_speed = wheels.right;
+  assembly_.lead(in, avoidance_.bearing(light, in.proximity, follower), params_.speed, out);
 }
 
 ControllerStatus AssemblyPhototaxis::status() const {

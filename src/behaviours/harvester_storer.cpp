@@ -188,18 +188,6 @@ bool HarvesterStorer::needsPair() const {
 // Followers head where their leader goes: away from the light while it
 // fetches, to it while it brings prey back; while it waits they follow
 // only its pull.
-// A leader steers its pair like a tractor its trailer: along arcs of at
-// most a pivot on one wheel, never on the spot, which would sweep the pair
-// round its follower; a goal behind it backs towards, the follower first.
-// It avoids nothing: turning away from an obstacle is what stalls a pair.
-void HarvesterStorer::steerPair(const Drive& drive, Commands& out) const {
-  const double speed = std::min(drive.speed, params_.pair_speed);
-  const bool backwards = std::abs(drive.bearing) > kPi / 2;
-  const double bearing = backwards ? wrapBearing(drive.bearing - kPi) : drive.bearing;
-  const WheelSpeeds wheels = wheelsToward(std::clamp(bearing, -kPi / 4, kPi / 4), speed);
-  out.left_wheel_speed = backwards ? -wheels.right : wheels.left;
-  out.right_wheel_speed = backwards ? -wheels.left : wheels.right;
-}
 
 std::optional<double> HarvesterStorer::pairGoal(const Readings& in) const {
   const auto light = lightBearing(in.light);
@@ -235,16 +223,11 @@ bool HarvesterStorer::actInPair(const Readings& in, const Perception& seen, Acti
   }
   if (role == SelfAssembly::Role::leader) {
     switching_over_ = false;
-    SelfAssembly::lead(out);
-    if (!SelfAssembly::followsInLine(in)) {
-      SelfAssembly::disband(out);
-      out.prey = PreyIntent::hold;
-      return true;
-    }
     if (state_ == State::bringing) action.leds = signal::leading_back;
     out.leds = action.leds;
     out.prey = action.prey;
-    steerPair(action.drive, out);
+    // It avoids nothing: turning away from an obstacle is what stalls a pair.
+    assembly_->lead(in, action.drive.bearing, std::min(action.drive.speed, params_.pair_speed), out);
     return true;
   }
   if (role == SelfAssembly::Role::follower) {

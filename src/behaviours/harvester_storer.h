@@ -138,7 +138,6 @@ class HarvesterStorer final : public Controller {
   // for it; returns true when it has written every command.
   bool actInPair(const Readings& in, const Perception& seen, Action& action, Commands& out);
   std::optional<double> pairGoal(const Readings& in) const;
-  void steerPair(const Drive& drive, Commands& out) const;
 
   HarvesterStorerParams params_;
   RandomStream* random_;

@@ -23,8 +23,6 @@ constexpr double kPartnerReach = 0.25;
 constexpr double kBehindSeed = 0.3;
 constexpr double kBehindCone = 0.5;
 constexpr double kPi = std::numbers::pi;
-// A follower within this of straight behind its leader makes a pair in line (rad).
-constexpr double kInLine = 0.6;
 // Largest random turn of a robot searching for a partner (rad per step).
 constexpr double kWanderTurn = 0.4;
 
@@ -181,7 +179,8 @@ void SelfAssembly::follow(const Readings& in, std::optional<double> goal, Comman
   } else if (std::hypot(x, y) * params_.follow_force < params_.still_force) {
     return drive(0, 0, out);
   }
-  drive(std::atan2(y, x), params_.follow_speed * std::min(1.0, std::hypot(x, y)), out);
+  const double speed = params_.follow_speed * std::min(1.0, std::hypot(x, y));
+  drive(overHole(in) ? 0 : std::atan2(y, x), speed, out);
 }
 
 // The leader is the robot at the turret's bearing, within reach.
@@ -194,15 +193,23 @@ std::optional<Colour> SelfAssembly::leaderColour(const Readings& in) {
 }
 
 void SelfAssembly::disband(Commands& out) {
-  lead(out);
+  out.gripper_closed = false;
+  out.turret = TurretDrive::free;
+  out.turret_speed = 0;
   out.leds = assembly_signal::disband;
   out.left_wheel_speed = out.right_wheel_speed = 0;
 }
 
-void SelfAssembly::lead(Commands& out) {
+void SelfAssembly::lead(const Readings& in, double bearing, double speed, Commands& out) const {
   out.gripper_closed = false;
-  out.turret = TurretDrive::locked;
+  out.turret = TurretDrive::free;
   out.turret_speed = 0;
+  drive(overHole(in) ? 0 : bearing, speed, out);
+}
+
+bool SelfAssembly::overHole(const Readings& in) const {
+  return std::any_of(in.ground_proximity.begin(), in.ground_proximity.end(),
+                     [&](const ProximityReading& r) { return r.value < params_.hole_threshold; });
 }
 
 void SelfAssembly::letGo(Commands& out) {
@@ -216,13 +223,6 @@ void SelfAssembly::letGo(Commands& out) {
 std::optional<double> SelfAssembly::followerBearing(const Readings& in) {
   const auto follower = nearestShowing(in.camera, assembly_signal::follower, kPartnerReach);
   return follower ? std::optional<double>(follower->angle) : std::nullopt;
-}
-
-// A follower beside its leader stays beside it (the leader's ring is fixed to
-// its body): such a pair meets a trough with both robots at once.
-bool SelfAssembly::followsInLine(const Readings& in) {
-  const auto bearing = followerBearing(in);
-  return !bearing || std::abs(wrapBearing(*bearing - kPi)) < kInLine;
 }
 
 std::span<const ProximityReading> SelfAssembly::withHoles(const Readings& in) {

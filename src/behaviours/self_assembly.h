@@ -69,8 +69,10 @@ class SelfAssembly {
   // goal. Without a goal seeds face anywhere and followers go wherever the
   // pull leads. A follower lets go when its leader shows disband.
   void act(const Readings& in, double search_bearing, std::optional<double> goal, Commands& out);
-  // The gripper and turret of a leader: open, and locked.
-  static void lead(Commands& out);
+  // A leader drives towards `bearing` (rad) at `speed`, straight on over a
+  // hole; gripper open, turret free, so that it turns under the ring its
+  // follower holds.
+  void lead(const Readings& in, double bearing, double speed, Commands& out) const;
   // A leader stands, gripper open, and shows disband: its follower lets go.
   static void disband(Commands& out);
   // A follower opens its gripper; any other robot starts looking afresh.
@@ -80,9 +82,6 @@ class SelfAssembly {
   static std::optional<Colour> leaderColour(const Readings& in);
   // Where a leader's follower is (rad), from the camera; nullopt if unseen.
   static std::optional<double> followerBearing(const Readings& in);
-  // Whether a leader's follower is behind it (or unseen); a leader whose
-  // follower gripped it from the side disbands, and they try again.
-  static bool followsInLine(const Readings& in);
   // Downward IR readings over holes as obstacles for Avoidance, after `proximity`.
   std::span<const ProximityReading> withHoles(const Readings& in);
 
@@ -94,6 +93,8 @@ class SelfAssembly {
   void follow(const Readings& in, std::optional<double> goal, Commands& out);
 
   void drive(double bearing, double speed, Commands& out) const;
+  // Whether the downward IR sees a hole: a pair crosses it without turning.
+  bool overHole(const Readings& in) const;
   long drawPatience();
 
   SelfAssemblyParams params_;

@@ -32,13 +32,20 @@ double trackReach(const WheeledBodySpec& s) {
 }
 
 // The hull slides along walls and other robots; tracks get their friction
-// per contact (prepareContacts).
+// per contact (driveTrackContact, shareTorque).
 constexpr double kChassisFriction = 0.0;
 
 // Hinge error reduction per step. Bullet's default (0.2) lets the chassis
 // sag about 0.4 mm on its hinges under its own weight at 100 Hz; 0.8 keeps
 // it under 0.15 mm.
 constexpr double kHingeErp = 0.8;
+
+// A track's contact with static ground is a stiff, about critically damped
+// spring (a millimetre under a foot-bot's weight, as a rubber belt gives):
+// rigid, the chassis rocked between wheels and track ends on a slope, the
+// wheels lost their grip in turn and the robot turned off its course.
+constexpr double kTrackStiffness = 7000;  // N/m
+constexpr double kTrackDamping = 144;     // N s/m
 
 // Tags in btCollisionObject::getUserIndex2(); the user pointer is the robot.
 constexpr int kChassisTag = 0x5357'0001;
@@ -49,7 +56,51 @@ constexpr int kLeftTrack = 1, kRightTrack = 2;  // child indices in the chassis 
 // one contact (cos of about 10 degrees).
 constexpr double kSameNormal = 0.985;
 
+// The solver's row behind a joint row's limits, as getInfo2 sees them:
+// their limits can then change between the solver's iterations.
+btSolverConstraint* rowOf(btScalar* lower_limit) {
+  static const std::ptrdiff_t offset = [] {
+    btSolverConstraint c;
+    return reinterpret_cast<char*>(&c.m_lowerLimit) - reinterpret_cast<char*>(&c);
+  }();
+  return reinterpret_cast<btSolverConstraint*>(reinterpret_cast<char*>(lower_limit) - offset);
+}
+
 }  // namespace
+
+// A wheel's hinge, with its motor in its last row. Bullet's solver calls
+// solveConstraintObsolete between an iteration's joints and its contacts:
+// there the left one shares both motors' torque again (shareTorque).
+class DynamicWheeledRobot::Axle final : public btHingeConstraint {
+ public:
+  Axle(btRigidBody& chassis, btRigidBody& wheel, const btTransform& in_chassis, const btTransform& in_wheel,
+       DynamicWheeledRobot& robot, bool left)
+      : btHingeConstraint(chassis, wheel, in_chassis, in_wheel), robot_(robot), left_(left) {}
+  btSolverConstraint* motor = nullptr;  // the motor's row in this sub-step's solve
+
+  void getInfo1(btConstraintInfo1* info) override {
+    btHingeConstraint::getInfo1(info);
+    rows_ = info->m_numConstraintRows;
+  }
+  void getInfo2(btConstraintInfo2* info) override {
+    btHingeConstraint::getInfo2(info);
+    motor = nullptr;  // the one row with finite limits
+    for (int r = 0; r < rows_ && !motor; ++r) {
+      const int at = r * info->rowskip;
+      if (info->m_upperLimit[at] == getMaxMotorImpulse()) motor = rowOf(&info->m_lowerLimit[at]);
+    }
+  }
+  void solveConstraintObsolete(btSolverBody&, btSolverBody&, btScalar) override {
+    if (!left_) return;
+    robot_.shareTorque(robot_.left_);
+    robot_.shareTorque(robot_.right_);
+  }
+
+ private:
+  DynamicWheeledRobot& robot_;
+  bool left_;
+  int rows_ = 0;
+};
 
 DynamicWheeledRobot::DynamicWheeledRobot(btDiscreteDynamicsWorld& world, const WheeledBodySpec& spec,
                                          const Pose2& start, double ground, int group, int mask,
@@ -135,8 +186,8 @@ void DynamicWheeledRobot::addWheel(Side& side, double y_sign, int group) {
   // (The pivot-and-axis constructor builds skewed frames when the chassis
   // is not at yaw 0.)
   const btQuaternion z_to_y(btVector3(1, 0, 0), -SIMD_HALF_PI);
-  side.hinge = std::make_unique<btHingeConstraint>(*chassis_, *side.wheel, btTransform(z_to_y, pivot),
-                                                   btTransform(z_to_y));
+  side.hinge = std::make_unique<Axle>(*chassis_, *side.wheel, btTransform(z_to_y, pivot), btTransform(z_to_y), *this,
+                                      &side == &left_);
   side.hinge->setParam(BT_CONSTRAINT_ERP, kHingeErp, -1);
   side.hinge->setJointFeedback(&side.feedback);
   world_.addConstraint(side.hinge.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
@@ -163,27 +214,52 @@ double DynamicWheeledRobot::spinOf(const Side& side) const {
 // no-load speed; braking gets the full torque.
 void DynamicWheeledRobot::applyMotors(double dt) {
   const double no_load = spec_.no_load_wheel_speed / spec_.wheel_radius;
-  substep_ = dt;
   for (Side* s : {&left_, &right_}) {
-    s->spin = spinOf(*s);
-    s->track_load = 0;
+    s->wheel_contacts.clear();
+    s->track_contacts.clear();
+    const double spin = spinOf(*s);
     const double target = s->target / spec_.wheel_radius;
-    const double ahead = target >= s->spin ? s->spin : -s->spin;  // speed in the pushed direction
-    const double torque = spec_.max_wheel_torque * std::clamp(1 - ahead / no_load, 0.0, 1.0);
-    // The wheel and the track share the motor: the track gets what the
-    // wheel did not use in the last sub-step.
-    s->drive_force = std::max(0.0, torque - std::abs(s->wheel_torque)) / spec_.wheel_radius;
+    const double ahead = target >= spin ? spin : -spin;  // speed in the pushed direction
+    s->budget = spec_.max_wheel_torque * std::clamp(1 - ahead / no_load, 0.0, 1.0) * dt;
     // With A = chassis and B = wheel about +y, a negative motor target
     // spins the wheel positively about +y, which rolls the robot forwards.
-    s->hinge->enableAngularMotor(true, -target, torque * dt);
+    s->hinge->enableAngularMotor(true, -target, s->budget);
   }
 }
 
+// Wheel and track share the motor's torque by their loads, as they do when
+// both slip; the track's share is what friction along its belt may drive
+// (at most the ground's friction). By the loads the solver has found so
+// far: where a slope meets the floor and the wheel loses its load to the
+// track, the torque goes with it (shared by what the wheel did not use in
+// the last sub-step, the track got nothing while the wheel spun free, and
+// weak robots stalled there). A wheel without load gets no torque and does
+// not spin up, so the motor's speed stays the track's.
+void DynamicWheeledRobot::shareTorque(Side& s) const {
+  btSolverConstraint* motor = s.hinge->motor;
+  if (!motor || s.track_contacts.empty()) return;  // all to the wheel, as applyMotors set it
+  double wheel = 0, track = 0;
+  for (const Contact& c : s.wheel_contacts) wheel += std::max(btScalar(0), btScalar(c.normal->m_appliedImpulse));
+  for (const Contact& c : s.track_contacts) track += std::max(btScalar(0), btScalar(c.normal->m_appliedImpulse));
+  const double load = wheel + track;
+  const double to_wheel = load > 0 ? s.budget * wheel / load : s.budget;
+  motor->m_lowerLimit = -to_wheel;
+  motor->m_upperLimit = to_wheel;
+  const double belt = load > 0 ? std::min(spec_.friction, s.budget / (spec_.wheel_radius * load)) : 0.0;
+  for (Contact& c : s.track_contacts) c.along->m_friction = belt;
+}
+
+// The torque the motor gave the wheel and, through the belt, the track.
+// (The solver has written its impulses back to the contact points, which
+// live until the next collision detection.)
 void DynamicWheeledRobot::measure(double dt) {
   const btVector3 axle = chassis_->getWorldTransform().getBasis().getColumn(1);
   for (Side* s : {&left_, &right_}) {
-    s->wheel_torque = s->feedback.m_appliedTorqueBodyB.dot(axle);
-    s->torque_sum += s->wheel_torque * dt;
+    double torque = s->feedback.m_appliedTorqueBodyB.dot(axle);
+    for (const Contact& c : s->track_contacts)
+      torque += c.sign * c.point->m_appliedImpulseLateral1 * spec_.wheel_radius / dt;
+    s->torque_sum += torque * dt;
+    s->hinge->motor = nullptr;
   }
 }
 
@@ -196,7 +272,11 @@ void DynamicWheeledRobot::startControlStep() {
 // push the wheel round and the robot speeds up by itself (a weak motor
 // drove at twice its commanded speed). So each point moves to where the
 // wheel meets the ground now along its normal, with its impulses (the
-// solver still starts warm), and points that share a normal become one.
+// solver still starts warm), and points that share a normal become one:
+// the nearest, with the largest impulses. The distance is measured from
+// the point's spot on the ground: Bullet's own is from its spot on the
+// wheel, which has turned up with the wheel, and kept from step to step
+// that error grew (a wheel rolling fast down a ramp sank into it).
 void DynamicWheeledRobot::rollWheelContacts(btPersistentManifold& m, const Side& side) {
   const bool wheel_is_a = m.getBody0() == side.wheel.get();
   const btTransform& t = side.wheel->getWorldTransform();
@@ -206,6 +286,8 @@ void DynamicWheeledRobot::rollWheelContacts(btPersistentManifold& m, const Side&
     btManifoldPoint point = m.getContactPoint(k);
     const btVector3 up = wheel_is_a ? point.m_normalWorldOnB : -point.m_normalWorldOnB;  // ground to wheel
     const btVector3 on_wheel = t * wheel_shape_.localGetSupportingVertex(t.getBasis().transpose() * -up);
+    const btVector3& ground = wheel_is_a ? point.m_positionWorldOnB : point.m_positionWorldOnA;
+    point.m_distance1 = (on_wheel - ground).dot(up);
     const btVector3 on_ground = on_wheel - up * point.m_distance1;
     point.m_positionWorldOnA = wheel_is_a ? on_wheel : on_ground;
     point.m_positionWorldOnB = wheel_is_a ? on_ground : on_wheel;
@@ -214,60 +296,85 @@ void DynamicWheeledRobot::rollWheelContacts(btPersistentManifold& m, const Side&
     int same = -1;
     for (int j = 0; j < count && same < 0; ++j)
       if (kept[j].m_normalWorldOnB.dot(point.m_normalWorldOnB) > kSameNormal) same = j;
-    if (same < 0)
+    if (same < 0) {
       kept[count++] = point;
-    else if (point.m_appliedImpulse > kept[same].m_appliedImpulse)
-      kept[same] = point;
+      continue;
+    }
+    btManifoldPoint& one = kept[same];
+    const btManifoldPoint& warmer = point.m_appliedImpulse > one.m_appliedImpulse ? point : one;
+    const btScalar impulses[3] = {warmer.m_appliedImpulse, warmer.m_appliedImpulseLateral1,
+                                  warmer.m_appliedImpulseLateral2};
+    if (point.m_distance1 < one.m_distance1) one = point;
+    one.m_appliedImpulse = impulses[0];
+    one.m_appliedImpulseLateral1 = impulses[1];
+    one.m_appliedImpulseLateral2 = impulses[2];
   }
   m.clearManifold();
   for (int j = 0; j < count; ++j) m.addManifoldPoint(kept[j]);
 }
 
-// A track is a belt: where it touches something, friction drives the
-// contact towards the belt's speed along the track, up to the motor's force
-// (shared among the side's contacts by their load in the last sub-step).
-// The belt runs at the wheel's rim speed: they share the sprocket.
-void DynamicWheeledRobot::driveTrackContact(btManifoldPoint& p, bool chassis_is_a, const Side& side) const {
+// A track is a belt: where it touches static ground, friction drives the
+// contact along the track towards the speed the servo wants (wheel and
+// track share the sprocket), with the track's share of the motor's torque
+// (shareTorque); across the track friction holds as the ground's does.
+bool DynamicWheeledRobot::driveTrackContact(btManifoldPoint& p, bool chassis_is_a, const Side& side) const {
   const btVector3 n = chassis_is_a ? p.m_normalWorldOnB : -p.m_normalWorldOnB;  // towards the chassis
   const btVector3 forward = chassis_->getWorldTransform().getBasis().getColumn(0);
   btVector3 along = forward - n * n.dot(forward);
-  if (along.length2() < 1e-6) return;  // a contact square to the track: nothing to drive
+  p.m_combinedFriction = 0;
+  p.m_contactPointFlags &= ~(BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED | BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING);
+  if (along.length2() < 1e-6) return false;  // a contact square to the track: nothing to drive
   along.normalize();
-  const double belt = side.spin * spec_.wheel_radius;
   p.m_lateralFrictionDir1 = along;
   p.m_lateralFrictionDir2 = along.cross(p.m_normalWorldOnB).normalized();
   // The solver drives (v_A - v_B) along dir 1 to this motion.
-  p.m_contactMotion1 = chassis_is_a ? belt : -belt;
+  p.m_contactMotion1 = chassis_is_a ? side.target : -side.target;
   p.m_contactMotion2 = 0;
-  p.m_contactPointFlags |= BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED;
-  // Last sub-step's load stands for this one's: the solver knows it only
-  // afterwards. (Across the track the same coefficient holds, so a weak
-  // motor's track also slips sideways sooner.)
-  const double motor = side.drive_force * substep_;
-  p.m_combinedFriction = side.track_load * spec_.friction > motor ? motor / side.track_load : spec_.friction;
+  p.m_combinedFriction = spec_.friction;  // along: shareTorque sets the row's own
+  p.m_combinedContactStiffness1 = kTrackStiffness;
+  p.m_combinedContactDamping1 = kTrackDamping;
+  p.m_contactPointFlags |= BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED | BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+  return true;
 }
 
-// Calls f(robot, side, point, chassis_is_a) for every contact point on a track.
+// Calls f(robot, side, point, track, index) for every point of a wheel, or
+// of a track, on static ground that the solver takes: track is 0 for a
+// wheel's, else +1 when the chassis is the manifold's body A, -1 when it
+// is B; index is the point's row among the solver's contacts, which it
+// makes in this order.
 template <class F>
-void DynamicWheeledRobot::forEachTrackContact(btPersistentManifold** manifolds, int count, F&& f) {
+void DynamicWheeledRobot::forEachSolvedContact(btPersistentManifold** manifolds, int count, F&& f) {
+  int index = 0;
   for (int i = 0; i < count; ++i) {
     btPersistentManifold& m = *manifolds[i];
+    if (m.getBody0()->isStaticOrKinematicObject() && m.getBody1()->isStaticOrKinematicObject()) continue;
+    const btCollisionObject* wheel = nullptr;
+    const btCollisionObject* chassis = nullptr;
     for (const btCollisionObject* body : {m.getBody0(), m.getBody1()}) {
       const btCollisionObject* other = body == m.getBody0() ? m.getBody1() : m.getBody0();
-      if (body->getUserIndex2() != kChassisTag || !other->isStaticObject()) continue;
-      auto* robot = static_cast<DynamicWheeledRobot*>(body->getUserPointer());
-      const bool chassis_is_a = body == m.getBody0();
-      for (int k = 0; k < m.getNumContacts(); ++k) {
-        btManifoldPoint& p = m.getContactPoint(k);
+      if (!other->isStaticObject()) continue;
+      if (body->getUserIndex2() == kWheelTag) wheel = body;
+      if (body->getUserIndex2() == kChassisTag) chassis = body;
+    }
+    for (int k = 0; k < m.getNumContacts(); ++k) {
+      btManifoldPoint& p = m.getContactPoint(k);
+      if (p.getDistance() > m.getContactProcessingThreshold()) continue;
+      if (wheel) {
+        auto* robot = static_cast<DynamicWheeledRobot*>(wheel->getUserPointer());
+        f(*robot, wheel == robot->left_.wheel.get() ? robot->left_ : robot->right_, p, 0, index);
+      } else if (chassis) {
+        const bool chassis_is_a = chassis == m.getBody0();
         const int child = chassis_is_a ? p.m_index0 : p.m_index1;
-        if (child == kLeftTrack) f(*robot, robot->left_, p, chassis_is_a);
-        if (child == kRightTrack) f(*robot, robot->right_, p, chassis_is_a);
+        auto* robot = static_cast<DynamicWheeledRobot*>(chassis->getUserPointer());
+        if (child == kLeftTrack || child == kRightTrack)
+          f(*robot, child == kLeftTrack ? robot->left_ : robot->right_, p, chassis_is_a ? 1 : -1, index);
       }
+      ++index;
     }
   }
 }
 
-void DynamicWheeledRobot::prepareContacts(btPersistentManifold** manifolds, int count) {
+void DynamicWheeledRobot::prepareContacts(btPersistentManifold** manifolds, int count, Batch& batch) {
   for (int i = 0; i < count; ++i) {
     btPersistentManifold& m = *manifolds[i];
     for (const btCollisionObject* body : {m.getBody0(), m.getBody1()}) {
@@ -276,18 +383,52 @@ void DynamicWheeledRobot::prepareContacts(btPersistentManifold** manifolds, int 
       auto* robot = static_cast<DynamicWheeledRobot*>(body->getUserPointer());
       // (On a height field moving the points misplaced them among its
       // triangles and the robot veered and reared: there Bullet's own
-      // points are kept.)
-      if (other->isStaticObject() && other->getCollisionShape()->isConvex())
+      // points are kept. The floor plane is no convex shape to Bullet, but
+      // flat: left out, its old points braked the wheels at every speed.)
+      const btCollisionShape* shape = other->getCollisionShape();
+      if (other->isStaticObject() && (shape->isConvex() || shape->getShapeType() == STATIC_PLANE_PROXYTYPE))
         robot->rollWheelContacts(m, body == robot->left_.wheel.get() ? robot->left_ : robot->right_);
     }
   }
-  forEachTrackContact(manifolds, count, [](DynamicWheeledRobot&, Side& side, btManifoldPoint& p, bool) {
-    side.track_load += p.m_appliedImpulse;
-  });
-  forEachTrackContact(manifolds, count,
-                      [](DynamicWheeledRobot& robot, Side& side, btManifoldPoint& p, bool chassis_is_a) {
-                        robot.driveTrackContact(p, chassis_is_a, side);
-                      });
+  batch.sides.clear();
+  forEachSolvedContact(manifolds, count,
+                       [&](DynamicWheeledRobot& robot, Side& side, btManifoldPoint& p, int track, int index) {
+                         if (!track) {
+                           side.wheel_contacts.push_back({&p, index, nullptr, nullptr, 0});
+                           return;
+                         }
+                         if (!robot.driveTrackContact(p, track > 0, side)) return;
+                         if (side.track_contacts.empty()) batch.sides.emplace_back(&robot, &side == &robot.left_);
+                         side.track_contacts.push_back({&p, index, nullptr, nullptr, double(track)});
+                       });
+}
+
+// Finds the rows of the contacts of the sides whose tracks touch (the
+// solver makes them in manifold order) and, for a track's, the row of its
+// friction along the belt.
+void DynamicWheeledRobot::bindContactRows(Batch& batch, btConstraintArray& rows, btConstraintArray& friction) {
+  auto bind = [&](std::vector<Contact>& contacts, bool track) {
+    std::size_t kept = 0;
+    for (Contact c : contacts) {
+      int row = c.index < rows.size() && rows[c.index].m_originalContactPoint == c.point ? c.index : -1;
+      for (int r = 0; r < rows.size() && row < 0; ++r)  // not in the order expected
+        if (rows[r].m_originalContactPoint == c.point) row = r;
+      if (row < 0) continue;
+      c.normal = &rows[row];
+      const int along = rows[row].m_frictionIndex;
+      if (track && (along < 0 || along >= friction.size())) continue;
+      if (track) c.along = &friction[along];
+      contacts[kept++] = c;
+    }
+    contacts.resize(kept);
+  };
+  for (auto [robot, left] : batch.sides) {
+    Side& side = left ? robot->left_ : robot->right_;
+    bind(side.wheel_contacts, false);
+    bind(side.track_contacts, true);
+    robot->shareTorque(side);  // for the first iteration
+  }
+  batch.sides.clear();
 }
 
 Vec3 DynamicWheeledRobot::position() const {

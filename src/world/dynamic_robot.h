@@ -5,6 +5,8 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "world/world.h"
 
@@ -32,15 +34,22 @@ class DynamicWheeledRobot {
   // Called before every physics sub-step of length `dt` (s): motor impulse
   // limits are per step, so they are scaled here.
   void applyMotors(double dt);
-  // Called after every sub-step: adds the wheel torques times `dt` to the
+  // Called after every sub-step: adds the motor torques times `dt` to the
   // control step's sums, which startControlStep() clears.
   void measure(double dt);
   void startControlStep();
 
   // The world's solver calls this with every contact manifold it is about
   // to solve: tracks drive their contacts, wheels keep one point on the
-  // ground each (see the .cpp).
-  static void prepareContacts(btPersistentManifold** manifolds, int count);
+  // ground each (see the .cpp). The batch collects the sides whose tracks
+  // touch static ground, for bindContactRows.
+  struct Batch {
+    std::vector<std::pair<DynamicWheeledRobot*, bool>> sides;  // the robot, left side?
+  };
+  static void prepareContacts(btPersistentManifold** manifolds, int count, Batch& batch);
+  // And this once it has made its rows from them: those sides' motors find
+  // their wheel's and track's rows, to share their torque by load.
+  static void bindContactRows(Batch& batch, btConstraintArray& contact_rows, btConstraintArray& friction_rows);
 
   Vec3 position() const;  // chassis centre of the footprint, on the ground
   Eigen::Quaterniond orientation() const;
@@ -50,23 +59,31 @@ class DynamicWheeledRobot {
   double rightTorqueSum() const { return right_.torque_sum; }
 
  private:
+  class Axle;  // a wheel's hinge and motor (see the .cpp)
+  // A wheel's or track's contact point in this sub-step's solve.
+  struct Contact {
+    const btManifoldPoint* point;
+    int index;                         // its row among the solver's contacts, as expected
+    const btSolverConstraint* normal;  // its rows in the solver
+    btSolverConstraint* along;         // (tracks) friction along the belt
+    double sign;                       // (tracks) +1: that friction pushes the chassis forwards
+  };
   struct Side {
     std::unique_ptr<btRigidBody> wheel;
-    std::unique_ptr<btHingeConstraint> hinge;
+    std::unique_ptr<Axle> hinge;
     btJointFeedback feedback;
-    double target = 0;      // rim speed (m/s), + forwards
-    double spin = 0;        // wheel spin relative to the chassis (rad/s), + forwards
-    double drive_force = 0; // N the motor can still deliver through the track
-    double wheel_torque = 0;  // N m on the wheel in the last sub-step
-    double torque_sum = 0;  // N m s, over this control step
-    double track_load = 0;  // scratch: normal impulse on the track's contacts
+    double target = 0;         // rim speed (m/s), + forwards
+    double budget = 0;         // N m s the motor can give in this sub-step
+    double torque_sum = 0;     // N m s, over this control step
+    std::vector<Contact> wheel_contacts, track_contacts;  // this sub-step's
   };
   void addWheel(Side& side, double y, int group);
   double spinOf(const Side& side) const;
   void rollWheelContacts(btPersistentManifold& m, const Side& side);
-  void driveTrackContact(btManifoldPoint& point, bool chassis_is_a, const Side& side) const;
+  bool driveTrackContact(btManifoldPoint& point, bool chassis_is_a, const Side& side) const;
+  void shareTorque(Side& side) const;
   template <class F>
-  static void forEachTrackContact(btPersistentManifold** manifolds, int count, F&& f);
+  static void forEachSolvedContact(btPersistentManifold** manifolds, int count, F&& f);
 
   btDiscreteDynamicsWorld& world_;
   WheeledBodySpec spec_;
@@ -76,7 +93,6 @@ class DynamicWheeledRobot {
   btCylinderShape wheel_shape_;
   std::unique_ptr<btRigidBody> chassis_;  // its frame: on the axis, at axle height
   Side left_, right_;                     // left at body +y
-  double substep_ = 0.01;  // s, the current physics sub-step
 };
 
 }  // namespace swarmsim::world

@@ -32,6 +32,11 @@ constexpr int kMaxResolutionPasses = 16;
 constexpr double kOverlapTolerance = 1e-4;  // m
 constexpr double kPairMargin = 0.02;        // m, AABB inflation for the passes
 constexpr double kGridCell = 0.5;           // m, about the camera's range
+// A held ring's turret: light against the chassis (kg), but with an inertia
+// (kg m^2) about ten times a 10 cm ring's: with its own, the solver left the
+// two joints through it 2 cm soft under a robot's pull.
+constexpr double kTurretMass = 0.1;
+constexpr double kTurretInertia = 0.005;
 
 bool isConvex(const Polygon& polygon) {
   const auto& p = polygon.points;
@@ -48,17 +53,33 @@ bool isConvex(const Polygon& polygon) {
 
 
 // Tracks and wheels adjust their contacts after collision detection and
-// just before the solver, the one moment every manifold is fresh.
+// just before the solver, the one moment every manifold is fresh; then the
+// motors find their wheels' and tracks' rows among the solver's, to share
+// their torque by load in every iteration.
 class DrivenSolver : public btSequentialImpulseConstraintSolver {
  public:
   btScalar solveGroup(btCollisionObject** bodies, int body_count, btPersistentManifold** manifolds,
                       int manifold_count, btTypedConstraint** constraints, int constraint_count,
                       const btContactSolverInfo& info, btIDebugDraw* debug, btDispatcher* dispatcher) override {
-    DynamicWheeledRobot::prepareContacts(manifolds, manifold_count);
+    DynamicWheeledRobot::prepareContacts(manifolds, manifold_count, batch_);
     return btSequentialImpulseConstraintSolver::solveGroup(bodies, body_count, manifolds, manifold_count,
                                                            constraints, constraint_count, info, debug,
                                                            dispatcher);
   }
+
+ protected:
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int body_count, btPersistentManifold** manifolds,
+                                        int manifold_count, btTypedConstraint** constraints, int constraint_count,
+                                        const btContactSolverInfo& info, btIDebugDraw* debug) override {
+    const btScalar result = btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySetup(
+        bodies, body_count, manifolds, manifold_count, constraints, constraint_count, info, debug);
+    DynamicWheeledRobot::bindContactRows(batch_, m_tmpSolverContactConstraintPool,
+                                         m_tmpSolverContactFrictionConstraintPool);
+    return result;
+  }
+
+ private:
+  DynamicWheeledRobot::Batch batch_;
 };
 
 constexpr double kHeightFieldMargin = 0.0;  // m
@@ -82,6 +103,17 @@ bool pokesThrough(const Vec2& rim_point, const Wall& w, double depth_limit) {
   return u >= 0 && u <= 1;
 }
 
+// While a body's ring is held: its turret as a body of its own on a hinge
+// about the body's axis, so the ring turns with the turret when the turret
+// is free or driven, as on the robot (one turret carries gripper and ring).
+struct HeldRing {
+  std::unique_ptr<btRigidBody> turret;
+  std::unique_ptr<btGeneric6DofSpring2Constraint> hinge;  // chassis (A) to turret (B)
+  btJointFeedback feedback;
+  double base_angle;  // the body's turret angle when the ring was first gripped
+  int grips = 0;      // grippers that hold it
+};
+
 struct Body {
   WheeledBodySpec spec;
   double left = 0, right = 0;
@@ -90,7 +122,8 @@ struct Body {
   bool grip_broke = false;  // in the current control step
   TurretMode turret_mode = TurretMode::locked;
   double turret_speed = 0;  // rad/s, TurretMode::speed
-  double turret_angle = 0;  // rad, while not gripping
+  double turret_angle = 0;  // rad, while neither gripping nor held
+  std::unique_ptr<HeldRing> held_ring;
   // Sums over the control step's sub-steps (s), for DriveForces.
   Vec2 traction_sum{0, 0};
   double turret_torque_sum = 0;
@@ -141,12 +174,14 @@ struct World::Impl {
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   DrivenSolver solver;
+  btSphereShape turret_shape{0.01};  // held rings' turrets, which touch nothing
   btDiscreteDynamicsWorld bullet{&dispatcher, &broadphase, &solver, &configuration};
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
   std::vector<std::unique_ptr<btRigidBody>> obstacles;  // as definition.obstacles
 
-  // A rigid joint from a gripper's turret axis to the body whose ring it holds.
+  // A joint from a gripper's turret axis to the turret of the body whose
+  // ring it holds.
   struct Grip {
     BodyId gripper, held;
     double base_angle;  // turret angle when it closed
@@ -176,8 +211,7 @@ struct World::Impl {
   }
 
   ~Impl() {
-    for (auto& g : grips) bullet.removeConstraint(g.joint.get());
-    grips.clear();
+    while (!grips.empty()) release(grips.size() - 1);
     for (auto& b : bodies)
       if (b.object) bullet.removeCollisionObject(b.object.get());
     bodies.clear();  // dynamic robots remove themselves from `bullet`
@@ -463,7 +497,7 @@ struct World::Impl {
       b.forces.right_torque = b.dynamic->rightTorqueSum() / dt;
       b.forces.traction = b.traction_sum / dt;
       b.forces.turret_torque = b.turret_torque_sum / dt;
-      if (b.turret_mode == TurretMode::speed && !gripOf(static_cast<BodyId>(&b - bodies.data())))
+      if (b.turret_mode == TurretMode::speed && !b.held_ring && !gripOf(static_cast<BodyId>(&b - bodies.data())))
         b.turret_angle += std::clamp(b.turret_speed, -b.spec.gripper.turret_speed, b.spec.gripper.turret_speed) * dt;
     }
   }
@@ -474,25 +508,31 @@ struct World::Impl {
     for (std::size_t i = 0; i < grips.size();) {
       Grip& g = grips[i];
       Body& gripper = bodies[g.gripper];
-      Body& held = bodies[g.held];
       const btJointFeedback& f = *g.feedback;
-      const btTransform& ta = gripper.dynamic->chassis().getWorldTransform();
-      const btTransform& tb = held.dynamic->chassis().getWorldTransform();
-      auto horizontal = [](const btTransform& t, const btVector3& force) {
-        const btVector3 local = t.getBasis().transpose() * force;
-        return Vec2(local.x(), local.y());
-      };
-      gripper.traction_sum += horizontal(ta, f.m_appliedForceBodyA) * h;
-      held.traction_sum += horizontal(tb, f.m_appliedForceBodyB) * h;
-      gripper.turret_torque_sum += f.m_appliedTorqueBodyA.dot(ta.getBasis().getColumn(2)) * h;
+      const btTransform& t = gripper.dynamic->chassis().getWorldTransform();
+      gripper.traction_sum += horizontal(t, f.m_appliedForceBodyA) * h;
+      gripper.turret_torque_sum += f.m_appliedTorqueBodyA.dot(t.getBasis().getColumn(2)) * h;
       if (f.m_appliedForceBodyA.length() > gripper.spec.gripper.break_force) {
-        gripper.turret_angle = turretAngle(g);
+        gripper.turret_angle = turretAngle(*g.joint, g.base_angle);
         gripper.grip_broke = true;
         release(i);
       } else {
         ++i;
       }
     }
+    for (Body& held : bodies) {
+      if (!held.held_ring) continue;
+      const btJointFeedback& f = held.held_ring->feedback;
+      const btTransform& t = held.dynamic->chassis().getWorldTransform();
+      held.traction_sum += horizontal(t, f.m_appliedForceBodyA) * h;
+      held.turret_torque_sum += f.m_appliedTorqueBodyA.dot(t.getBasis().getColumn(2)) * h;
+    }
+  }
+
+  // A world force in a body's horizontal frame.
+  static Vec2 horizontal(const btTransform& t, const btVector3& force) {
+    const btVector3 local = t.getBasis().transpose() * force;
+    return Vec2(local.x(), local.y());
   }
 
   const Grip* gripOf(BodyId gripper) const {
@@ -501,16 +541,32 @@ struct World::Impl {
     return nullptr;
   }
 
-  double turretAngle(const Grip& g) const {
-    // The constraint's angle turns frame A against frame B: the turret
-    // (and the held body with it) turns the other way.
-    g.joint->calculateTransforms();
-    return g.base_angle - g.joint->getAngle(2);
+  // A turret's angle on its body from the joint about its axis (body A):
+  // the constraint's angle turns frame A against frame B, so the turret
+  // turns the other way.
+  static double turretAngle(btGeneric6DofSpring2Constraint& joint, double base_angle) {
+    joint.calculateTransforms();
+    return base_angle - joint.getAngle(2);
+  }
+
+  double turretAngle(BodyId id) const {
+    const Body& b = bodies[id];
+    if (const Grip* g = gripOf(id)) return turretAngle(*g->joint, g->base_angle);
+    if (b.held_ring) return turretAngle(*b.held_ring->hinge, b.held_ring->base_angle);
+    return b.turret_angle;
   }
 
   void release(std::size_t index) {
+    const BodyId held = grips[index].held;
+    ignoreContacts(grips[index].gripper, held, false);
     bullet.removeConstraint(grips[index].joint.get());
     grips.erase(grips.begin() + static_cast<std::ptrdiff_t>(index));
+    Body& b = bodies[held];
+    if (--b.held_ring->grips > 0) return;
+    b.turret_angle = turretAngle(held);
+    bullet.removeConstraint(b.held_ring->hinge.get());
+    bullet.removeRigidBody(b.held_ring->turret.get());
+    b.held_ring.reset();
   }
 
   // The jaw's point in the world: on the turret, `reach` from the axis.
@@ -542,35 +598,69 @@ struct World::Impl {
     return best;
   }
 
+  // A gripper on `id` closes on `other`'s ring: a joint from the gripper's
+  // turret axis, at the jaw's height, to the other's turret.
   void grip(BodyId id, BodyId other) {
     Body& b = bodies[id];
-    const btRigidBody& a = b.dynamic->chassis();
-    const btRigidBody& c = bodies[other].dynamic->chassis();
-    // Frame A on the turret axis at the jaw's height, turned to the jaw.
+    btRigidBody& turret = holdRing(other);
     const btTransform frame_a(btQuaternion(btVector3(0, 0, 1), b.turret_angle),
                               btVector3(0, 0, b.spec.gripper.height - b.spec.wheel_radius));
-    const btTransform frame_b = c.getWorldTransform().inverse() * a.getWorldTransform() * frame_a;
+    const btTransform frame_b =
+        turret.getWorldTransform().inverse() * b.dynamic->chassis().getWorldTransform() * frame_a;
     Grip g{id, other, b.turret_angle,
-           std::make_unique<btGeneric6DofSpring2Constraint>(b.dynamic->chassis(), bodies[other].dynamic->chassis(),
-                                                            frame_a, frame_b),
+           std::make_unique<btGeneric6DofSpring2Constraint>(b.dynamic->chassis(), turret, frame_a, frame_b),
            std::make_unique<btJointFeedback>()};
     g.joint->setLinearLowerLimit(btVector3(0, 0, 0));
     g.joint->setLinearUpperLimit(btVector3(0, 0, 0));
     g.joint->setJointFeedback(g.feedback.get());
     bullet.addConstraint(g.joint.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+    ignoreContacts(id, other, true);  // the jaw reaches inside the other's outline
     grips.push_back(std::move(g));
-    driveTurret(grips.back());
+    driveTurret(*grips.back().joint, b);
   }
 
-  // A grip's turret axis (angular z) as the turret is driven.
-  void driveTurret(Grip& g) const {
-    const Body& b = bodies[g.gripper];
-    btGeneric6DofSpring2Constraint& j = *g.joint;
+  void ignoreContacts(BodyId a, BodyId b, bool ignore) {
+    bodies[a].dynamic->chassis().setIgnoreCollisionCheck(&bodies[b].dynamic->chassis(), ignore);
+    bodies[b].dynamic->chassis().setIgnoreCollisionCheck(&bodies[a].dynamic->chassis(), ignore);
+  }
+
+  // The turret of a body whose ring a gripper closes on, made on the first grip.
+  btRigidBody& holdRing(BodyId id) {
+    Body& b = bodies[id];
+    if (!b.held_ring) {
+      auto ring = std::make_unique<HeldRing>();
+      ring->base_angle = b.turret_angle;
+      btRigidBody& chassis = b.dynamic->chassis();
+      btRigidBody::btRigidBodyConstructionInfo info(kTurretMass, nullptr, &turret_shape,
+                                                    btVector3(1, 1, 1) * kTurretInertia);
+      info.m_startWorldTransform = chassis.getWorldTransform();
+      ring->turret = std::make_unique<btRigidBody>(info);
+      ring->turret->setActivationState(DISABLE_DEACTIVATION);
+      ring->turret->setLinearVelocity(chassis.getLinearVelocity());
+      ring->turret->setAngularVelocity(chassis.getAngularVelocity());
+      bullet.addRigidBody(ring->turret.get(), 0, 0);  // touches nothing
+      ring->hinge = std::make_unique<btGeneric6DofSpring2Constraint>(
+          chassis, *ring->turret, btTransform::getIdentity(), btTransform::getIdentity());
+      ring->hinge->setLinearLowerLimit(btVector3(0, 0, 0));
+      ring->hinge->setLinearUpperLimit(btVector3(0, 0, 0));
+      ring->hinge->setJointFeedback(&ring->feedback);
+      bullet.addConstraint(ring->hinge.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+      b.held_ring = std::move(ring);
+      driveTurret(*b.held_ring->hinge, b);
+    }
+    ++b.held_ring->grips;
+    return *b.held_ring->turret;
+  }
+
+  // A joint about a turret's axis (angular z) as `b` drives its turret:
+  // locked where it is, free, or turned at the commanded speed.
+  static void driveTurret(btGeneric6DofSpring2Constraint& j, const Body& b) {
     j.setAngularLowerLimit(btVector3(0, 0, 0));
     j.setAngularUpperLimit(btVector3(0, 0, 0));
     j.enableMotor(5, false);
     if (b.turret_mode == TurretMode::locked) {
-      const double angle = g.base_angle - turretAngle(g);
+      j.calculateTransforms();
+      const double angle = j.getAngle(2);
       j.setAngularLowerLimit(btVector3(0, 0, angle));
       j.setAngularUpperLimit(btVector3(0, 0, angle));
       return;
@@ -789,7 +879,7 @@ void World::setGripper(BodyId id, bool closed) {
   b.gripper_closed = closed;
   if (!closed) {
     if (const auto* g = impl.gripOf(id)) {
-      b.turret_angle = impl.turretAngle(*g);
+      b.turret_angle = impl.turretAngle(id);
       impl.release(static_cast<std::size_t>(g - impl.grips.data()));
     }
     return;
@@ -805,7 +895,8 @@ void World::setTurret(BodyId id, TurretMode mode, double speed) {
   b.turret_mode = mode;
   b.turret_speed = std::isfinite(speed) ? speed : 0.0;
   for (auto& g : impl.grips)
-    if (g.gripper == id) impl.driveTurret(g);
+    if (g.gripper == id) impl.driveTurret(*g.joint, b);
+  if (b.held_ring) impl.driveTurret(*b.held_ring->hinge, b);
 }
 
 GripperState World::gripper(BodyId id) const {
@@ -816,7 +907,7 @@ GripperState World::gripper(BodyId id) const {
   state.broke = b.grip_broke;
   const auto* g = impl.gripOf(id);
   state.gripping = g != nullptr;
-  state.turret_angle = g ? impl.turretAngle(*g) : b.turret_angle;
+  state.turret_angle = impl.turretAngle(id);
   state.turret_angle = std::remainder(state.turret_angle, 2 * M_PI);
   for (const auto& grip : impl.grips) state.gripped_by += grip.held == id;
   return state;

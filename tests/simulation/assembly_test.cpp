@@ -53,9 +53,8 @@ long rowsAssembled(const Simulation& run) {
   return rows;
 }
 
-// Pairs grip in every run; a pair whose follower gripped it from the side
-// meets a trough with both robots at once and can stick there, so not every
-// run crosses (docs/controllers.md): at least half do.
+// Pairs grip in every run and nearly every pair crosses: 12 of seeds 3 to 16
+// did, two stuck at the first trough (docs/controllers.md).
 TEST(SelfAssembly, TwoFootBotsGripAndPairsCrossTheTroughsToTheGoal) {
   int crossed = 0;
   for (const char* seed : {"3", "4", "5", "6"}) {
@@ -67,7 +66,7 @@ TEST(SelfAssembly, TwoFootBotsGripAndPairsCrossTheTroughsToTheGoal) {
     for (const auto& robot : run->robots()) both_beyond &= run->world().pose(robot.body).x > 2.0;
     crossed += both_beyond;
   }
-  EXPECT_GE(crossed, 2);
+  EXPECT_GE(crossed, 3);
 }
 
 TEST(SelfAssembly, ARobotAloneFindsNoPartnerAndStaysBeforeTheTroughs) {

@@ -128,8 +128,10 @@ TEST(DynamicRobot, StopsAtAWall) {
 }
 
 // Pushing head-on, the frictionless hulls slide off each other sooner or
-// later (and the pushing robot may rear up onto its track ends), but
-// neither passes through the other.
+// later, or both robots rear up onto their track ends and lean on each
+// other, but neither passes through the other. (Measured at the axles: a
+// robot rearing back swings its footprint's centre forwards, under the
+// other's hull; both reared 15 degrees, the footprints came 11 mm closer.)
 TEST(DynamicRobot, HeadOnRobotsDoNotPassThroughEachOther) {
   World w(squareArena());
   const WheeledBodySpec spec = footBot();
@@ -137,8 +139,12 @@ TEST(DynamicRobot, HeadOnRobotsDoNotPassThroughEachOther) {
   const BodyId b = w.addWheeledRobot(spec, {2.5, 2.0, M_PI});
   w.setWheelSpeeds(a, 0.1, 0.1);
   w.setWheelSpeeds(b, 0.1, 0.1);
+  auto axle = [&](BodyId id) -> Vec3 {
+    const Vec3 up = w.orientation(id) * Vec3::UnitZ();
+    return w.position(id) + spec.wheel_radius * up;
+  };
   double closest = 1;
-  simulate(w, 15.0, [&] { closest = std::min(closest, distance(w.pose(a), w.pose(b))); });
+  simulate(w, 15.0, [&] { closest = std::min(closest, (axle(a) - axle(b)).head<2>().norm()); });
   EXPECT_GE(closest, 2 * spec.radius - 0.01);
   EXPECT_LT(closest, 2 * spec.radius + 0.01);  // they met
 }

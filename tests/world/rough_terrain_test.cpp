@@ -1,10 +1,12 @@
 // Physical facts on terrain and about grippers, seen through the World API:
 // troughs stop single robots but not gripped pairs, weak motors climb
-// slowly, friction decides whether a robot holds on a slope, grips hold
-// and break.
+// slowly and too weak ones not at all, friction decides whether a robot
+// holds on a slope, grips hold and break.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "world/terrain.h"
 #include "world/world.h"
@@ -121,28 +123,113 @@ TEST(RoughTerrain, ASingleRobotCannotCrossTheTroughsAGrippedPairCan) {
   EXPECT_LT(seconds, 25);  // 1.4 m at 0.1 m/s is 14 s on flat ground
 }
 
-// A hill of 15 degrees: up its 0.5 m slope a weak motor (0.06 N m per
-// wheel against a load of 0.031 N m) slows, a strong one (0.2 N m) keeps
-// its 0.1 m/s. (Measured: 18.8 s against 17.8 s; weaker motors than this
-// stall where the slope meets the floor.)
-TEST(RoughTerrain, AWeakRobotClimbsAHillMoreSlowlyThanAStrongOne) {
+// A hill across the corridor: a 0.5 m run up at `degrees`, 0.2 m flat on
+// top, 0.5 m down. The foot-bot starts at x = 0.5 and is timed to x = 2.2
+// (1.76 m along the ground on 20 degrees: 17.6 s at 0.1 m/s).
+WorldDefinition hill(double degrees) {
   WorldDefinition d;
   d.arena.outline = Polygon::rectangle({0, 0}, {3, 1});
-  const double rise = 0.5 * std::tan(15 * M_PI / 180);
+  const double rise = 0.5 * std::tan(degrees * M_PI / 180);
   d.terrain.ramps.push_back({{{0.8, 0}, {1.3, 1}}, true, 0.0, rise});
   d.terrain.steps.push_back({{{1.3, 0}, {1.5, 1}}, rise});
   d.terrain.ramps.push_back({{{1.5, 0}, {2.0, 1}}, true, rise, 0.0});
-  auto crossing = [&](double torque) {
-    World w(d);
-    const BodyId id = w.addWheeledRobot(footBot(torque), {0.5, 0.5, 0});
-    w.setWheelSpeeds(id, 0.1, 0.1);
-    while (w.position(id).x() < 2.2 && w.time() < 120) w.step();
-    return w.time();
-  };
-  const double strong = crossing(0.2), weak = crossing(0.06);
-  EXPECT_LT(strong, 19);  // 1.7 m at 0.1 m/s is 17 s
+  return d;
+}
+constexpr double kHillEnd = 2.2;
+
+// Seconds a foot-bot driven at 0.1 m/s takes to cross the hill (or the
+// limit, if it does not), and its final pose.
+std::pair<double, Pose2> crossHill(double degrees, double torque, double limit = 120) {
+  World w(hill(degrees));
+  const BodyId id = w.addWheeledRobot(footBot(torque), {0.5, 0.5, 0});
+  w.setWheelSpeeds(id, 0.1, 0.1);
+  while (w.position(id).x() < kHillEnd && w.time() < limit) w.step();
+  return {w.time(), w.pose(id)};
+}
+
+const double kGravity = WorldDefinition().physics.gravity;
+
+// The DC motor's speed on a slope: it turns at the speed where its torque
+// has fallen to the load, m g sin(slope) r / 2 per wheel.
+double climbingSpeed(double degrees, double torque) {
+  const WheeledBodySpec s = footBot(torque);
+  const double load = s.mass * kGravity * std::sin(degrees * M_PI / 180) * s.wheel_radius / 2;
+  return std::min(s.max_wheel_speed, s.no_load_wheel_speed * (1 - load / torque));
+}
+
+// A hill of 15 degrees: up its slope a weak motor (0.06 N m per wheel
+// against a load of 0.031 N m) slows to 0.072 m/s, a strong one (0.2 N m)
+// keeps its 0.1 m/s. (Measured: 19.0 s against 17.4 s.)
+TEST(RoughTerrain, AWeakRobotClimbsAHillMoreSlowlyThanAStrongOne) {
+  const double strong = crossHill(15, 0.2).first, weak = crossHill(15, 0.06).first;
+  EXPECT_LT(strong, 19);  // 1.73 m at 0.1 m/s is 17.3 s
   EXPECT_GT(weak, 1.03 * strong);
   EXPECT_LT(weak, 120);
+}
+
+// A 20 degree hill needs 0.041 N m per wheel to hold the 0.84 kg robot.
+// With 0.05 N m the motor climbs at 0.027 m/s, where its torque has fallen
+// to that load: it takes 1.75 times as long as a strong robot, and does not
+// stall where the slope meets the floor, where the track takes the load
+// off the wheel (it did: the wheel spun free with all the motor's torque
+// and the track got none). More torque never crosses more slowly.
+// (Measured: 31.2 s against 17.8 s; the motor alone predicts 31.7 s.)
+TEST(RoughTerrain, AWeakRobotClimbsA20DegreeHillAtItsMotorsSpeed) {
+  const double strong = crossHill(20, 0.2).first;
+  const auto [weak, end] = crossHill(20, 0.05);
+  EXPECT_LT(strong, 19);
+  EXPECT_GT(weak, 1.3 * strong);
+  const double slope = 0.5 / std::cos(20 * M_PI / 180);  // up, and as far down
+  const double predicted = slope / climbingSpeed(20, 0.05) + (0.7 + slope) / 0.1;
+  EXPECT_NEAR(weak, predicted, 0.1 * predicted);
+  EXPECT_NEAR(end.y, 0.5, 0.1);  // straight up and over, not turned off on the slope
+
+  double slower = 120;
+  for (double torque : {0.045, 0.05, 0.06, 0.08, 0.1, 0.15, 0.2}) {
+    const double seconds = crossHill(20, torque).first;
+    EXPECT_LT(seconds, 120) << torque << " N m";
+    EXPECT_LE(seconds, slower) << torque << " N m";
+    slower = seconds;
+  }
+
+  const auto [again, same] = crossHill(20, 0.05);  // deterministic over the hill too
+  EXPECT_EQ(again, weak);
+  EXPECT_EQ(same.x, end.x);
+  EXPECT_EQ(same.y, end.y);
+  EXPECT_EQ(same.yaw, end.yaw);
+}
+
+// Below the holding torque (0.035 < 0.041 N m per wheel) the robot cannot
+// climb 20 degrees: it never reaches the top.
+TEST(RoughTerrain, ARobotBelowItsHoldingTorqueCannotClimbA20DegreeHill) {
+  World w(hill(20));
+  const BodyId id = w.addWheeledRobot(footBot(0.035), {0.5, 0.5, 0});
+  w.setWheelSpeeds(id, 0.1, 0.1);
+  double highest = 0;
+  for (int i = 0; i < steps(w, 60); ++i) {
+    w.step();
+    highest = std::max(highest, w.position(id).z());
+  }
+  EXPECT_LT(highest, 0.5 * 0.5 * std::tan(20 * M_PI / 180));  // not even half way up
+  EXPECT_LT(w.position(id).x(), 1.3);
+}
+
+// Climbing, the torque sensors read the slope's load: the motors' torques
+// (through wheel and track) hold m g sin(slope) at the wheels' radius.
+TEST(RoughTerrain, TheTorqueSensorsReadTheLoadOfASlope) {
+  World w(hill(20));
+  const WheeledBodySpec s = footBot(0.06);
+  const BodyId id = w.addWheeledRobot(s, {0.5, 0.5, 0});
+  w.setWheelSpeeds(id, 0.1, 0.1);
+  while (w.position(id).x() < 0.95) w.step();  // well up the slope
+  double sum = 0;
+  const int n = steps(w, 2);
+  for (int i = 0; i < n; ++i) {
+    w.step();
+    sum += w.driveForces(id).left_torque + w.driveForces(id).right_torque;
+  }
+  const double load = s.mass * kGravity * std::sin(20 * M_PI / 180) * s.wheel_radius;
+  EXPECT_NEAR(sum / n, load, 0.1 * load);
 }
 
 // Braked wheels (commanded speed 0) hold on a 30 degree slope when their
@@ -244,6 +331,34 @@ TEST_F(Grippers, AFreeTurretLetsTheHeldRobotSwingRound) {
   EXPECT_NEAR(world_.gripper(a).turret_angle, 1.0, 0.15) << world_.pose(a).yaw << " " << world_.pose(b).x << "," << world_.pose(b).y;
   const Vec3 offset = world_.position(b) - world_.position(a);
   EXPECT_NEAR(std::atan2(offset.y(), offset.x()) - world_.pose(a).yaw, 1.0, 0.15);
+}
+
+// One turret carries gripper and ring: a held robot whose turret is free
+// turns on the spot under the ring the other's gripper holds, and its turret
+// angle follows; locked, it cannot turn against the other's braked wheels.
+TEST_F(Grippers, AHeldRobotWithAFreeTurretTurnsUnderItsRing) {
+  for (const TurretMode mode : {TurretMode::free, TurretMode::locked}) {
+    World world(arena());
+    const BodyId a = world.addWheeledRobot(footBot(), {1.5, 1.5, 0});
+    const BodyId b = world.addWheeledRobot(footBot(), {1.5 + kPairSpacing, 1.5, 0});
+    world.step();
+    world.setGripper(a, true);
+    ASSERT_TRUE(world.gripper(a).gripping);
+    world.setTurret(b, mode);
+    world.setWheelSpeeds(b, -0.05, 0.05);
+    for (int i = 0; i < 8; ++i) world.step();  // 1.6 s, about 1.6 rad free
+    const double turned = world.pose(b).yaw;
+    const double moved = (world.position(a) - Vec3(1.5, 1.5, world.position(a).z())).norm();
+    EXPECT_TRUE(world.gripper(a).gripping);
+    EXPECT_NEAR((world.position(a) - world.position(b)).norm(), kPairSpacing, 0.005);
+    if (mode == TurretMode::free) {
+      EXPECT_GT(turned, 1.0);
+      EXPECT_LT(moved, 0.01);
+      EXPECT_NEAR(std::remainder(world.gripper(b).turret_angle + turned, 2 * M_PI), 0, 0.05);
+    } else {
+      EXPECT_LT(std::abs(turned), 0.3);
+    }
+  }
 }
 
 }  // namespace
