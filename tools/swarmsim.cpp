@@ -72,6 +72,9 @@ Runs SCENARIO to its end and writes into DIR (default results/NAME-seedN):
   metrics.json            P, P/N, T_int, T_part, C, seed, scenario hash, version
   timeseries.csv          robots per subtask, carrying, delivered, per step
   interference_map.csv    obstacle perceptions in cells (docs/outputs.md)
+  robots.csv              per robot: time per subtask, switches, specialisation,
+                          time assembled, grips made and broken, mean t_TSD
+  switches.csv            every task-switching interval (t_TSD)
   scenario.resolved.yaml  the scenario with every parameter substituted
   video.mp4               when the scenario has an outputs.video block
 

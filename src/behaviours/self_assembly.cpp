@@ -164,8 +164,8 @@ void SelfAssembly::approach(const Readings& in, const CameraBlob& seed,
 
 // Heads for the pair's goal, bent and sped up by the pull it feels: behind
 // a leader that pulls it keeps up, ahead of one that holds it back it slows,
-// and a leader turning swings it round. Without a goal it only follows the
-// pull, standing when the pull is below still_force.
+// pulled sideways it turns. Without a goal it only follows the pull,
+// standing when the pull is below still_force.
 void SelfAssembly::follow(const Readings& in, std::optional<double> goal, Commands& out) {
   out.gripper_closed = true;
   out.turret = TurretDrive::free;
@@ -180,7 +180,8 @@ void SelfAssembly::follow(const Readings& in, std::optional<double> goal, Comman
     return drive(0, 0, out);
   }
   const double speed = params_.follow_speed * std::min(1.0, std::hypot(x, y));
-  drive(overHole(in) ? 0 : std::atan2(y, x), speed, out);
+  if (overHole(in)) return drive(0, x >= 0 ? speed : -speed, out);
+  drive(std::atan2(y, x), speed, out);
 }
 
 // The leader is the robot at the turret's bearing, within reach.
@@ -204,7 +205,12 @@ void SelfAssembly::lead(const Readings& in, double bearing, double speed, Comman
   out.gripper_closed = false;
   out.turret = TurretDrive::free;
   out.turret_speed = 0;
-  drive(overHole(in) ? 0 : bearing, speed, out);
+  const bool backwards = std::abs(bearing) > kPi / 2;
+  if (overHole(in)) return drive(0, backwards ? -speed : speed, out);
+  if (!backwards) return drive(bearing, speed, out);
+  const WheelSpeeds wheels = wheelsToward(wrapBearing(bearing - kPi), speed);
+  out.left_wheel_speed = -wheels.right;
+  out.right_wheel_speed = -wheels.left;
 }
 
 bool SelfAssembly::overHole(const Readings& in) const {

@@ -69,9 +69,10 @@ class SelfAssembly {
   // goal. Without a goal seeds face anywhere and followers go wherever the
   // pull leads. A follower lets go when its leader shows disband.
   void act(const Readings& in, double search_bearing, std::optional<double> goal, Commands& out);
-  // A leader drives towards `bearing` (rad) at `speed`, straight on over a
-  // hole; gripper open, turret free, so that it turns under the ring its
-  // follower holds.
+  // A leader drives towards `bearing` (rad) at `speed`, backing towards a
+  // bearing behind it (the pair keeps its line and the follower goes first),
+  // straight on over a hole; gripper open, turret free, so that it turns
+  // under the ring its follower holds.
   void lead(const Readings& in, double bearing, double speed, Commands& out) const;
   // A leader stands, gripper open, and shows disband: its follower lets go.
   static void disband(Commands& out);

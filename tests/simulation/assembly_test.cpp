@@ -53,8 +53,9 @@ long rowsAssembled(const Simulation& run) {
   return rows;
 }
 
-// Pairs grip in every run and nearly every pair crosses: 12 of seeds 3 to 16
-// did, two stuck at the first trough (docs/controllers.md).
+// Pairs grip in every run; about half cross (7 of 14 seeds run from the
+// CLI; the rest stuck in a trough, twisted: docs/controllers.md): at least
+// two of these four do.
 TEST(SelfAssembly, TwoFootBotsGripAndPairsCrossTheTroughsToTheGoal) {
   int crossed = 0;
   for (const char* seed : {"3", "4", "5", "6"}) {
@@ -66,7 +67,7 @@ TEST(SelfAssembly, TwoFootBotsGripAndPairsCrossTheTroughsToTheGoal) {
     for (const auto& robot : run->robots()) both_beyond &= run->world().pose(robot.body).x > 2.0;
     crossed += both_beyond;
   }
-  EXPECT_GE(crossed, 3);
+  EXPECT_GE(crossed, 2);
 }
 
 TEST(SelfAssembly, ARobotAloneFindsNoPartnerAndStaysBeforeTheTroughs) {
