@@ -2,6 +2,7 @@
 
 #include <btBulletCollisionCommon.h>
 #include <btBulletDynamicsCommon.h>
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
 #include <algorithm>
@@ -80,6 +81,81 @@ class DrivenSolver : public btSequentialImpulseConstraintSolver {
 
  private:
   DynamicWheeledRobot::Batch batch_;
+};
+
+// Bullet's island callback finds each island's joints by scanning all the
+// world's joints, for every island: with one island per robot, 3 % of a step
+// at 500 robots, and growing with the square of the swarm. This world finds
+// them by binary search in the same sorted array and batches islands as
+// Bullet does, so the solver gets the same groups in the same order.
+class IslandWorld final : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+
+  void solveConstraints(btContactSolverInfo& info) override {
+    m_sortedConstraints.resize(m_constraints.size());
+    for (int i = 0; i < m_constraints.size(); ++i) m_sortedConstraints[i] = m_constraints[i];
+    m_sortedConstraints.quickSort([](const btTypedConstraint* a, const btTypedConstraint* b) {
+      return islandOf(a) < islandOf(b);
+    });
+    Islands islands(*m_constraintSolver, info, m_sortedConstraints, getDebugDrawer(), getDispatcher());
+    m_constraintSolver->prepareSolve(getNumCollisionObjects(), getDispatcher()->getNumManifolds());
+    m_islandManager->buildAndProcessIslands(getDispatcher(), this, &islands);
+    islands.solve();
+    m_constraintSolver->allSolved(info, getDebugDrawer());
+  }
+
+ private:
+  // As Bullet's btGetConstraintIslandId.
+  static int islandOf(const btTypedConstraint* c) {
+    const int a = c->getRigidBodyA().getIslandTag();
+    return a >= 0 ? a : c->getRigidBodyB().getIslandTag();
+  }
+
+  // Collects islands until a batch has more than m_minimumSolverBatchSize
+  // joints and manifolds, then solves it.
+  struct Islands final : btSimulationIslandManager::IslandCallback {
+    Islands(btConstraintSolver& solver, const btContactSolverInfo& info, btAlignedObjectArray<btTypedConstraint*>& sorted,
+            btIDebugDraw* debug, btDispatcher* dispatcher)
+        : solver(solver), info(info), sorted(sorted), debug(debug), dispatcher(dispatcher) {}
+
+    void processIsland(btCollisionObject** island_bodies, int body_count, btPersistentManifold** island_manifolds,
+                       int manifold_count, int island) override {
+      btTypedConstraint** begin = sorted.size() ? &sorted[0] : nullptr;
+      btTypedConstraint** end = begin + sorted.size();
+      if (island < 0) {  // islands not split (setSplitIslands): everything at once
+        solver.solveGroup(island_bodies, body_count, island_manifolds, manifold_count, begin, sorted.size(), info,
+                          debug, dispatcher);
+        return;
+      }
+      btTypedConstraint** first =
+          std::lower_bound(begin, end, island, [](const btTypedConstraint* c, int id) { return islandOf(c) < id; });
+      btTypedConstraint** last =
+          std::upper_bound(first, end, island, [](int id, const btTypedConstraint* c) { return id < islandOf(c); });
+      for (int i = 0; i < body_count; ++i) bodies.push_back(island_bodies[i]);
+      for (int i = 0; i < manifold_count; ++i) manifolds.push_back(island_manifolds[i]);
+      for (btTypedConstraint** c = first; c != last; ++c) constraints.push_back(*c);
+      if (constraints.size() + manifolds.size() > info.m_minimumSolverBatchSize) solve();
+    }
+
+    void solve() {
+      solver.solveGroup(bodies.size() ? &bodies[0] : nullptr, bodies.size(),
+                        manifolds.size() ? &manifolds[0] : nullptr, manifolds.size(),
+                        constraints.size() ? &constraints[0] : nullptr, constraints.size(), info, debug, dispatcher);
+      bodies.resize(0);
+      manifolds.resize(0);
+      constraints.resize(0);
+    }
+
+    btConstraintSolver& solver;
+    const btContactSolverInfo& info;
+    btAlignedObjectArray<btTypedConstraint*>& sorted;
+    btIDebugDraw* debug;
+    btDispatcher* dispatcher;
+    btAlignedObjectArray<btCollisionObject*> bodies;
+    btAlignedObjectArray<btPersistentManifold*> manifolds;
+    btAlignedObjectArray<btTypedConstraint*> constraints;
+  };
 };
 
 constexpr double kHeightFieldMargin = 0.0;  // m
@@ -175,7 +251,7 @@ struct World::Impl {
   btDbvtBroadphase broadphase;
   DrivenSolver solver;
   btSphereShape turret_shape{0.01};  // held rings' turrets, which touch nothing
-  btDiscreteDynamicsWorld bullet{&dispatcher, &broadphase, &solver, &configuration};
+  IslandWorld bullet{&dispatcher, &broadphase, &solver, &configuration};
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
   std::vector<std::unique_ptr<btRigidBody>> obstacles;  // as definition.obstacles
