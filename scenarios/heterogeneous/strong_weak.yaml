@@ -1,9 +1,13 @@
 # E4 (../shared/spec/experiments.md): sequential allocation in a heterogeneous
 # swarm. The symmetric 5 m x 2 m arena of E2 with a rough strip of bumps in
 # the harvest area; "strong" and "weak" study foot-bots differ only in motor
-# torque (wheel_torque), so the weak ones cross the strip slowly and the
-# strong ones at nearly full speed. Robots switch subtask with the
-# reinforced response-threshold rule (docs/controllers.md). The event removes
+# torque (wheel_torque). A weak robot does not cross the strip slowly: it
+# crosses most lines of bumps at full speed and stalls for good at some (in
+# 5 of 12 straight lanes at these bumps; the strong ones in 1 of 12, by
+# tipping), so its harvest trips are slow on average and it completes fewer
+# of them. Robots switch subtask with the reinforced response-threshold rule
+# (docs/controllers.md); success learning counts units, not seconds, so a
+# robot stalled on the strip neither learns nor forgets. The event removes
 # `removed` strong robots at change_at (set removed = strong to remove them
 # all) to show whether the weak robots take the rough side over. Per-robot and per-group division of labour:
 # robots.csv and metrics.json (docs/outputs.md).
@@ -13,10 +17,10 @@ parameters:
   strong: 5
   weak: 5
   weak_torque: 0.05       # N m per wheel; strong robots keep the URDF's 0.2
-  amplitude: 0.045        # m, of the bumps: weak robots cross 1.3 m of them 1.25-1.7x slower
+  amplitude: 0.045        # m, of the bumps; weak robots stall in 1 of 12 lanes at 0.03, 3-5 at 0.035-0.045
   learning: success       # time | success
-  xi_success: 0.2
-  phi: 0.005
+  xi_success: 0.2         # per unit of a subtask, its threshold falls by this...
+  phi_success: 0.2        # ...and the other's rises by this
   removed: 0              # strong robots removed at change_at
   change_at: 900          # s
   control_steps: 9000     # 30 simulated minutes at 0.2 s a step
@@ -46,7 +50,7 @@ robots:
     controller: &controller
       name: harvester_storer
       params: {switching: reinforced, learning: "${learning}", xi_success: "${xi_success}",
-               phi: "${phi}", theta_spread: 0.5, offer_speed: 0.05, seek_speed: 0.05}
+               phi_success: "${phi_success}", theta_spread: 0.5, offer_speed: 0.05, seek_speed: 0.05}
   - group: weak
     model: footbot_study
     count: ${weak}

@@ -45,9 +45,9 @@ std::unique_ptr<SwitchingRule> makeSwitchingRule(const HarvesterStorerParams& p,
   if (p.switching == "reinforced") {
     const Learning learning = p.learning == "success" ? Learning::success : Learning::time;
     auto rule = std::make_unique<ReinforcedThreshold>(
-        ReinforcedParams{p.xi, p.phi, learning, p.xi_success, p.theta_initial, p.theta_spread,
-                         p.theta_min, p.theta_max_reinforced, p.response_steps, p.onset_steps,
-                         p.window},
+        ReinforcedParams{p.xi, p.phi, learning, p.xi_success, p.phi_success, p.theta_initial,
+                         p.theta_spread, p.theta_min, p.theta_max_reinforced, p.response_steps,
+                         p.onset_steps, p.window},
         random);
     if (const auto* earlier = dynamic_cast<const ReinforcedThreshold*>(previous))
       rule->keepExperienceOf(*earlier);
@@ -61,8 +61,8 @@ bool switchingRuleChanges(const HarvesterStorerParams& before, const HarvesterSt
   const auto rule = [](const HarvesterStorerParams& p) {
     return std::tuple(p.strategy, p.switching, p.theta_max, p.a, p.c, p.onset, p.onset_steps,
                       p.window, p.ratio_exponent, p.learning, p.xi, p.phi, p.xi_success,
-                      p.theta_initial, p.theta_spread, p.theta_min, p.theta_max_reinforced,
-                      p.response_steps);
+                      p.phi_success, p.theta_initial, p.theta_spread, p.theta_min,
+                      p.theta_max_reinforced, p.response_steps);
   };
   return rule(before) != rule(after);
 }
@@ -96,13 +96,17 @@ ParamSchema<HarvesterStorerParams> HarvesterStorerParams::schema() {
       .number("ratio_exponent", &P::ratio_exponent,
               "k in t_s = avg(t_w) (avg(t_w') / avg(t_w))^k, the ratio rule (1)", 0, 10)
       .choice("learning", &P::learning, {"time", "success"},
-              "reinforced: the performed task's theta falls with time in it, or per unit done")
+              "reinforced: thresholds learn and forget per second, or per unit of work done")
       .number("xi", &P::xi,
               "learning: time, theta of the task performed falls xi dt each step (1/s)", 0, 100)
       .number("phi", &P::phi,
-              "reinforced: theta of the task not performed rises phi dt each step (1/s)", 0, 100)
+              "learning: time, theta of the task not performed rises phi dt each step (1/s)", 0,
+              100)
       .number("xi_success", &P::xi_success,
               "learning: success, fall of a task's theta per unit of it completed (1)", 0, 1000)
+      .number("phi_success", &P::phi_success,
+              "learning: success, rise of a task's theta per unit of the other completed (1)", 0,
+              1000)
       .number("theta_initial", &P::theta_initial,
               "reinforced: where both thresholds start, clamped (1)", 0, 1000)
       .number("theta_spread", &P::theta_spread,

@@ -35,6 +35,7 @@ struct HarvesterStorerParams {
   double xi = ReinforcedParams{}.xi;
   double phi = ReinforcedParams{}.phi;
   double xi_success = ReinforcedParams{}.xi_success;
+  double phi_success = ReinforcedParams{}.phi_success;
   double theta_initial = ReinforcedParams{}.theta_initial;
   double theta_spread = ReinforcedParams{}.theta_spread;
   double theta_min = ReinforcedParams{}.theta_min;

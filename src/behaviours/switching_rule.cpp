@@ -99,12 +99,18 @@ void ReinforcedThreshold::waitEnded(long waited, int subtask) {
 }
 
 void ReinforcedThreshold::tick(int subtask, double dt) {
-  if (p_.learning == Learning::time) change(subtask, -p_.xi * dt);
+  if (p_.learning != Learning::time) return;
+  change(subtask, -p_.xi * dt);
   change(1 - subtask, p_.phi * dt);
 }
 
+// Forgetting counts units too: were it to count seconds, a robot slowed
+// down in a subtask would grow ever more attached to it, since every second
+// there raises the other subtask's threshold.
 void ReinforcedThreshold::unitDone(int subtask) {
-  if (p_.learning == Learning::success) change(subtask, -p_.xi_success);
+  if (p_.learning != Learning::success) return;
+  change(subtask, -p_.xi_success);
+  change(1 - subtask, p_.phi_success);
 }
 
 void ReinforcedThreshold::keepExperienceOf(const ReinforcedThreshold& earlier) {

@@ -80,17 +80,19 @@ class SigmoidThreshold final : public SwitchingRule {
   double overall_;     // running average wait, both subtasks
 };
 
-// What lowers the threshold of the task a robot performs.
+// The clock of learning and forgetting.
 enum class Learning {
-  time,     // xi per second spent in it (the spec's rule)
-  success,  // xi_success per unit of it completed: faster robots learn faster
+  time,     // per second: xi for the task performed, phi for the other (the spec's rule)
+  success,  // per unit completed: xi_success for its task, phi_success for the other,
+            // so that time spent slowly (stuck on rough ground) teaches nothing
 };
 
 struct ReinforcedParams {
   double xi = 0.01;    // 1/s: learning, theta of the task performed falls by xi dt
   double phi = 0.005;  // 1/s: forgetting, theta of the task not performed rises by phi dt
   Learning learning = Learning::time;
-  double xi_success = 0.2;     // fall of theta per unit completed (Learning::success)
+  double xi_success = 0.2;     // Learning::success: fall of theta per unit of its task completed
+  double phi_success = 0.2;    // Learning::success: rise of theta per unit of the other completed
   double theta_initial = 1;    // every threshold starts here...
   double theta_spread = 0;     // ...or drawn from theta_initial +- theta_spread
   double theta_min = 0.1;      // thresholds clamp to [theta_min, theta_max]
@@ -104,7 +106,8 @@ struct ReinforcedParams {
 // takes up the other with response T(s) = s^2 / (s^2 + theta^2), stimulus
 // s = t_w / avg(t_w'): its current wait over the average wait it met in the
 // other subtask. Each waiting step it switches with probability
-// 1 - exp(-T(s) / response_steps). Thresholds learn and forget every step.
+// 1 - exp(-T(s) / response_steps). Thresholds learn and forget every step,
+// or with Learning::success every unit of work completed.
 class ReinforcedThreshold final : public SwitchingRule {
  public:
   ReinforcedThreshold(const ReinforcedParams& params, RandomStream& random);

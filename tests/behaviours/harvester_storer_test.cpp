@@ -362,7 +362,7 @@ TEST_F(HarvesterStorerTest, SuccessLearningCountsItsOwnDelivery) {
     HarvesterStorerParams p = reinforcedParams();
     p.learning = "success";
     p.xi_success = xi_success;
-    p.phi = 0;
+    p.phi_success = 0;
     p.theta_min = 0;
     make(p);
     arriveWithPrey();
@@ -382,11 +382,36 @@ TEST_F(HarvesterStorerTest, SuccessLearningCountsItsOwnDelivery) {
   EXPECT_GE(seekingSteps(0), 10) << "without learning, a short wait seldom makes it switch";
 }
 
+TEST_F(HarvesterStorerTest, TimeStuckOnTheWayToTheSourceTiesItToHarvestingOnlyWithTimeLearning) {
+  // A weak robot stalled on the rough ground for a minute before it reached
+  // the source. With time learning that minute raised its store threshold,
+  // so it then offers longer before it takes storing up; with success
+  // learning it completed nothing, so it waits as a robot that was not held up.
+  const auto offeringSteps = [&](const std::string& learning, int stalled) {
+    HarvesterStorerParams p = reinforcedParams();
+    p.learning = learning;
+    p.phi = 0.5;  // time learning: the store threshold rises to its ceiling in the minute
+    make(p);
+    for (int i = 0; i < stalled; ++i) step(*controller_, Senses().on(kFloor).lightAt(kPi));
+    arriveWithPrey();
+    long waited = 1;
+    while (waited < 2000 && subtask() == "harvest") {
+      step(*controller_, Senses().on(kExchange).lightAt(0).holding(true));
+      ++waited;
+    }
+    return waited;
+  };
+  EXPECT_GT(offeringSteps("time", 300), offeringSteps("time", 0));
+  EXPECT_EQ(offeringSteps("success", 300), offeringSteps("success", 0));
+  EXPECT_LT(offeringSteps("success", 300), 2000);
+}
+
 TEST_F(HarvesterStorerTest, ReinforcedParametersChangeTheRule) {
   const HarvesterStorerParams p = reinforcedParams();
   EXPECT_TRUE(switchingRuleChanges(HarvesterStorerParams{}, p));
   for (auto field : {&HarvesterStorerParams::xi, &HarvesterStorerParams::phi,
-                     &HarvesterStorerParams::xi_success, &HarvesterStorerParams::theta_initial,
+                     &HarvesterStorerParams::xi_success, &HarvesterStorerParams::phi_success,
+                     &HarvesterStorerParams::theta_initial,
                      &HarvesterStorerParams::theta_spread, &HarvesterStorerParams::theta_min,
                      &HarvesterStorerParams::theta_max_reinforced,
                      &HarvesterStorerParams::response_steps}) {
@@ -450,7 +475,7 @@ TEST(HarvesterStorerRegistration, RegisteredWithItsParameters) {
   EXPECT_EQ(names, (std::vector<std::string>{
                        "speed", "seek_speed", "offer_speed", "avoidance_threshold", "theta_max", "strategy",
                        "switching", "a", "c", "onset", "onset_steps", "window", "ratio_exponent",
-                       "learning", "xi", "phi", "xi_success", "theta_initial", "theta_spread",
+                       "learning", "xi", "phi", "xi_success", "phi_success", "theta_initial", "theta_spread",
                        "theta_min", "theta_max_reinforced", "response_steps", "floor_level", "exchange_level", "nest_level", "source_level", "assemble_for", "pair_speed", "search_speed",
                        "approach_speed", "creep_speed", "grip_proximity", "contact_proximity",
                        "seed_patience", "seed_wait", "grip_steps", "follow_speed", "follow_force",

@@ -226,47 +226,56 @@ TEST(ReinforcedThreshold, ARobotThatKeepsHarvestingBecomesLessLikelyToSwitch) {
   EXPECT_GT(seasoned.switchProbability(100, 1), fresh.switchProbability(100, 1));
 }
 
-TEST(ReinforcedThreshold, SuccessLearningLowersAThresholdPerUnitDone) {
+TEST(ReinforcedThreshold, SuccessLearningCountsUnitsNotTime) {
   RandomStream random(1);
   ReinforcedParams p;
   p.learning = Learning::success;
   p.xi_success = 0.25;
-  p.phi = 0.05;
+  p.phi_success = 0.1;
   ReinforcedThreshold rule(p, random);
-  rule.tick(0, 2);  // time in a task no longer teaches it; forgetting stays
-  EXPECT_NEAR(rule.thresholds()[0], 1, 1e-12);
-  EXPECT_NEAR(rule.thresholds()[1], 1.1, 1e-12);
+  rule.tick(0, 1000);  // time in a task teaches nothing, nor makes the robot forget
+  EXPECT_EQ(rule.thresholds(), (std::vector<double>{1, 1}));
   rule.unitDone(0);
   rule.unitDone(0);
   EXPECT_NEAR(rule.thresholds()[0], 0.5, 1e-12);
+  EXPECT_NEAR(rule.thresholds()[1], 1.2, 1e-12);
   for (int i = 0; i < 10; ++i) rule.unitDone(0);
   EXPECT_NEAR(rule.thresholds()[0], p.theta_min, 1e-12) << "clamped";
+  rule.unitDone(1);
+  EXPECT_NEAR(rule.thresholds()[1], 1.95, 1e-12);
+  EXPECT_NEAR(rule.thresholds()[0], p.theta_min + 0.1, 1e-12);
 }
 
-TEST(ReinforcedThreshold, AFasterHarvesterSpecialisesWithSuccessLearning) {
-  // Same time harvesting, one robot completes twice the units: its harvest
-  // threshold falls further, so once a storer it returns to harvesting sooner.
+TEST(ReinforcedThreshold, ARobotSlowAtHarvestingTurnsToStoringWithSuccessLearning) {
+  // Two robots spend the same time in each subtask and store alike, but one
+  // harvests at half the rate (its trips cross the rough ground slowly): it
+  // ends with the higher harvest and the lower store threshold, so it gives
+  // harvesting up sooner and takes it up later.
   ReinforcedParams p;
   p.learning = Learning::success;
   p.xi_success = 0.1;
+  p.phi_success = 0.1;
   RandomStream fast_stream(3), slow_stream(3);
   ReinforcedThreshold fast(p, fast_stream), slow(p, slow_stream);
   for (int unit = 0; unit < 8; ++unit) {
-    for (int i = 0; i < 200; ++i) {  // 40 s per unit for the fast one
-      fast.tick(0, 0.2);
-      slow.tick(0, 0.2);
-    }
     fast.unitDone(0);
     if (unit % 2 == 1) slow.unitDone(0);
   }
-  EXPECT_LT(fast.thresholds()[0], slow.thresholds()[0]);
-  EXPECT_EQ(fast.thresholds()[1], slow.thresholds()[1]) << "forgetting alike";
-  long fast_total = 0, slow_total = 0;
-  for (int i = 0; i < 1000; ++i) {
-    fast_total += stepsToSwitch(fast, 1, 100'000);
-    slow_total += stepsToSwitch(slow, 1, 100'000);
+  for (int unit = 0; unit < 6; ++unit) {
+    fast.unitDone(1);
+    slow.unitDone(1);
   }
-  EXPECT_LT(fast_total, slow_total);
+  EXPECT_LT(fast.thresholds()[0], slow.thresholds()[0]);
+  EXPECT_GT(fast.thresholds()[1], slow.thresholds()[1]);
+  long fast_leaves = 0, slow_leaves = 0, fast_returns = 0, slow_returns = 0;
+  for (int i = 0; i < 1000; ++i) {
+    fast_leaves += stepsToSwitch(fast, 0, 100'000);
+    slow_leaves += stepsToSwitch(slow, 0, 100'000);
+    fast_returns += stepsToSwitch(fast, 1, 100'000);
+    slow_returns += stepsToSwitch(slow, 1, 100'000);
+  }
+  EXPECT_GT(fast_leaves, slow_leaves);
+  EXPECT_LT(fast_returns, slow_returns);
 }
 
 TEST(ReinforcedThreshold, KeepsWhatAnEarlierRuleLearnt) {

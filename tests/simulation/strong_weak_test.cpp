@@ -1,6 +1,7 @@
 // E4's physical premise on its own terrain: weak foot-bots (less motor
 // torque) cross the bumpy strip of scenarios/heterogeneous/strong_weak.yaml
-// more slowly than strong ones.
+// more slowly than strong ones. Not by driving slowly: a weak robot crosses
+// a lane at full speed or stalls in it for good, and the stalls make the sum.
 #include <gtest/gtest.h>
 
 #include "robots/model_loader.h"
