@@ -5,7 +5,9 @@
 # crosses most lines of bumps at full speed and stalls for good at some (in
 # 5 of 12 straight lanes at these bumps; the strong ones in 1 of 12, by
 # tipping), so its harvest trips are slow on average and it completes fewer
-# of them. Robots switch subtask with the reinforced response-threshold rule
+# of them; a robot whose motor strains at its limit for 5 s backs off and tries
+# another line (stall_torque), so a weak robot's trip is slow rather than
+# endless. Robots switch subtask with the reinforced response-threshold rule
 # (docs/controllers.md); success learning counts units, not seconds, so a
 # robot stalled on the strip neither learns nor forgets. The event removes
 # `removed` strong robots at change_at (set removed = strong to remove them
@@ -21,6 +23,7 @@ parameters:
   learning: success       # time | success
   xi_success: 0.2         # per unit of a subtask, its threshold falls by this...
   phi_success: 0.2        # ...and the other's rises by this
+  stall_torque: 0.045     # N m: motors straining at this for 5 s make a robot back off; 0: never
   removed: 0              # strong robots removed at change_at
   change_at: 900          # s
   control_steps: 9000     # 30 simulated minutes at 0.2 s a step
@@ -50,7 +53,8 @@ robots:
     controller: &controller
       name: harvester_storer
       params: {switching: reinforced, learning: "${learning}", xi_success: "${xi_success}",
-               phi_success: "${phi_success}", theta_spread: 0.5, offer_speed: 0.05, seek_speed: 0.05}
+               phi_success: "${phi_success}", theta_spread: 0.5, offer_speed: 0.05, seek_speed: 0.05,
+               stall_torque: "${stall_torque}"}
   - group: weak
     model: footbot_study
     count: ${weak}

@@ -19,6 +19,8 @@ constexpr double kWanderTurn = 0.5;
 // come from that robot, which it must touch (rad). At hand-over distance a
 // robot of the same size echoes within about 0.44 rad of its bearing.
 constexpr double kPartnerHalfWidth = 0.5;
+// A robot backing off a stall drives its inner wheel at this share of the outer.
+constexpr double kEscapeInner = 0.3;
 
 double towardLight(const std::optional<double>& light) { return light.value_or(0); }
 double awayFromLight(const std::optional<double>& light) {
@@ -127,7 +129,15 @@ ParamSchema<HarvesterStorerParams> HarvesterStorerParams::schema() {
       .choice("assemble_for", &P::assemble_for, {"none", "harvest", "store"},
               "the subtask whose robots travel as gripped pairs (self-assembly, E3)")
       .number("pair_speed", &P::pair_speed, "a pair's leader's travel speed (m/s)", 0.01, 1)
-      .include(SelfAssemblyParams::schema(), &P::assembly);
+      .include(SelfAssemblyParams::schema(), &P::assembly)
+      .number("stall_torque", &P::stall_torque,
+              "a wheel torque at or above this while driving is a stall; 0: never (N m)", 0,
+              100)
+      .integer("stall_steps", &P::stall_steps,
+               "steps of stall after which the robot backs off (control steps)", 1, 1'000'000)
+      .integer("escape_steps", &P::escape_steps,
+               "steps it backs off, turning, before it tries again (control steps)", 1,
+               1'000'000);
 }
 
 HarvesterStorer::HarvesterStorer(const HarvesterStorerParams& params,
@@ -176,7 +186,31 @@ void HarvesterStorer::step(const Readings& in, Commands& out) {
   if (assembly_ && actInPair(in, seen, action, out)) return;
   out.leds = action.leds;
   out.prey = action.prey;
+  if (escapeStall(in, action.drive, out)) return;
   setWheels(action.drive, in.proximity, out);
+}
+
+// A motor that strains at stall_torque for stall_steps while the robot
+// drives means ground it cannot climb (a weak robot at a bump; stalled, it
+// often turns, so one motor is enough): it backs off,
+// turning to a random side, and tries again on another line. Only the
+// robot's own torque sensors tell it.
+bool HarvesterStorer::escapeStall(const Readings& in, const Drive& drive, Commands& out) {
+  if (params_.stall_torque <= 0 || !in.forces) return false;
+  if (escaping_ == 0) {
+    const double torque = std::max(std::abs(in.forces->left_wheel_torque), std::abs(in.forces->right_wheel_torque));
+    const bool straining = drive.speed > 0 && torque >= params_.stall_torque;
+    straining_ = straining ? straining_ + 1 : 0;
+    if (straining_ < params_.stall_steps) return false;
+    straining_ = 0;
+    escaping_ = params_.escape_steps;
+    escape_left_ = random_->uniform(0, 1) < 0.5;
+  }
+  --escaping_;
+  const double outer = -params_.speed, inner = -params_.speed * kEscapeInner;
+  out.left_wheel_speed = escape_left_ ? inner : outer;
+  out.right_wheel_speed = escape_left_ ? outer : inner;
+  return true;
 }
 
 ControllerStatus HarvesterStorer::status() const {

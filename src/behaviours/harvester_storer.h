@@ -50,6 +50,11 @@ struct HarvesterStorerParams {
   std::string assemble_for = "none";  // none | harvest | store
   double pair_speed = 0.07;           // m/s, a leader with its follower
   SelfAssemblyParams assembly;
+  // Stalls (E4): a wheel torque at or above stall_torque (N m; 0: never) for
+  // stall_steps while driving, and the robot backs off for escape_steps.
+  double stall_torque = 0;
+  long stall_steps = 25;
+  long escape_steps = 10;
 
   static ParamSchema<HarvesterStorerParams> schema();
 };
@@ -139,6 +144,7 @@ class HarvesterStorer final : public Controller {
   // for it; returns true when it has written every command.
   bool actInPair(const Readings& in, const Perception& seen, Action& action, Commands& out);
   std::optional<double> pairGoal(const Readings& in) const;
+  bool escapeStall(const Readings& in, const Drive& drive, Commands& out);
 
   HarvesterStorerParams params_;
   RandomStream* random_;
@@ -150,10 +156,13 @@ class HarvesterStorer final : public Controller {
   long waited_ = 0;  // t_w, control steps
   bool own_prey_ = false;  // carries prey it harvested itself (switched while offering)
   bool perceives_obstacle_ = false;
-  std::optional<double> light_at_zone_edge_;
+  std::optional<double> light_at_zone_edge_;  // light bearing, last step a seeker was in the zone
   std::optional<SelfAssembly> assembly_;  // when a subtask needs a pair
   bool pair_waits_ = false;    // a follower whose leader waits in the exchange zone
-  bool switching_over_ = false;  // switched, not yet able to work (t_TSD)  // light bearing, last step a seeker was in the zone
+  bool switching_over_ = false;  // switched, not yet able to work (t_TSD)
+  long straining_ = 0;           // steps at stall_torque or above, in a row
+  long escaping_ = 0;            // steps of backing off left
+  bool escape_left_ = false;     // the side it turns to while backing off
 };
 
 }  // namespace swarmsim::behaviours

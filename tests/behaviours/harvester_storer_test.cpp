@@ -455,6 +455,31 @@ TEST_F(HarvesterStorerTest, EchoBelowTheThresholdIsNoObstacle) {
   EXPECT_FALSE(c.status().perceives_obstacle);
 }
 
+// A harvester whose motors strain at stall_torque for stall_steps backs off,
+// turning, for escape_steps, then heads on; below the torque, or with the
+// escape off (the default), it keeps driving.
+TEST_F(HarvesterStorerTest, AStalledRobotBacksOffAndTriesAgain) {
+  HarvesterStorerParams p;
+  p.stall_torque = 0.045;
+  p.stall_steps = 5;
+  p.escape_steps = 3;
+  auto& c = make(p);
+  const Senses stuck = Senses().lightAt(kPi).wheelTorque(0.05);
+  for (int i = 0; i < 4; ++i) EXPECT_GT(step(c, stuck).left_wheel_speed, 0) << i;
+  for (int i = 0; i < 3; ++i) {
+    const Commands out = step(c, stuck);
+    EXPECT_LT(out.left_wheel_speed, 0) << i;
+    EXPECT_LT(out.right_wheel_speed, 0) << i;
+    EXPECT_NE(out.left_wheel_speed, out.right_wheel_speed) << "it turns";
+  }
+  EXPECT_GT(step(c, stuck).left_wheel_speed, 0) << "and drives on";
+  auto& climbing = make(p);
+  for (int i = 0; i < 20; ++i)
+    EXPECT_GT(step(climbing, Senses().lightAt(kPi).wheelTorque(0.04)).left_wheel_speed, 0);
+  auto& off = make();
+  for (int i = 0; i < 50; ++i) EXPECT_GT(step(off, stuck).left_wheel_speed, 0);
+}
+
 TEST_F(HarvesterStorerTest, SameSeedSameCommands) {
   const Senses crowded = Senses().on(kExchange).lightAt(kPi).obstacleAt(0, 0.7);
   auto run = [&] {
@@ -479,7 +504,7 @@ TEST(HarvesterStorerRegistration, RegisteredWithItsParameters) {
                        "theta_min", "theta_max_reinforced", "response_steps", "floor_level", "exchange_level", "nest_level", "source_level", "assemble_for", "pair_speed", "search_speed",
                        "approach_speed", "creep_speed", "grip_proximity", "contact_proximity",
                        "seed_patience", "seed_wait", "grip_steps", "follow_speed", "follow_force",
-                       "still_force", "hole_threshold"}));
+                       "still_force", "hole_threshold", "stall_torque", "stall_steps", "escape_steps"}));
   EXPECT_TRUE(type->check({{"strategy", "non_partitioned"}, {"speed", "0.05"}}).empty());
   EXPECT_TRUE(type->check({{"switching", "sigmoid"}, {"a", "30"}, {"c", "10"}, {"onset", "ratio"}})
                   .empty());

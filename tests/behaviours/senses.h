@@ -2,6 +2,7 @@
 // Hand-built sensor readings to drive a controller step by step.
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "control/controller.h"
@@ -17,6 +18,7 @@ struct Senses {
   std::vector<GroundReading> ground;
   std::vector<CameraBlob> camera;
   bool carrying = false;
+  std::optional<ForceReading> forces;
 
   // 16 clear proximity sensors, 8 dark light sensors, 4 ground sensors on floor.
   Senses() : ground(4, GroundReading{1.0}) {
@@ -43,6 +45,11 @@ struct Senses {
     camera.push_back({colour, bearing, distance});
     return *this;
   }
+  // Both wheel motors apply `torque` (N m).
+  Senses& wheelTorque(double torque) {
+    forces = ForceReading{torque, torque};
+    return *this;
+  }
   Senses& holding(bool prey) {
     carrying = prey;
     return *this;
@@ -54,6 +61,7 @@ struct Senses {
     r.ground = ground;
     r.camera = camera;
     r.carrying_prey = carrying;
+    r.forces = forces;
     return r;
   }
 };
