@@ -596,6 +596,7 @@ struct World::Impl {
         ++i;
       }
     }
+    if (grips.empty()) return;  // no held rings either: spare the scan of every body
     for (Body& held : bodies) {
       if (!held.held_ring) continue;
       const btJointFeedback& f = held.held_ring->feedback;
