@@ -50,11 +50,18 @@ class HarvesterStorerTest : public ::testing::Test {
     step(*controller_, Senses().on(kFloor).lightAt(0).holding(true));
     return step(*controller_, Senses().on(kExchange).lightAt(0).holding(true));
   }
+  // Arrives with prey and offers until the switching rule makes it a storer
+  // or `limit` steps have passed; returns the steps it waited (from 1).
+  long offerUntilSwitch(long limit) {
+    arriveWithPrey();
+    long waited = 1;
+    for (; waited < limit && subtask() == "harvest"; ++waited)
+      step(*controller_, Senses().on(kExchange).lightAt(0).holding(true));
+    return waited;
+  }
   // Offers until the switching rule turns it into a (loaded) storer.
   void waitUntilStorer() {
-    arriveWithPrey();
-    for (long waited = 1; waited <= theta_max_ && subtask() == "harvest"; ++waited)
-      step(*controller_, Senses().on(kExchange).lightAt(0).holding(true));
+    offerUntilSwitch(theta_max_ + 1);
     EXPECT_EQ(subtask(), "store");
   }
   // A storer that delivered its prey and came back to the exchange zone: t_w = 1.
@@ -341,13 +348,7 @@ TEST_F(HarvesterStorerTest, ReinforcedRuleForgetsEveryStepNotOnlyWhileWaiting) {
     p.phi = phi;
     p.theta_max_reinforced = 1000;
     make(p);
-    arriveWithPrey();
-    long waited = 1;
-    while (waited < 300 && subtask() == "harvest") {
-      step(*controller_, Senses().on(kExchange).lightAt(0).holding(true));
-      ++waited;
-    }
-    return waited;
+    return offerUntilSwitch(300);
   };
   EXPECT_LT(wait(0), 300) << "theta = 1 switches";
   EXPECT_EQ(wait(100), 300);
@@ -365,9 +366,7 @@ TEST_F(HarvesterStorerTest, SuccessLearningCountsItsOwnDelivery) {
     p.phi_success = 0;
     p.theta_min = 0;
     make(p);
-    arriveWithPrey();
-    for (int i = 0; i < 1000 && subtask() == "harvest"; ++i)
-      step(*controller_, Senses().on(kExchange).lightAt(0).holding(true));
+    offerUntilSwitch(1001);
     EXPECT_EQ(subtask(), "store");
     step(*controller_, Senses().on(kNest).lightAt(0).holding(true));
     step(*controller_, Senses().on(kNest).lightAt(kPi));  // dropped
@@ -393,13 +392,7 @@ TEST_F(HarvesterStorerTest, TimeStuckOnTheWayToTheSourceTiesItToHarvestingOnlyWi
     p.phi = 0.5;  // time learning: the store threshold rises to its ceiling in the minute
     make(p);
     for (int i = 0; i < stalled; ++i) step(*controller_, Senses().on(kFloor).lightAt(kPi));
-    arriveWithPrey();
-    long waited = 1;
-    while (waited < 2000 && subtask() == "harvest") {
-      step(*controller_, Senses().on(kExchange).lightAt(0).holding(true));
-      ++waited;
-    }
-    return waited;
+    return offerUntilSwitch(2000);
   };
   EXPECT_GT(offeringSteps("time", 300), offeringSteps("time", 0));
   EXPECT_EQ(offeringSteps("success", 300), offeringSteps("success", 0));
