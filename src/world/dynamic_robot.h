@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "world/joint_feedback.h"
 #include "world/world.h"
 
 namespace swarmsim::world {
@@ -71,7 +72,7 @@ class DynamicWheeledRobot {
   struct Side {
     std::unique_ptr<btRigidBody> wheel;
     std::unique_ptr<Axle> hinge;
-    btJointFeedback feedback;
+    JointFeedback feedback;
     double target = 0;         // rim speed (m/s), + forwards
     double budget = 0;         // N m s the motor can give in this sub-step
     double torque_sum = 0;     // N m s, over this control step

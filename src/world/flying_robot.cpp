@@ -146,6 +146,7 @@ void FlyingRobot::attach() {
   magnet_joint_->setLinearUpperLimit(btVector3(0, 0, 0));
   magnet_joint_->setAngularLowerLimit(btVector3(0, 0, 0));
   magnet_joint_->setAngularUpperLimit(btVector3(0, 0, 0));
+  magnet_feedback_ = JointFeedback();  // none of the last attachment's
   magnet_joint_->setJointFeedback(&magnet_feedback_);
   world_.addConstraint(magnet_joint_.get());
 }

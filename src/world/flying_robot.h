@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 
+#include "world/joint_feedback.h"
 #include "world/rigid_robot.h"
 
 namespace swarmsim::world {
@@ -48,7 +49,7 @@ class FlyingRobot final : public RigidRobot {
   bool magnet_on_ = false;
   bool may_attach_ = false;  // off after a pull-off, until the magnet leaves the ceiling
   std::unique_ptr<btGeneric6DofSpring2Constraint> magnet_joint_;
-  btJointFeedback magnet_feedback_;
+  JointFeedback magnet_feedback_;
 };
 
 }  // namespace swarmsim::world

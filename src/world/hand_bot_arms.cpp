@@ -179,6 +179,7 @@ btRigidBody* HandBotArms::touching(const Hand& hand) const {
 void HandBotArms::grip(Hand& hand, btRigidBody& other) {
   const btTransform in_other = other.getWorldTransform().inverse() * hand.body->getWorldTransform();
   hand.hold = joint(*hand.body, other, btTransform::getIdentity(), in_other);
+  hand.hold_feedback = JointFeedback();  // none of the last hold's
   hand.hold->setJointFeedback(&hand.hold_feedback);
   world_.addConstraint(hand.hold.get(), true);
   // The contacts the two had would keep pushing them apart against the hold.

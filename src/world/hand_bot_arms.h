@@ -10,6 +10,7 @@
 #include <array>
 #include <memory>
 
+#include "world/joint_feedback.h"
 #include "world/world.h"
 
 namespace swarmsim::world {
@@ -42,9 +43,9 @@ class HandBotArms {
     btBoxShape shape;
     std::unique_ptr<btRigidBody> body;
     std::unique_ptr<btGeneric6DofSpring2Constraint> arm;  // nose (A) to hand (B)
-    btJointFeedback arm_feedback;
+    JointFeedback arm_feedback;
     std::unique_ptr<btGeneric6DofSpring2Constraint> hold;  // hand (A) to what the claw holds (B)
-    btJointFeedback hold_feedback;
+    JointFeedback hold_feedback;
     bool claw_closed = false, closing = false, broke = false;
     double force_sum = 0, torque_sum = 0, hold_force_sum = 0;  // N s, N m s, N s over the control step
     double force = 0, torque = 0;          // N, N m of the last control step
@@ -62,7 +63,7 @@ class HandBotArms {
   btBoxShape nose_shape_;
   std::unique_ptr<btRigidBody> nose_;
   std::unique_ptr<btGeneric6DofSpring2Constraint> nose_joint_;  // chassis (A) to nose (B)
-  btJointFeedback nose_feedback_;
+  JointFeedback nose_feedback_;
   std::array<Hand, 2> hands_;
   double nose_torque_sum_ = 0, time_sum_ = 0, nose_torque_ = 0;
 };

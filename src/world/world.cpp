@@ -187,7 +187,7 @@ bool pokesThrough(const Vec2& rim_point, const Wall& w, double depth_limit) {
 struct HeldRing {
   std::unique_ptr<btRigidBody> turret;
   std::unique_ptr<btGeneric6DofSpring2Constraint> hinge;  // chassis (A) to turret (B)
-  btJointFeedback feedback;
+  JointFeedback feedback;
   double base_angle;  // the body's turret angle when the ring was first gripped
   int grips = 0;      // grippers that hold it
 };
@@ -271,7 +271,7 @@ struct World::Impl {
     BodyId gripper, held;
     double base_angle;  // turret angle when it closed
     std::unique_ptr<btGeneric6DofSpring2Constraint> joint;
-    std::unique_ptr<btJointFeedback> feedback;
+    std::unique_ptr<JointFeedback> feedback;
   };
   std::vector<Grip> grips;
 
@@ -782,7 +782,7 @@ struct World::Impl {
     if (lift > 0) frame_b.getOrigin() -= btVector3(0, 0, lift);
     Grip g{id, other, b.turret_angle,
            std::make_unique<btGeneric6DofSpring2Constraint>(b.dynamic->chassis(), turret, frame_a, frame_b),
-           std::make_unique<btJointFeedback>()};
+           std::make_unique<JointFeedback>()};
     g.joint->setLinearLowerLimit(btVector3(0, 0, 0));
     g.joint->setLinearUpperLimit(btVector3(0, 0, 0));
     g.joint->setJointFeedback(g.feedback.get());
