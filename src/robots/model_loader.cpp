@@ -17,12 +17,14 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <tuple>
+#include <type_traits>
 
 namespace swarmsim::robots {
 namespace {
@@ -402,9 +404,12 @@ class Loader {
                std::vector<DeviceDeclaration>& out) {
     const std::string path = "swarmsim/" + e.ValueStr() + "[" + std::to_string(out.size()) + "]";
     DeviceDeclaration& device = out.emplace_back(DeviceDeclaration{{}, {}, at(e, path)});
+    constexpr bool kSensor = std::is_same_v<Registry, SensorRegistry>;
     for (const auto* a = e.FirstAttribute(); a; a = a->Next()) {
       if (a->NameTStr() == "type")
         device.type = a->ValueStr();
+      else if (kSensor && a->NameTStr() == "noise")
+        device.noise = sensorNoise(device, a->ValueStr());
       else
         device.params.push_back(ParamEntry{a->NameTStr(), a->ValueStr()});
     }
@@ -418,6 +423,15 @@ class Loader {
     for (const auto& problem : type->check(device.params))
       error(attribute(device, device.params[problem.entry].key),
             device.type + ": " + problem.message);
+  }
+
+  // A sensor's own noise: a share in [0, 1]; NaN when malformed (reported).
+  double sensorNoise(const DeviceDeclaration& device, const std::string& text) {
+    const std::optional<double> noise = parseNumber(text);
+    if (noise && *noise >= 0 && *noise <= 1) return *noise;
+    error(attribute(device, "noise"),
+          "noise: '" + text + "' is not a relative noise in [0, 1] (0.01 is +/-1 %)");
+    return std::numeric_limits<double>::quiet_NaN();
   }
 
   // --- urdfdom and the model ---
@@ -517,6 +531,7 @@ class Loader {
     requireBody(kClimbingDevices, "rope_launcher", "a climbing body");
     needsActuator("ceiling_magnet", "ceiling_magnet");
     needsActuator("arm_encoders", "arms");
+    needsActuator("arm_camera", "arms");
     if (!oneLocomotion()) return;
     deriveFlight();
     deriveClimbing(footprint);

@@ -4,6 +4,7 @@
 // in the file's <swarmsim> extension block. Parsed once, immutable, shared by
 // every run and every robot of that model.
 #include <Eigen/Geometry>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,8 +80,11 @@ struct Joint {
 // <sensor type="proximity_ring" count="24" range="0.15" height="0.06"/>.
 struct DeviceDeclaration {
   std::string type;
-  std::vector<ParamEntry> params;  // the element's attributes except "type"
+  std::vector<ParamEntry> params;  // the element's attributes except "type" (and "noise")
   SourceLocation where;
+  // A sensor's own relative noise (its "noise" attribute), in place of the
+  // scenario's sensor_noise; NaN: the scenario's.
+  double noise = std::numeric_limits<double>::quiet_NaN();
 };
 
 // A link that the world moves as a body of its own (world::World::movingLink).

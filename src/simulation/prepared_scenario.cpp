@@ -25,6 +25,7 @@ Result<std::shared_ptr<const RobotHardware>> buildHardware(const std::string& fi
   hardware->model = std::make_shared<const robots::RobotModel>(std::move(model.value()));
   for (const auto& d : hardware->model->sensors) {
     hardware->sensors.push_back(devices.sensors.find(d.type)->create(d.params));
+    hardware->sensor_noise.push_back(d.noise);
     hardware->sensing_reach = std::max(hardware->sensing_reach, hardware->sensors.back()->bodyReach());
   }
   hardware->sensing_reach += hardware->model->body.radius;

@@ -19,6 +19,7 @@ namespace swarmsim::simulation {
 struct RobotHardware {
   std::shared_ptr<const robots::RobotModel> model;
   std::vector<std::unique_ptr<robots::Sensor>> sensors;
+  std::vector<double> sensor_noise;  // each sensor's own; NaN: the scenario's
   std::vector<std::unique_ptr<robots::Actuator>> actuators;
   double sensing_reach = 0;  // m from the centre: radius + the longest body reach
 };

@@ -137,9 +137,14 @@ void Simulation::sense() {
     nearby.clear();
     world_.bodiesNear({pose.x, pose.y}, robot.group->hardware->sensing_reach, robot.body, nearby);
     const world::Vec2 heading(std::cos(pose.yaw), std::sin(pose.yaw));
-    const robots::SensingContext context{world_,  robot.body, pose,  heading, signals_,
-                                         nearby,  robot.sensor_noise, noise};
-    for (const auto& sensor : robot.group->hardware->sensors) sensor->read(context, robot.buffers);
+    const RobotHardware& hardware = *robot.group->hardware;
+    for (std::size_t k = 0; k < hardware.sensors.size(); ++k) {
+      const double own = hardware.sensor_noise[k];
+      const robots::SensingContext context{world_,  robot.body,         pose,
+                                           heading, signals_,           nearby,
+                                           robot.sensor_noise, std::isnan(own) ? noise : own};
+      hardware.sensors[k]->read(context, robot.buffers);
+    }
   }
 }
 
