@@ -220,8 +220,13 @@
   </joint>
 
   <swarmsim>
-    <sensor type="rope"/>
-    <sensor type="arm_encoders"/>
+    <!-- Encoders: far finer than the scenario's default noise. -->
+    <sensor type="rope" noise="0.002"/>
+    <sensor type="arm_encoders" noise="0.002"/>
+    <!-- Cameras in the nose and in each hand's palm. -->
+    <sensor type="arm_camera" mount="nose" range="1.5" field_of_view="1.0"/>
+    <sensor type="arm_camera" mount="left_hand" range="1" field_of_view="1.0"/>
+    <sensor type="arm_camera" mount="right_hand" range="1" field_of_view="1.0"/>
     <sensor type="proximity_ring" count="12" range="0.1" height="0.05"/>
     <!-- The base's rim is the ring foot-bots grip. -->
     <sensor type="grippable_ring" radius="0.15" height="0.126" thickness="0.012"/>

@@ -1,18 +1,17 @@
 # A hand-bot climbs a shelf and brings an object down (docs/controllers.md,
 # handbot_climb). It stands 0.25 m from the shelf's front, facing it, under
 # a ferromagnetic ceiling: it launches its rope, winds itself up until its
-# hands are level with a cube on the board at 1 m, reaches with its left hand
-# until it touches the cube and grips it, winds up 3 cm, pushes off the
-# shelf's front post with its right hand so that the cube clears the board,
-# and pays the rope out with the right hand on the post. On the floor it
-# puts the cube down at the foot of the shelf.
+# nose camera sees a cube on the board at 1 m level with its hands, reaches
+# with its left hand until it touches the cube and grips it, winds up 3 cm,
+# pushes off the shelf's front post with its right hand so that the cube
+# clears the board, and pays the rope out with the right hand on the post.
+# On the floor it puts the cube down at the foot of the shelf.
 name: handbot_climb
 description: a hand-bot climbs a shelf on its rope to a board at 1 m, takes a cube and comes down with it
 parameters:
-  lift: 0.8                 # m: its bottom at the board, its hands level with the cube
+  lift: 1.2                 # m: the highest it would wind itself; its camera stops it at about 0.8
 seed: 1
 control_steps: 450          # 90 s at 0.2 s a step
-sensor_noise: 0.01
 physics:
   control_step: 0.2
 arena:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace swarmsim::behaviours {
 
@@ -29,6 +30,13 @@ constexpr double kReachStep = 0.005;
 constexpr double kShortestReach = 0.2;  // m, the hand-bot's arms drawn in
 constexpr double kLongestReach = 0.35;
 
+// The nose camera shows an object at or below `level` in its image.
+bool objectAtOrBelow(std::span<const ViewBlob> seen, double level) {
+  return std::any_of(seen.begin(), seen.end(), [&](const ViewBlob& blob) {
+    return blob.kind == SeenKind::object && blob.y <= level;
+  });
+}
+
 std::string_view name(Phase phase) {
   switch (phase) {
     case Phase::launch: return "launch";
@@ -50,7 +58,12 @@ std::string_view name(Phase phase) {
 ParamSchema<HandbotClimbParams> HandbotClimbParams::schema() {
   using P = HandbotClimbParams;
   ParamSchema<P> schema;
-  schema.number("lift", &P::lift, "its bottom above the floor at the board (m)", 0.05, 50)
+  schema.number("lift", &P::lift, "the highest it winds itself, its bottom above the floor (m)",
+                0.05, 50)
+      .number("sight_level", &P::sight_level,
+              "where the object shows in the nose camera's image when it stops climbing ([-1, 1], "
+              "+ up)",
+              -1, 1)
       .number("settle", &P::settle, "hanging still before it reaches (s)", 0, 60)
       .number("raise", &P::raise, "wound up with the object, off the board (m)", 0, 0.5)
       .number("push_reach", &P::push_reach, "the right hand's reach against the post (m)", 0.2, 1)
@@ -98,6 +111,11 @@ void HandbotClimb::step(const Readings& in, Commands& out) {
       out.rope_length = length_;
       return enter(Phase::climb);
     case Phase::climb:
+      if (objectAtOrBelow(in.nose_camera, params_.sight_level)) {
+        length_ = rope.length;
+        out.rope_length = NAN;
+        return enter(Phase::settle);
+      }
       if (std::abs(rope.length - length_) > kWound * launch_length_) return;
       return enter(Phase::settle);
     case Phase::settle:

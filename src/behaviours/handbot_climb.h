@@ -1,10 +1,11 @@
 #pragma once
 // The hand-bot's climb (scenarios/robots/handbot_climb.yaml): it launches
-// its rope to the ceiling above the foot of a shelf, winds itself up to a
-// board, reaches with its left hand until it touches the object there and
-// grips it, pushes off the shelf's post with its right hand so that the
-// object clears the board, and keeps that contact while it pays the rope
-// out down to the floor, where it puts the object down (or keeps it).
+// its rope to the ceiling above the foot of a shelf and winds itself up
+// until its nose camera sees the object on a board level with its hands
+// (or to `lift`); it reaches with its left hand until it
+// touches the object and grips it, pushes off the post so that the object
+// clears the board, and keeps that contact while it pays the rope out down
+// to the floor, where it puts the object down (or keeps it).
 #include <array>
 #include <string_view>
 
@@ -15,7 +16,10 @@
 namespace swarmsim::behaviours {
 
 struct HandbotClimbParams {
-  double lift = 0.76;      // m: its bottom above the floor at the board
+  double lift = 0.76;      // m: the highest it winds itself, its bottom above the floor
+  // The object's image height (ViewBlob::y) in the nose camera at which it
+  // stops: a little below the axis, its hands level with it.
+  double sight_level = -0.05;
   double settle = 3;       // s hanging still before it reaches
   double raise = 0.03;     // m it winds up with the object, off the board
   double push_reach = 0.35;  // m, the right hand against the post

@@ -75,6 +75,17 @@ struct ImageBlob {
   // point below the horizon.
   double forward, left;
 };
+// What a hand-bot's nose or hand camera sees (a square pinhole image).
+struct ViewBlob {
+  SeenKind kind;
+  Colour colour;  // the robot's LEDs; the object's or the shelf's paint
+  // Position in the image, in [-1, 1] at the field of view's edges: x to
+  // the image's right, y to its top (the nose's or the hand's up).
+  double x, y;
+  // Its apparent width over the image's: a robot's body, an object's
+  // largest side, a shelf part's thickness. Grows as it comes closer.
+  double size;
+};
 // Where the camera's pan-and-tilt head points (rad): pan about the body's
 // vertical axis, counter-clockwise; tilt from straight down towards the pan
 // direction (at pan 0, + looks forwards).
@@ -183,6 +194,8 @@ struct Readings {
   std::span<const OverheadBlob> upward_camera;
   // The readings the scanner swept in the last control step (docs/sensors.md).
   std::span<const ScanReading> distance_scanner;
+  std::span<const ViewBlob> nose_camera;                 // hand-bot
+  std::array<std::span<const ViewBlob>, 2> hand_cameras;  // [0] left, [1] right
 };
 
 // What the flight controller (eye-bot) tracks; positions and headings in

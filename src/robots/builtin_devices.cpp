@@ -5,7 +5,8 @@ namespace swarmsim::robots {
 Readings ReadingBuffers::view(bool carrying_prey) const {
   return Readings{proximity, light, ground, camera, range_and_bearing, ground_proximity, gripper,
                   forces, gripped_by, carrying_prey, altimeter, optical_flow, battery, attached,
-                  rope, arms, downward_camera, camera_pan_tilt, upward_camera, distance_scanner};
+                  rope, arms, downward_camera, camera_pan_tilt, upward_camera, distance_scanner,
+                  nose_camera, {hand_cameras[0], hand_cameras[1]}};
 }
 
 DeviceRegistries builtinDevices() {
@@ -34,6 +35,7 @@ DeviceRegistries builtinDevices() {
     registerDownwardCamera(sensors, actuators);
     registerUpwardCamera(sensors);
     registerDistanceScanner(sensors);
+    registerArmCamera(sensors);
     return both;
   }();
   return {registries.first, registries.second};

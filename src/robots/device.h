@@ -3,6 +3,7 @@
 // world. Sensors turn world queries into Readings; actuators turn Commands
 // into world changes. Each type registers once (builtin_devices.cpp) and is
 // declared per robot model in its URDF.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <span>
@@ -48,6 +49,8 @@ struct ReadingBuffers {
   std::vector<ImageBlob> downward_camera;
   std::optional<PanTiltReading> camera_pan_tilt;
   std::vector<OverheadBlob> upward_camera;
+  std::vector<ViewBlob> nose_camera;
+  std::array<std::vector<ViewBlob>, 2> hand_cameras;
   std::vector<ScanReading> distance_scanner;
   std::vector<world::BodyId> nearby;  // see SensingContext::nearby
   std::vector<double> scratch_distances;
@@ -112,6 +115,14 @@ void forEachRobotInSight(const SensingContext& context, double range, Wanted&& w
     if (distance > range || !context.world.inLineOfSight(context.body, other)) continue;
     seen(other, distance, relativeAngle(context.heading, offset));
   }
+}
+
+// An RGB colour in [0, 1] (a scenario's paint) as a camera sees it.
+inline Colour paint(const world::Vec3& rgb) {
+  const auto channel = [](double c) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255));
+  };
+  return {channel(rgb.x()), channel(rgb.y()), channel(rgb.z())};
 }
 
 // The point `height` above a body's bottom centre, on its axis (world frame).
@@ -196,6 +207,7 @@ void registerArms(SensorRegistry& sensors, ActuatorRegistry& actuators);
 void registerDownwardCamera(SensorRegistry& sensors, ActuatorRegistry& actuators);
 void registerUpwardCamera(SensorRegistry& registry);
 void registerDistanceScanner(SensorRegistry& registry);
+void registerArmCamera(SensorRegistry& registry);
 
 // The body parts that the gripper and grippable_ring declarations describe,
 // from entries that passed their type's check (for the model loader).

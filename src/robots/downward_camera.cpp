@@ -44,13 +44,6 @@ class FishEye {
   world::Vec3 axis_, top_, right_;
 };
 
-Colour paint(const world::Vec3& rgb) {
-  const auto channel = [](double c) {
-    return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255));
-  };
-  return {channel(rgb.x()), channel(rgb.y()), channel(rgb.z())};
-}
-
 struct DownwardCameraParams {
   double range = 3.0;           // m over the ground, from the point under the camera
   double field_of_view = M_PI;  // rad, the image circle's full angle

@@ -290,7 +290,8 @@ INSTANTIATE_TEST_SUITE_P(
                                     .gripper = {},
                                     .flight = {},
                                     .climbing = {.present = true, .arms = {.present = true}}},
-                                   {"rope", "arm_encoders", "proximity_ring", "grippable_ring",
+                                   {"rope", "arm_encoders", "arm_camera", "arm_camera",
+                                    "arm_camera", "proximity_ring", "grippable_ring",
                                     "range_and_bearing"},
                                    {"rope_launcher", "fans", "arms", "led_ring", "range_and_bearing"},
                                    {{"proximity_ring.count", "12"},
@@ -592,6 +593,40 @@ TEST_F(InlineModel, UnknownDeviceTypeListsTheValidOnes) {
   EXPECT_EQ(error.where.line, 4);
   EXPECT_EQ(error.where.key_path, "swarmsim/sensor[0].type");
   EXPECT_EQ(error.message, "<sensor> unknown type 'sonar'; valid: proximity_ring, ground_sensors");
+}
+
+TEST_F(InlineModel, ASensorMayHaveItsOwnNoiseInPlaceOfTheScenarios) {
+  const auto model = load(wheeledRobot(R"(  <swarmsim>
+    <sensor type="proximity_ring" noise="0.002"/>
+    <sensor type="ground_sensors"/>
+    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+  </swarmsim>
+)"));
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  EXPECT_EQ(model->sensors[0].noise, 0.002);
+  EXPECT_TRUE(model->sensors[0].params.empty());
+  EXPECT_TRUE(std::isnan(model->sensors[1].noise));
+}
+
+TEST_F(InlineModel, ASensorsNoiseOutsideZeroToOneIsLocated) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <link name="base"/>
+  <swarmsim>
+    <sensor type="ground_sensors" noise="1.5"/>
+  </swarmsim>
+</robot>)"));
+  EXPECT_EQ(error.where.line, 4);
+  EXPECT_EQ(error.where.key_path, "swarmsim/sensor[0].noise");
+  EXPECT_EQ(error.message, "noise: '1.5' is not a relative noise in [0, 1] (0.01 is +/-1 %)");
+}
+
+TEST_F(InlineModel, AnActuatorHasNoNoise) {
+  const auto error = onlyError(load(wheeledRobot(R"(  <swarmsim>
+    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"
+              noise="0.1"/>
+  </swarmsim>
+)")));
+  EXPECT_EQ(error.where.key_path, "swarmsim/actuator[0].noise") << error.message;
 }
 
 TEST_F(InlineModel, BadAttributeValueIsLocatedAtItsElement) {

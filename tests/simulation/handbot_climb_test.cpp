@@ -1,6 +1,7 @@
 // scenarios/robots/handbot_climb.yaml as physical facts: the hand-bot winds
-// itself up its rope to the board at 1 m, takes the cube with its claw, and
-// the run ends with the cube on the floor at the foot of the shelf.
+// itself up its rope until its nose camera sees the cube on the board at
+// 1 m, takes the cube with its claw, and the run ends with the cube on the
+// floor at the foot of the shelf.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -34,7 +35,10 @@ TEST(HandbotClimb, TheCubeEndsOnTheFloorAtTheFootOfTheShelf) {
   }
   EXPECT_EQ(order, (std::vector<std::string>{"launch", "climb", "settle", "reach", "raise",
                                              "push_off", "descend", "put_down", "done"}));
-  EXPECT_GT(highest_robot, 0.75);           // up to the board
+  // Up to the board: its nose camera stopped it with its hands level with
+  // the cube, well short of the scenario's lift of 1.2 m.
+  EXPECT_GT(highest_robot, 0.75);
+  EXPECT_LT(highest_robot, 0.86);
   EXPECT_GT(highest_cube, 1.0 + 0.03 + 0.003);  // lifted off the board
   EXPECT_GT(cube_in_the_air, 20);                // carried down, 4 s and more
   const world::Vec3 at = w.obstaclePosition(cube);
