@@ -47,6 +47,7 @@ commands:
   report DIR         statistics and figures of a sweep folder
   model SCENARIO     the flow-balance prediction of a sequential-task scenario
   validate SCENARIO  check a scenario (and its models) without running it
+  graph SCENARIO     a scenario's task graph: its rank, and Graphviz DOT
   list               robot models, sensors, actuators and controllers
   help [COMMAND]     this text, or a command's
 
@@ -164,6 +165,15 @@ reports every error with file, line, column and key, and exits 2 if there is
 any; runs nothing.
 )";
 
+const std::string kGraphUsage = R"(usage: swarmsim graph SCENARIO [--param NAME=VALUE]...
+
+Prints the scenario's task dependency graph (its `tasks`, docs/tasks.md) as
+Graphviz DOT, led by comments giving the mission in the spec's notation, each
+composite task's definition, rank and constraints, and the graph's rank:
+  swarmsim graph SCENARIO | dot -Tpng -o tasks.png
+Exits 2 if the scenario has errors or declares no task graph.
+)";
+
 const std::string kListUsage = R"(usage: swarmsim list
 
 Lists robot models found in the model path, and every sensor, actuator and
@@ -205,6 +215,7 @@ const std::string& usageOf(const std::string& command) {
   if (command == "model") return kModelUsage;
   if (command == "validate") return kValidateUsage;
   if (command == "list") return kListUsage;
+  if (command == "graph") return kGraphUsage;
   return kUsage;
 }
 
@@ -264,10 +275,11 @@ Arguments parseArguments(int argc, char** argv) {
   if (a.command == "--version") return a;
   if (a.command != "run" && a.command != "render" && a.command != "sweep" &&
       a.command != "report" && a.command != "collect" && a.command != "model" &&
-      a.command != "validate" && a.command != "list")
+      a.command != "validate" && a.command != "list" && a.command != "graph")
     badUsage("unknown command '" + a.command + "'", kUsage);
   const std::string& usage = usageOf(a.command);
-  const bool takes_scenario = a.command == "run" || a.command == "validate" || a.command == "model";
+  const bool takes_scenario =
+      a.command == "run" || a.command == "validate" || a.command == "model" || a.command == "graph";
   const bool makes_media = a.command == "run" || a.command == "render";
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -620,15 +632,20 @@ int sweep(const Arguments& a) {
   return summary->failed > 0 ? kRunFailed : kOk;
 }
 
-int predict(const Arguments& a) {
+// The scenario with the command line's parameters; its errors are printed.
+std::optional<scenario::ScenarioDefinition> loadDefinition(const Arguments& a) {
   scenario::LoadOptions options;
   options.parameters = a.parameters;
   options.model_path = scenario::modelPathFromEnvironment();
-  const auto definition = scenario::loadScenario(a.scenario, options);
-  if (!definition) {
-    std::cerr << formatAll(definition.errors());
-    return kBadInput;
-  }
+  auto definition = scenario::loadScenario(a.scenario, options);
+  if (definition) return std::move(*definition);
+  std::cerr << formatAll(definition.errors());
+  return std::nullopt;
+}
+
+int predict(const Arguments& a) {
+  const auto definition = loadDefinition(a);
+  if (!definition) return kBadInput;
   const auto prediction = model::predict(*definition);
   if (!prediction) {
     std::cerr << formatAll(prediction.errors());
@@ -642,6 +659,17 @@ int predict(const Arguments& a) {
     }
   std::cout << (a.json ? model::predictionJson(*prediction, *definition)
                        : model::describe(*prediction, *definition));
+  return kOk;
+}
+
+int graph(const Arguments& a) {
+  const auto definition = loadDefinition(a);
+  if (!definition) return kBadInput;
+  if (definition->tasks.empty()) {
+    std::cerr << a.scenario << ": declares no task graph (a `tasks` mapping, docs/tasks.md)\n";
+    return kBadInput;
+  }
+  std::cout << tasks::dot(definition->tasks, definition->name);
   return kOk;
 }
 
@@ -750,5 +778,6 @@ int main(int argc, char** argv) {
   if (a.command == "collect") return collect(a);
   if (a.command == "model") return predict(a);
   if (a.command == "validate") return validate(a);
+  if (a.command == "graph") return graph(a);
   return list();
 }

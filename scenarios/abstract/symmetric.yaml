@@ -53,3 +53,7 @@ overlay:
 outputs:
   timeseries_every: 5
   interference_map: false
+
+# The task graph (docs/tasks.md): T = harvest (+) store, rank 1.
+tasks:
+  foraging: {sequence: [harvest, store]}

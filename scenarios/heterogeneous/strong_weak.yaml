@@ -79,3 +79,7 @@ outputs:
   timeseries_every: 5
   interference_map: false
   division_of_labour: true
+
+# The task graph (docs/tasks.md): T = harvest (+) store, rank 1.
+tasks:
+  foraging: {sequence: [harvest, store]}

@@ -44,3 +44,7 @@ outputs:
   interference_cell: 0.01
   # The first ten minutes at 20x: a 30 s video (swarmsim run --no-video skips it).
   video: {file: video.mp4, camera: top, width: 1280, height: 720, fps: 25, speed: 20, to: 600}
+
+# The task graph (docs/tasks.md): T = harvest (+) store, rank 1.
+tasks:
+  foraging: {sequence: [harvest, store]}

@@ -3,6 +3,9 @@
 // goes towards the light, the follower pulled along by its leader, and the
 // pair disbands on a floor zone. For trying assembly on terrain and for
 // its tests; the foraging experiments assemble inside harvester_storer.
+#include <array>
+#include <string_view>
+
 #include "behaviours/avoidance.h"
 #include "behaviours/self_assembly.h"
 #include "control/controller.h"
@@ -20,6 +23,7 @@ struct AssemblyPhototaxisParams {
 
 class AssemblyPhototaxis final : public Controller {
  public:
+  static constexpr std::array<std::string_view, 2> kSubtasks{"alone", "assembled"};
   AssemblyPhototaxis(const AssemblyPhototaxisParams& params, const ControllerContext& context);
   void step(const Readings& in, Commands& out) override;
   ControllerStatus status() const override;

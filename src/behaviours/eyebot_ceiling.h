@@ -26,6 +26,10 @@ class EyebotCeiling final : public Controller {
  public:
   static constexpr std::array<std::string_view, 4> kDevices{"flight", "optical_flow", "altimeter",
                                                             "ceiling_magnet"};
+  // Its flight plan's manoeuvres (flight.h), then how the plan ended.
+  static constexpr std::array<std::string_view, 8> kSubtasks{
+      "take_off", "go_to_point", "attach_to_ceiling", "hang_from_ceiling", "detach_from_ceiling",
+      "land", "done", "failed"};
   EyebotCeiling(const EyebotCeilingParams& params, const ControllerContext& context);
   // Its cruise under the ceiling; its goal inside the arena when the group
   // sets the robots' heading.

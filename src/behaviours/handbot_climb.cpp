@@ -37,22 +37,6 @@ bool objectAtOrBelow(std::span<const ViewBlob> seen, double level) {
   });
 }
 
-std::string_view name(Phase phase) {
-  switch (phase) {
-    case Phase::launch: return "launch";
-    case Phase::climb: return "climb";
-    case Phase::settle: return "settle";
-    case Phase::reach: return "reach";
-    case Phase::raise: return "raise";
-    case Phase::push_off: return "push_off";
-    case Phase::descend: return "descend";
-    case Phase::put_down: return "put_down";
-    case Phase::done: return "done";
-    case Phase::failed: return "failed";
-  }
-  return "done";
-}
-
 }  // namespace
 
 ParamSchema<HandbotClimbParams> HandbotClimbParams::schema() {
@@ -167,6 +151,8 @@ void HandbotClimb::step(const Readings& in, Commands& out) {
   }
 }
 
-ControllerStatus HandbotClimb::status() const { return {name(phase_)}; }
+ControllerStatus HandbotClimb::status() const {
+  return {kSubtasks[static_cast<std::size_t>(phase_)]};
+}
 
 }  // namespace swarmsim::behaviours

@@ -32,14 +32,16 @@ class HandbotClimb final : public Controller {
  public:
   static constexpr std::array<std::string_view, 4> kDevices{"rope_launcher", "rope", "arms",
                                                             "arm_encoders"};
+  enum class Phase { launch, climb, settle, reach, raise, push_off, descend, put_down, done, failed };
+  // Its phases, in Phase's order: the subtask it reports.
+  static constexpr std::array<std::string_view, 10> kSubtasks{
+      "launch", "climb", "settle", "reach", "raise", "push_off", "descend", "put_down", "done", "failed"};
   HandbotClimb(const HandbotClimbParams& params, const ControllerContext& context);
   // Its climb needs a ceiling high enough for the rope to lift it that far.
   static std::vector<MisfitParam> misfits(const HandbotClimbParams& params,
                                           const Surroundings& around);
   void step(const Readings& in, Commands& out) override;
   ControllerStatus status() const override;
-
-  enum class Phase { launch, climb, settle, reach, raise, push_off, descend, put_down, done, failed };
 
  private:
   void enter(Phase phase);

@@ -63,13 +63,7 @@ void HandbotCarrier::step(const Readings& in, Commands& out) {
 }
 
 ControllerStatus HandbotCarrier::status() const {
-  switch (phase_) {
-    case Phase::grip: return {"grip"};
-    case Phase::align: return {"align"};
-    case Phase::carry: return {"carry"};
-    case Phase::done: return {"done"};
-  }
-  return {"done"};
+  return {kSubtasks[static_cast<std::size_t>(phase_)]};
 }
 
 }  // namespace swarmsim::behaviours

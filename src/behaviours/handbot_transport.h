@@ -27,6 +27,8 @@ class HandbotCarrier final : public Controller {
  public:
   static constexpr std::array<std::string_view, 3> kDevices{"gripper", "differential_drive",
                                                             "light_ring"};
+  // Its phases, in order.
+  static constexpr std::array<std::string_view, 4> kSubtasks{"grip", "align", "carry", "done"};
   HandbotCarrier(const HandbotCarrierParams& params, const ControllerContext& context);
   void step(const Readings& in, Commands& out) override;
   ControllerStatus status() const override;
@@ -46,9 +48,10 @@ class HandbotCarrier final : public Controller {
 class Idle final : public Controller {
  public:
   struct Params {};
+  static constexpr std::array<std::string_view, 1> kSubtasks{"idle"};
   Idle(const Params&, const ControllerContext&) {}
   void step(const Readings&, Commands&) override {}
-  ControllerStatus status() const override { return {"idle"}; }
+  ControllerStatus status() const override { return {kSubtasks[0]}; }
 };
 
 }  // namespace swarmsim::behaviours

@@ -3,6 +3,7 @@
 // experiments (docs/controllers.md): harvesters fetch prey from the source
 // and hand it over in the exchange zone, storers take it from there to the
 // nest, and a switching rule moves a waiting robot to the other subtask.
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -89,6 +90,7 @@ inline constexpr std::string_view kStore = "store";
 
 class HarvesterStorer final : public Controller {
  public:
+  static constexpr std::array<std::string_view, 2> kSubtasks{kHarvest, kStore};
   HarvesterStorer(const HarvesterStorerParams& params, const ControllerContext& context);
   // New parameters during a run (a scenario event); the robot keeps its
   // state, load and learnt waits.

@@ -24,6 +24,10 @@ class Registry {
     // Sensor and actuator types the robot's model must declare (a
     // controller's T::kDevices), checked when a scenario is prepared.
     std::vector<std::string> devices;
+    // The atomic subtasks a controller reports (its T::kSubtasks,
+    // ControllerStatus::subtask): the roles a scenario's task graph can
+    // name.
+    std::vector<std::string> subtasks;
     // Parameters that do not fit where the robots will work (a
     // controller's static T::misfits(const P&, const Surroundings&)),
     // checked when a scenario is prepared; empty when T has none.
@@ -53,6 +57,8 @@ class Registry {
       };
     std::vector<std::string> devices;
     if constexpr (requires { T::kDevices; }) devices.assign(T::kDevices.begin(), T::kDevices.end());
+    std::vector<std::string> subtasks;
+    if constexpr (requires { T::kSubtasks; }) subtasks.assign(T::kSubtasks.begin(), T::kSubtasks.end());
     std::function<std::vector<MisfitParam>(const std::vector<ParamEntry>&, const Surroundings&)> misfits;
     if constexpr (requires(const P& p, const Surroundings& s) { T::misfits(p, s); })
       misfits = [shared](const std::vector<ParamEntry>& entries, const Surroundings& around) {
@@ -61,7 +67,8 @@ class Registry {
         return T::misfits(p, around);
       };
     types_.push_back(Type{
-        std::move(name), std::move(description), shared->info(), std::move(devices), std::move(misfits),
+        std::move(name), std::move(description), shared->info(), std::move(devices),
+        std::move(subtasks), std::move(misfits),
         [shared](const std::vector<ParamEntry>& entries) {
           P p{};
           return shared->apply(entries, p);

@@ -10,6 +10,7 @@
 
 #include "common/diagnostic.h"
 #include "control/params.h"
+#include "tasks/task_graph.h"
 #include "world/world.h"
 #include "world/world_definition.h"
 
@@ -134,6 +135,7 @@ struct ScenarioDefinition {
   world::WorldDefinition world;
   std::vector<RobotGroupDefinition> groups;
   std::vector<EventDefinition> events;  // in the order they fire
+  tasks::TaskGraph tasks;  // empty when the scenario declares none
   OutputsDefinition outputs;
   std::vector<CameraDefinition> cameras;  // named in the file; built-in ones are not listed
   std::vector<OverlayCounter> overlay;  // default: each subtask, then prey delivered

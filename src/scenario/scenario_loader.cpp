@@ -14,6 +14,7 @@
 #include "scenario/parameters.h"
 #include "scenario/regions.h"
 #include "scenario/shelf_reader.h"
+#include "scenario/task_reader.h"
 #include "scenario/terrain_reader.h"
 #include "scenario/yaml_reader.h"
 
@@ -598,6 +599,9 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
   readObstacles(r, doc["obstacles"], s.world, obstacle_names);
   readGroups(r, doc["robots"], context, s.groups);
   readEvents(r, doc["events"], context, s);
+  const bool sound = !r.failed();
+  readTasks(r, doc["tasks"], s.tasks);
+  if (sound && !r.failed() && !s.tasks.empty()) checkRoles(r, s.tasks, s.groups, context.controllers);
   if (doc["tier"].present()) s.tier_where = r.where(doc["tier"]);
   r.choice(doc["tier"], s.tier, {{"physics", Tier::physics}, {"abstract", Tier::abstract}});
   checkRobotsForBodies(r, doc, s,
@@ -637,7 +641,7 @@ Result<ScenarioDefinition> load(const std::string& text, const std::string& file
   if (r.failed()) return r.diagnostics();
   r.map(doc,
         {"name", "description", "parameters", "seed", "control_steps", "sensor_noise", "physics",
-         "prey", "tier", "arena", "zones", "lights", "terrain", "shelves", "obstacles", "ceiling",
+         "prey", "tier", "arena", "zones", "lights", "terrain", "shelves", "obstacles", "ceiling", "tasks",
          "robots", "events", "cameras", "overlay", "outputs"},
         {"name", "arena", "robots"});
   readScenario(r, doc, options, s);

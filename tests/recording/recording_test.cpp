@@ -68,7 +68,7 @@ Scene fullScene() {
                      false};
   VisualPart dome{VisualPart::Kind::sphere,       {0.1f, 0.1f, 0.1f},    0,    {0, 0, 0.1f},
                   Eigen::Quaternionf::Identity(), {0.5f, 0.5f, 0.5f, 1}, false};
-  s.kinds = {{"sbot", {body, ring, gripper}, 0.06f, 0.1f}, {"footbot", {dome}, 0.058f, 0.15f}};
+  s.kinds = {{"sbot", {body, ring, gripper}, 0.06f, 0.1f, {}}, {"footbot", {dome}, 0.058f, 0.15f, {}}};
   s.robots = {{0, "harvesters"}, {0, "harvesters"}, {1, "storers"}, {1, ""}};
 
   Camera top;

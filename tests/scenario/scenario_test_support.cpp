@@ -1,5 +1,8 @@
 #include "scenario/scenario_test_support.h"
 
+#include <array>
+#include <string_view>
+
 #include "control/controller.h"
 
 namespace swarmsim::scenario::testing {
@@ -13,6 +16,10 @@ struct WalkerParams {
 
 class Walker : public Controller {
  public:
+  // Every role the task graph tests name: the spec's examples'.
+  static constexpr std::array<std::string_view, 12> kSubtasks{
+      "harvest", "store",          "blue",        "red",    "collect_blue", "transport_blue",
+      "collect_red", "transport_red", "explore", "locate", "clear",        "transport"};
   Walker(const WalkerParams&, const ControllerContext&) {}
   void step(const Readings&, Commands&) override {}
   ControllerStatus status() const override { return {}; }

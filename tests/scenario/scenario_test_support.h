@@ -24,7 +24,10 @@ robots:
     controller: {name: walker}
 )";
 
-// "walker": theta_max (number, [0, 1000]) and strategy (partitioned | non_partitioned).
+// "walker": theta_max (number, [0, 1000]) and strategy (partitioned | non_partitioned);
+// it reports the subtasks of the spec's task graphs (harvest, store, blue,
+// red, collect_blue, transport_blue, collect_red, transport_red, explore,
+// locate, clear, transport).
 const ControllerRegistry& testControllers();
 LoadOptions testOptions();
 

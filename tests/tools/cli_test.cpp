@@ -39,6 +39,17 @@ TEST(Cli, BadCommandLinesAreRefusedWithUsage) {
   EXPECT_NE(help.output.find("--param NAME=VALUE"), std::string::npos);
 }
 
+TEST(Cli, GraphPrintsTheTaskGraphAsDotWithItsRank) {
+  const auto result = swarmsim("graph " + kNarrow);
+  EXPECT_EQ(result.status, 0) << result.output;
+  EXPECT_EQ(result.output.rfind("// task graph of narrow_nest: rank 1\n// harvest (+) store\n", 0), 0u)
+      << result.output;
+  EXPECT_NE(result.output.find("digraph tasks {"), std::string::npos) << result.output;
+  const auto none = swarmsim("graph " SWARMSIM_SOURCE_DIR "/scenarios/robots/eyebot_ceiling.yaml");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.output.find("declares no task graph"), std::string::npos) << none.output;
+}
+
 TEST(Cli, ListShowsModelsDevicesAndControllersWithParameters) {
   const auto result = swarmsim("list");
   EXPECT_EQ(result.status, 0);
