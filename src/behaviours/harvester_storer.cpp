@@ -214,7 +214,7 @@ bool HarvesterStorer::escapeStall(const Readings& in, const Drive& drive, Comman
 }
 
 ControllerStatus HarvesterStorer::status() const {
-  return {harvesting() ? kHarvest : kStore, perceives_obstacle_, waiting(), switching_over_};
+  return {harvesting() ? kHarvest : kStore, perceives_obstacle_, waiting(), switching_over_, finished_};
 }
 
 // --- Self-assembly: pairs travel where one robot alone would stick.
@@ -300,8 +300,13 @@ bool HarvesterStorer::harvesting() const {
 void HarvesterStorer::applySwitchingRule(State before) {
   // Units done, for rules that learn from success. The prey of a harvester
   // that switched reaches the nest as its own harvest too.
-  if (before == State::offering && state_ == State::fetching) switching_->unitDone(0);
+  finished_ = {};
+  if (before == State::offering && state_ == State::fetching) {
+    switching_->unitDone(0);
+    finished_ = kHarvest;
+  }
   if (before == State::delivering && state_ == State::returning) {
+    finished_ = kStore;
     switching_->unitDone(1);
     if (std::exchange(own_prey_, false)) switching_->unitDone(0);
   }
@@ -318,6 +323,7 @@ void HarvesterStorer::applySwitchingRule(State before) {
   if (!switching_->shouldSwitch(waited_, subtask)) return;
   switching_->waitEnded(waited_, subtask);
   own_prey_ = state_ == State::offering;
+  if (own_prey_) finished_ = kHarvest;  // its prey brought: now it stores it
   state_ = !harvesting()                ? State::fetching
            : state_ == State::offering ? State::delivering
                                        : State::returning;  // a follower whose leader waits

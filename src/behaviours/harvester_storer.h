@@ -162,6 +162,7 @@ class HarvesterStorer final : public Controller {
   std::optional<SelfAssembly> assembly_;  // when a subtask needs a pair
   bool pair_waits_ = false;    // a follower whose leader waits in the exchange zone
   bool switching_over_ = false;  // switched, not yet able to work (t_TSD)
+  std::string_view finished_;    // the subtask it finished a unit of this step
   long straining_ = 0;           // steps at stall_torque or above, in a row
   long escaping_ = 0;            // steps of backing off left
   bool escape_left_ = false;     // the side it turns to while backing off

@@ -19,6 +19,10 @@ struct ControllerStatus {
   bool perceives_obstacle = false;      // counts into T_int
   bool in_partition_manoeuvre = false;  // waiting to pass/receive prey or passing: T_part
   bool switching_over = false;          // switched, not yet able to work on it (finding a partner and gripping, letting go): t_TSD
+  // The subtask of which it finished a unit this step (prey handed on,
+  // prey delivered, an object put down), usually `subtask`; empty: none.
+  // Subtasks' throughputs and task graphs' ratios count these.
+  std::string_view finished;
 };
 
 // Given to a controller when it is created.

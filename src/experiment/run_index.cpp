@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "common/files.h"
@@ -106,6 +107,8 @@ const std::vector<std::string>& divisionOfLabourMetrics() {
   return names;
 }
 
+bool isTaskMetric(std::string_view name) { return name.starts_with("task_"); }
+
 std::string runFolder(const std::string& sweep_folder, const RunSpec& run) {
   return (fs::path(sweep_folder) / "runs" / run.id).string();
 }
@@ -153,6 +156,11 @@ Result<bool> writeIndex(const SweepDefinition& sweep, const std::vector<RunSpec>
     if (std::any_of(records.begin(), records.end(),
                     [&](const RunRecord& r) { return r.metrics.contains(m); }))
       metrics.push_back(m);
+  std::set<std::string> task_metrics;  // named after the scenario's subtasks and tasks
+  for (const RunRecord& r : records)
+    for (const auto& [name, value] : r.metrics)
+      if (isTaskMetric(name)) task_metrics.insert(name);
+  metrics.insert(metrics.end(), task_metrics.begin(), task_metrics.end());
   std::ostringstream csv;
   csv << "run,scenario";
   for (const auto& axis : sweep.grid) csv << "," << csvField("param_" + axis.parameter);

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/result.h"
@@ -50,5 +51,9 @@ const std::vector<std::string>& allocationMetrics();
 // The division-of-labour metrics (E3, E4; a scenario's
 // outputs.division_of_labour), indexed after those in the same way.
 const std::vector<std::string>& divisionOfLabourMetrics();
+// The metrics a task graph gives (task_rank, task_finished_SUBTASK, ...,
+// docs/outputs.md): named after the scenario's subtasks, indexed when some
+// run has them.
+bool isTaskMetric(std::string_view name);
 
 }  // namespace swarmsim::experiment

@@ -121,6 +121,7 @@ void AbstractSimulation::arrive(long id) {
       return;
     case State::delivering:  // drops it on the nest's edge
       metrics_.countPreyEvents(1, 0);
+      metrics_.countFinished(behaviours::kStore);
       return travel(id, State::returning, lane_.exchange_far);
     case State::returning:
       setState(agent, State::seeking);
@@ -147,10 +148,12 @@ void AbstractSimulation::switchSubtask(const Waiter& waiter, int subtask) {
   agent.rule->waitEnded(waiter.waited, subtask);
   agent.x = waiter.x;
   metrics_.robotWorksOn(waiter.agent, steps_, subtask == 0 ? behaviours::kStore : behaviours::kHarvest);
-  if (subtask == 0)
+  if (subtask == 0) {
+    metrics_.countFinished(behaviours::kHarvest);  // its prey brought: now it stores it
     travel(waiter.agent, State::delivering, lane_.nest_edge);  // a storer now, with its own prey
-  else
+  } else {
     travel(waiter.agent, State::fetching, lane_.source_edge);
+  }
 }
 
 void AbstractSimulation::handOver(const Pair& pair) {
@@ -160,6 +163,7 @@ void AbstractSimulation::handOver(const Pair& pair) {
     agent.x = w->x;
   }
   metrics_.countPreyEvents(0, 1);
+  metrics_.countFinished(behaviours::kHarvest);
   travel(pair.harvester.agent, State::fetching, lane_.source_edge);
   travel(pair.storer.agent, State::delivering, lane_.nest_edge);
 }

@@ -26,7 +26,11 @@ std::size_t Metrics::subtaskIndex(std::string_view name) {
   if (it != subtasks_.end()) return static_cast<std::size_t>(it - subtasks_.begin());
   subtasks_.emplace_back(name);
   current_.push_back(0);
-  for (auto& row : rows_) row.robots_per_subtask.push_back(0);
+  finished_.push_back(0);
+  for (auto& row : rows_) {
+    row.robots_per_subtask.push_back(0);
+    row.finished_per_subtask.push_back(0);
+  }
   return subtasks_.size() - 1;
 }
 
@@ -54,8 +58,11 @@ void Metrics::countRobots(std::string_view subtask, long robots, long waiting, l
   carrying_ += carrying;
 }
 
+void Metrics::countFinished(std::string_view subtask) { ++finished_[subtaskIndex(subtask)]; }
+
 void Metrics::endStep(long step, bool finished) {
-  if (step % timeseries_every_ == 0 || finished) rows_.push_back({step, current_, carrying_, delivered_});
+  if (step % timeseries_every_ == 0 || finished)
+    rows_.push_back({step, current_, finished_, carrying_, delivered_});
   std::fill(current_.begin(), current_.end(), 0);
   carrying_ = 0;
 }

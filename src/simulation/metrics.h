@@ -14,6 +14,7 @@ namespace swarmsim::simulation {
 struct TimeseriesRow {
   long step = 0;
   std::vector<long> robots_per_subtask;  // indexed like Metrics::subtasks()
+  std::vector<long> finished_per_subtask;  // units finished so far, likewise
   long carrying = 0;
   long delivered = 0;
 };
@@ -37,6 +38,8 @@ class Metrics {
   // `robots` robots at once, of which `waiting` in a partition manoeuvre and
   // `carrying` with prey (a tier without bodies: no interference).
   void countRobots(std::string_view subtask, long robots, long waiting, long carrying);
+  // A robot finished a unit of `subtask` (ControllerStatus::finished).
+  void countFinished(std::string_view subtask);
   void endStep(long step, bool finished);
   // Robots left, broke down or joined at `time` (s): convergence is measured
   // again from there.
@@ -74,6 +77,7 @@ class Metrics {
   bool keep_map_;
   std::vector<std::string> subtasks_;  // in order of first appearance
   std::vector<long> current_;          // robots per subtask, this step
+  std::vector<long> finished_;         // units per subtask, so far
   long carrying_ = 0;                  // this step
   std::vector<double> population_changes_;  // s
   std::vector<TimeseriesRow> rows_;

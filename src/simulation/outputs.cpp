@@ -22,6 +22,69 @@ namespace {
 std::string numberOrNull(const std::optional<double>& v) { return v ? jsonNumber(*v) : "null"; }
 std::string numberOrEmpty(const std::optional<double>& v) { return v ? jsonNumber(*v) : ""; }
 
+// Units finished of each subtask, as of timeseries row `row`, by name.
+tasks::FinishedUnits finishedAt(const Metrics& m, const TimeseriesRow& row) {
+  return [&m, &row](const std::string& name) {
+    const auto& names = m.subtasks();
+    const auto it = std::find(names.begin(), names.end(), name);
+    return it == names.end() ? 0.0
+                             : static_cast<double>(row.finished_per_subtask[static_cast<std::size_t>(it - names.begin())]);
+  };
+}
+
+// The task graph's ratio constraints, each on its parallel task.
+struct RatioConstraint {
+  std::size_t task;
+  const tasks::Constraint* ratio;
+};
+std::vector<RatioConstraint> ratioConstraints(const tasks::TaskGraph& graph) {
+  std::vector<RatioConstraint> out;
+  for (std::size_t t = 0; t < graph.tasks.size(); ++t)
+    for (const tasks::Constraint& c : graph.tasks[t].constraints) out.push_back({t, &c});
+  return out;
+}
+
+// metrics.json's task keys (docs/outputs.md, "Task graph"): per atomic
+// subtask its units finished, throughput and settled allocation; per ratio
+// its parts' shares and error at the end.
+std::string taskGraphJson(const SwarmRun& run) {
+  const tasks::TaskGraph& graph = run.scenario().definition.tasks;
+  const Metrics& m = run.metrics();
+  const auto& rows = m.timeseries();
+  if (graph.empty() || rows.empty()) return "";
+  std::ostringstream out;
+  out << "  \"task_rank\": " << graph.rank() << ",\n";
+  const tasks::FinishedUnits finished = finishedAt(m, rows.back());
+  const double hours = run.time() / 3600;
+  const auto& names = m.subtasks();
+  for (const std::string& subtask : graph.subtasks()) {
+    // Robots on it, averaged over the rows of the run's second half.
+    const auto it = std::find(names.begin(), names.end(), subtask);
+    double robots = 0;
+    long counted = 0;
+    for (const TimeseriesRow& row : rows)
+      if (2 * row.step >= rows.back().step) {
+        robots += it == names.end() ? 0.0 : static_cast<double>(row.robots_per_subtask[static_cast<std::size_t>(it - names.begin())]);
+        ++counted;
+      }
+    out << "  \"task_finished_" << subtask << "\": " << jsonNumber(finished(subtask)) << ",\n";
+    out << "  \"task_throughput_" << subtask << "\": "
+        << numberOrNull(hours > 0 ? std::optional<double>(finished(subtask) / hours) : std::nullopt) << ",\n";
+    out << "  \"task_allocation_" << subtask << "\": " << jsonNumber(robots / static_cast<double>(counted))
+        << ",\n";
+  }
+  for (const RatioConstraint& c : ratioConstraints(graph)) {
+    const tasks::Task& task = graph.tasks[c.task];
+    const tasks::RatioReading reading = tasks::readRatio(graph, c.task, *c.ratio, finished);
+    for (std::size_t k = 0; k < task.parts.size(); ++k)
+      out << "  \"task_share_" << graph.tasks[task.parts[k].task].name << "\": "
+          << numberOrNull(reading.shares.empty() ? std::nullopt : std::optional<double>(reading.shares[k]))
+          << ",\n";
+    out << "  \"task_ratio_error_" << task.name << "\": " << numberOrNull(reading.error) << ",\n";
+  }
+  return out.str();
+}
+
 // The split between harvesters and storers over the run, in scenarios whose
 // robots report those subtasks (docs/outputs.md, "Allocation").
 struct Allocation {
@@ -252,6 +315,7 @@ std::string metricsJson(const SwarmRun& run) {
     out << "],\n";
   }
   if (definition.outputs.division_of_labour) out << divisionOfLabourJson(run);
+  out << taskGraphJson(run);
   out << "  \"strategy_cost\": " << cost << "\n";
   out << "}\n";
   return out.str();
@@ -267,6 +331,13 @@ std::string timeseriesCsv(const SwarmRun& run) {
   for (const auto& name : m.subtasks()) out << ',' << name;
   out << ",carrying,delivered";
   if (a.reported) out << ",ratio,storer_share,gathered_share";
+  for (const auto& name : m.subtasks()) out << ",finished_" << name;
+  const tasks::TaskGraph& graph = run.scenario().definition.tasks;
+  const auto ratios = ratioConstraints(graph);
+  for (const RatioConstraint& c : ratios) {
+    for (const tasks::Part& part : graph.tasks[c.task].parts) out << ",share_" << graph.tasks[part.task].name;
+    out << ",ratio_error_" << graph.tasks[c.task].name;
+  }
   out << '\n';
   const auto& rows = m.timeseries();
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -278,6 +349,13 @@ std::string timeseriesCsv(const SwarmRun& run) {
       out << ',' << numberOrEmpty(model::storerHarvesterRatio(a.storers[i], a.harvesters[i])) << ','
           << numberOrEmpty(model::storerShare(a.storers[i], a.harvesters[i])) << ','
           << (final_delivered > 0 ? jsonNumber(static_cast<double>(row.delivered) / final_delivered) : "");
+    }
+    for (long units : row.finished_per_subtask) out << ',' << units;
+    for (const RatioConstraint& c : ratios) {
+      const tasks::RatioReading reading = tasks::readRatio(graph, c.task, *c.ratio, finishedAt(m, row));
+      for (std::size_t k = 0; k < graph.tasks[c.task].parts.size(); ++k)
+        out << ',' << (reading.shares.empty() ? "" : jsonNumber(reading.shares[k]));
+      out << ',' << numberOrEmpty(reading.error);
     }
     out << '\n';
   }

@@ -172,6 +172,7 @@ void Simulation::observe() {
     const ControllerStatus& status = robot.status;
     metrics_.countRobot(status.subtask, status.perceives_obstacle, status.in_partition_manoeuvre,
                         signals_[robot.body].carrying_prey, {robot.sensed_at.x, robot.sensed_at.y});
+    if (!status.finished.empty()) metrics_.countFinished(status.finished);
     // The status is of the step just done (steps_ - 1); grips as it left
     // them. Only dynamic bodies with a gripper or a ring can be in one.
     const world::BodySpec& body = robot.group->body;

@@ -1,6 +1,7 @@
 #include "tasks/task_graph.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <sstream>
@@ -100,6 +101,36 @@ std::string TaskGraph::expression() const {
     return nested && parts.size() > 1 ? "(" + joined + ")" : joined;
   };
   return empty() ? "" : write(global, false);
+}
+
+double delivered(const TaskGraph& graph, std::size_t task, const FinishedUnits& finished) {
+  const Task& t = graph.tasks[task];
+  if (t.kind == Kind::atomic) return finished(t.name);
+  if (t.kind == Kind::sequential) return delivered(graph, t.parts.back().task, finished);
+  double sum = 0;
+  for (const Part& part : t.parts) sum += delivered(graph, part.task, finished);
+  return sum;
+}
+
+RatioReading readRatio(const TaskGraph& graph, std::size_t task, const Constraint& ratio,
+                       const FinishedUnits& finished) {
+  const Task& t = graph.tasks[task];
+  std::vector<double> parts;
+  for (const Part& part : t.parts) parts.push_back(delivered(graph, part.task, finished));
+  double total = 0, weights = 0;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    total += parts[k];
+    weights += ratio.weights[k];
+  }
+  RatioReading reading;
+  if (total <= 0) return reading;
+  double error = 0;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    reading.shares.push_back(parts[k] / total);
+    error += std::abs(reading.shares.back() - ratio.weights[k] / weights);
+  }
+  reading.error = error / 2;
+  return reading;
 }
 
 Diagnostics validate(TaskGraph& graph) {

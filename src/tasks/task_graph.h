@@ -6,6 +6,8 @@
 // simulator only counts. No YAML or simulation here: the scenario reads a
 // graph, this checks its shape, measures it and draws it.
 #include <cstddef>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,25 @@ struct TaskGraph {
   // "(collect_blue (+) transport_blue) || (collect_red (+) transport_red)".
   std::string expression() const;
 };
+
+// Units of each atomic subtask finished so far, by name.
+using FinishedUnits = std::function<double(const std::string& subtask)>;
+
+// What a task has delivered: an atomic subtask its finished units, a
+// sequence what its last part delivered, a parallel task the sum of its
+// parts'.
+double delivered(const TaskGraph& graph, std::size_t task, const FinishedUnits& finished);
+
+// A ratio constraint against what was delivered: each part's share of the
+// task's deliveries and the error, half the sum of |share - target share|
+// (0: on target; 1: all of it the wrong part). None before anything is
+// delivered.
+struct RatioReading {
+  std::vector<double> shares;  // per part; empty before any delivery
+  std::optional<double> error;
+};
+RatioReading readRatio(const TaskGraph& graph, std::size_t task, const Constraint& ratio,
+                       const FinishedUnits& finished);
 
 // Checks what the composition itself guarantees nothing about, and fills
 // `global`: no cycle, exactly one global task, every task part of one task

@@ -3,6 +3,7 @@
 // graphs that are not well formed are located errors.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -145,6 +146,37 @@ TEST(TaskGraph, ATaskNeedsSequenceOrParallel) {
   EXPECT_TRUE(hasError(result, 11, 14, "tasks.foraging.parts", "unknown key"));
   const auto both = load(withTasks("  foraging: {sequence: [harvest, store], parallel: [blue, red]}\n"));
   EXPECT_FALSE(both.ok());
+}
+
+// What each part delivered: a sequence what its last subtask finished.
+TEST(TaskGraph, ARatioIsReadFromWhatEachLineDelivered) {
+  const auto s = loadValid(withTasks(R"(  blue_line: {sequence: [collect_blue, transport_blue]}
+  red_line: {sequence: [collect_red, transport_red]}
+  warehouse: {parallel: [blue_line, red_line], ratio: {blue_line: 2, red_line: 1}}
+)"));
+  const tasks::Task& warehouse = s.tasks.tasks[s.tasks.global];
+  const auto units = [](std::map<std::string, double> finished) {
+    return [finished](const std::string& name) {
+      const auto it = finished.find(name);
+      return it == finished.end() ? 0.0 : it->second;
+    };
+  };
+  // Collected but not yet transported counts for nothing.
+  const auto none = tasks::readRatio(s.tasks, s.tasks.global, warehouse.constraints[0],
+                                     units({{"collect_blue", 5}}));
+  EXPECT_TRUE(none.shares.empty());
+  EXPECT_FALSE(none.error);
+  const auto on_target = tasks::readRatio(s.tasks, s.tasks.global, warehouse.constraints[0],
+                                          units({{"collect_blue", 9}, {"transport_blue", 8},
+                                                 {"transport_red", 4}}));
+  ASSERT_EQ(on_target.shares.size(), 2u);
+  EXPECT_DOUBLE_EQ(on_target.shares[0], 2.0 / 3);
+  EXPECT_DOUBLE_EQ(*on_target.error, 0);
+  // All blue: a third of the deliveries should have been red.
+  const auto all_blue = tasks::readRatio(s.tasks, s.tasks.global, warehouse.constraints[0],
+                                         units({{"transport_blue", 6}}));
+  EXPECT_DOUBLE_EQ(*all_blue.error, 1.0 / 3);
+  EXPECT_DOUBLE_EQ(tasks::delivered(s.tasks, s.tasks.global, units({{"transport_blue", 6}, {"transport_red", 2}})), 8);
 }
 
 }  // namespace

@@ -95,7 +95,8 @@ TEST_P(BothArenas, RunsAnHourAndWritesTheSameResultsAsThePhysicsTier) {
   ASSERT_TRUE(physics);
   const std::string csv = timeseriesCsv(*run), physics_csv = timeseriesCsv(*physics);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), physics_csv.substr(0, physics_csv.find('\n')));
-  EXPECT_EQ(csv.rfind("step,time,harvest,store,carrying,delivered,ratio,storer_share,gathered_share\n", 0),
+  EXPECT_EQ(csv.rfind("step,time,harvest,store,carrying,delivered,ratio,storer_share,gathered_share,"
+                     "finished_harvest,finished_store\n", 0),
             0u)
       << csv.substr(0, 200);
   // timeseries_every: 5.

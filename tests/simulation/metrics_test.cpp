@@ -41,7 +41,7 @@ TEST(Metrics, JsonHasEveryRequiredKey) {
                           "\"robots\": 2", "\"seed\": 5", "\"scenario_hash\"",
                           "\"swarmsim_version\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
-  EXPECT_EQ(timeseriesCsv(*run).rfind("step,time,homing,carrying,delivered\n1,0.2", 0), 0u);
+  EXPECT_EQ(timeseriesCsv(*run).rfind("step,time,homing,carrying,delivered,finished_homing\n1,0.2", 0), 0u);
 }
 
 TEST(Prepare, DynamicRobotsRefuseLongPhysicsSubsteps) {

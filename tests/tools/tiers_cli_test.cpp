@@ -46,7 +46,8 @@ TEST(TiersCli, TheAbstractTierRunsTheE2ScenarioAndSaysSoInMetricsJson) {
   // No bodies, no interference map.
   EXPECT_FALSE(fs::exists(out / "interference_map.csv"));
   EXPECT_EQ(slurp(out / "timeseries.csv")
-                .rfind("step,time,harvest,store,carrying,delivered,ratio,storer_share,gathered_share\n", 0),
+                .rfind("step,time,harvest,store,carrying,delivered,ratio,storer_share,gathered_share,"
+                     "finished_harvest,finished_store\n", 0),
             0u);
   EXPECT_NE(slurp(out / "scenario.resolved.yaml").find("tier: abstract"), std::string::npos);
   fs::remove_all(out);
