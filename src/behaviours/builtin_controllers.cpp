@@ -5,6 +5,7 @@
 #include "behaviours/handbot_climb.h"
 #include "behaviours/handbot_transport.h"
 #include "behaviours/harvester_storer.h"
+#include "behaviours/ratio_forager.h"
 #include "control/controller.h"
 
 namespace swarmsim::behaviours {
@@ -18,6 +19,7 @@ const ControllerRegistry& builtinControllers() {
     r.add<EyebotCeiling, EyebotCeilingParams>("eyebot_ceiling", "eye-bot: take off, fly forward, hang from the ceiling, come down", EyebotCeilingParams::schema());
     r.add<HandbotClimb, HandbotClimbParams>("handbot_climb", "hand-bot: climb a shelf on its rope, take an object, bring it down", HandbotClimbParams::schema());
     r.add<HandbotCarrier, HandbotCarrierParams>("handbot_carrier", "foot-bot: grip a hand-bot's ring with others and carry it to the light", HandbotCarrierParams::schema());
+    r.add<RatioForager, RatioForagerParams>("ratio_forager", "E5: forage blue or red prey, switching to keep a target ratio of deliveries", RatioForagerParams::schema());
     r.add<Idle, Idle::Params>("idle", "commands nothing: a passenger, or an obstacle that stands", ParamSchema<Idle::Params>());
     return r;
   }();

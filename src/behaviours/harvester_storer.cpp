@@ -22,12 +22,6 @@ constexpr double kPartnerHalfWidth = 0.5;
 // A robot backing off a stall drives its inner wheel at this share of the outer.
 constexpr double kEscapeInner = 0.3;
 
-double towardLight(const std::optional<double>& light) { return light.value_or(0); }
-double awayFromLight(const std::optional<double>& light) {
-  return light ? wrapBearing(*light + kPi) : 0;
-}
-
-
 }  // namespace
 
 std::unique_ptr<SwitchingRule> makeSwitchingRule(const HarvesterStorerParams& p,

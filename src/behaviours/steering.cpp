@@ -14,6 +14,11 @@ double wrapBearing(double bearing) {
   return std::abs(bearing) <= kPi ? bearing : std::remainder(bearing, 2 * kPi);
 }
 
+double towardLight(const std::optional<double>& light) { return light.value_or(0); }
+double awayFromLight(const std::optional<double>& light) {
+  return light ? wrapBearing(*light + kPi) : 0;
+}
+
 std::optional<double> lightBearing(std::span<const LightReading> light) {
   double x = 0, y = 0;
   for (const LightReading& r : light) {

@@ -22,6 +22,11 @@ double wrapBearing(double bearing);
 // no sensor sees it.
 std::optional<double> lightBearing(std::span<const LightReading> light);
 
+// The bearing to head for the light, or away from it; straight on (0) when
+// no sensor sees it.
+double towardLight(const std::optional<double>& light);
+double awayFromLight(const std::optional<double>& light);
+
 // True when any proximity reading exceeds `threshold`.
 bool perceivesObstacle(std::span<const ProximityReading> proximity, double threshold);
 

@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <string_view>
 
 #include "control/colour.h"
 
@@ -183,6 +184,7 @@ struct Readings {
   std::optional<ForceReading> forces;
   std::optional<int> gripped_by;  // the grippable ring: how many grippers hold it
   bool carrying_prey = false;     // the prey holder's own sensor
+  std::string_view prey_type;     // the type of prey carried (its source's); empty: untyped or none
   std::optional<AltimeterReading> altimeter;
   std::optional<OpticalFlowReading> optical_flow;
   std::optional<double> battery;  // charge left, [0, 1]

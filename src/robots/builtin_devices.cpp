@@ -2,9 +2,9 @@
 
 namespace swarmsim::robots {
 
-Readings ReadingBuffers::view(bool carrying_prey) const {
+Readings ReadingBuffers::view(const Signals& own) const {
   return Readings{proximity, light, ground, camera, range_and_bearing, ground_proximity, gripper,
-                  forces, gripped_by, carrying_prey, altimeter, optical_flow, battery, attached,
+                  forces, gripped_by, own.carrying_prey, own.prey_type, altimeter, optical_flow, battery, attached,
                   rope, arms, downward_camera, camera_pan_tilt, upward_camera, distance_scanner,
                   nose_camera, {hand_cameras[0], hand_cameras[1]}};
 }

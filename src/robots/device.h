@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "control/random.h"
@@ -22,6 +23,7 @@ namespace swarmsim::robots {
 struct Signals {
   Colour leds = colours::off;
   bool carrying_prey = false;  // written by the simulation's prey handling
+  std::string_view prey_type;  // of the prey carried: its source's `prey` (the world's zones own it)
   PreyIntent prey_intent = PreyIntent::hold;  // read by the prey handling
   bool broadcasting = false;  // has a range-and-bearing emitter
   double emitter_height = 0;  // m, the emitter above the body's bottom
@@ -54,7 +56,8 @@ struct ReadingBuffers {
   std::vector<ScanReading> distance_scanner;
   std::vector<world::BodyId> nearby;  // see SensingContext::nearby
   std::vector<double> scratch_distances;
-  Readings view(bool carrying_prey) const;
+  // `own`: the robot's signals, for what the prey holder tells it.
+  Readings view(const Signals& own) const;
 };
 
 struct SensingContext {

@@ -67,7 +67,7 @@ void readArena(Reader& r, const Field& f, world::ArenaDefinition& arena) {
 void readZones(Reader& r, const Field& f, const world::Polygon& arena,
                std::vector<world::ZoneDefinition>& zones) {
   if (!r.list(f)) return;
-  static const Keys keys = concat({"name", "role", "ground", "colour"}, regionKeys());
+  static const Keys keys = concat({"name", "role", "ground", "colour", "prey"}, regionKeys());
   TakenNames taken;
   for (const auto& item : f.items()) {
     if (!r.map(item, keys, {"name", "ground"})) continue;
@@ -77,6 +77,9 @@ void readZones(Reader& r, const Field& f, const world::Polygon& arena,
              {{"source", world::ZoneRole::source}, {"exchange", world::ZoneRole::exchange},
               {"nest", world::ZoneRole::nest}, {"plain", world::ZoneRole::plain}});
     r.read(item["ground"], zone.ground, {0, 1});
+    if (r.read(item["prey"], zone.prey) && zone.role != world::ZoneRole::source)
+      r.error(item["prey"], "prey names the type of prey a source gives; zone '" + zone.name +
+                                "' is not a source");
     if (world::Vec3 colour; r.read(item["colour"], colour, {0, 1})) zone.colour = colour;
     if (auto area = readRegion(r, item, arena)) zone.area = *area;
     zones.push_back(std::move(zone));

@@ -2,16 +2,16 @@
 
 #include <algorithm>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace swarmsim::simulation {
 
 namespace {
 
-world::ZoneRole roleAt(const world::World& world, world::BodyId body) {
+const world::ZoneDefinition* zoneUnder(const world::World& world, world::BodyId body) {
   const world::Pose2 p = world.pose(body);
-  const auto* zone = world.zoneAt({p.x, p.y});
-  return zone ? zone->role : world::ZoneRole::plain;
+  return world.zoneAt({p.x, p.y});
 }
 
 double gap(const world::World& world, world::BodyId a, world::BodyId b) {
@@ -32,13 +32,16 @@ PreyEvents handlePrey(const world::World& world, std::span<robots::Signals> sign
   for (world::BodyId i = 0; i < n; ++i) {
     const auto intent = signals[i].prey_intent;
     if (intent == PreyIntent::hold) continue;
-    const auto role = roleAt(world, i);
+    const world::ZoneDefinition* zone = zoneUnder(world, i);
+    const auto role = zone ? zone->role : world::ZoneRole::plain;
     if (!was_carrying[i] && intent == PreyIntent::grab && role == world::ZoneRole::source) {
       signals[i].carrying_prey = true;
+      signals[i].prey_type = zone->prey;
       busy[i] = true;
       ++events.picked;
     } else if (was_carrying[i] && intent == PreyIntent::release && role == world::ZoneRole::nest) {
       signals[i].carrying_prey = false;
+      signals[i].prey_type = {};
       busy[i] = true;
       ++events.delivered;
     }
@@ -72,6 +75,7 @@ PreyEvents handlePrey(const world::World& world, std::span<robots::Signals> sign
     if (busy[o.giver] || busy[o.taker]) continue;
     signals[o.giver].carrying_prey = false;
     signals[o.taker].carrying_prey = true;
+    signals[o.taker].prey_type = std::exchange(signals[o.giver].prey_type, {});
     busy[o.giver] = busy[o.taker] = true;
     ++events.passed;
   }

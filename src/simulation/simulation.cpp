@@ -151,7 +151,7 @@ void Simulation::sense() {
 void Simulation::decide() {
   for (Robot& robot : robots_) {
     if (robot.presence != Presence::working) continue;
-    robot.controller->step(robot.buffers.view(signals_[robot.body].carrying_prey), robot.commands);
+    robot.controller->step(robot.buffers.view(signals_[robot.body]), robot.commands);
     robot.status = robot.controller->status();
   }
 }

@@ -19,6 +19,7 @@ struct ZoneDefinition {
   double ground = 0.5;  // grey level the ground sensors read, [0, 1]
   Polygon area;
   std::optional<Vec3> colour;  // RGB in [0, 1] for videos; none: the ground grey level
+  std::string prey;  // a source: the type of prey it gives (e.g. "blue"); empty: untyped
 };
 
 struct LightDefinition {

@@ -13,20 +13,25 @@ Zone read(ZoneRecogniser& zones, std::vector<double> greys) {
   return zones.update(ground);
 }
 
+// One sensor, so that each reading decides.
+Zone one(ZoneLevels levels, double grey) {
+  ZoneRecogniser zones(levels);
+  return read(zones, {grey});
+}
+
 TEST(ZoneLevels, NoisyReadingsFallToTheirOwnZone) {
-  const ZoneLevels levels;
   for (double noise : {0.9, 1.1}) {
-    EXPECT_EQ(levels.nearest(1.0 * noise), Zone::floor);
-    EXPECT_EQ(levels.nearest(0.5 * noise), Zone::exchange);
-    EXPECT_EQ(levels.nearest(0.25 * noise), Zone::nest);
+    EXPECT_EQ(one({}, 1.0 * noise), Zone::floor);
+    EXPECT_EQ(one({}, 0.5 * noise), Zone::exchange);
+    EXPECT_EQ(one({}, 0.25 * noise), Zone::nest);
   }
-  EXPECT_EQ(levels.nearest(0.0), Zone::source);
+  EXPECT_EQ(one({}, 0.0), Zone::source);
 }
 
 TEST(ZoneLevels, ConfiguredLevelsAreUsed) {
   const ZoneLevels levels{0.0, 0.3, 0.6, 1.0};
-  EXPECT_EQ(levels.nearest(0.95), Zone::source);
-  EXPECT_EQ(levels.nearest(0.05), Zone::floor);
+  EXPECT_EQ(one(levels, 0.95), Zone::source);
+  EXPECT_EQ(one(levels, 0.05), Zone::floor);
 }
 
 TEST(ZoneRecogniser, StartsOnFloorAndFollowsTheMajority) {

@@ -146,6 +146,17 @@ TEST(ScenarioErrors, ZoneNamesAreUnique) {
   EXPECT_TRUE(hasError(load(text), 12, 12, "zones[1].name", "already used by zones[0].name"));
 }
 
+TEST(ScenarioErrors, OnlyASourceGivesPreyOfAType) {
+  const auto text = kMinimal +
+                    "zones:\n"
+                    "  - {name: blue, role: source, prey: blue, ground: 0, stripe: [0, 1]}\n"
+                    "  - {name: nest, role: nest, prey: red, ground: 1, stripe: [1, 2]}\n";
+  EXPECT_TRUE(hasError(load(text), 12, 36, "zones[1].prey", "zone 'nest' is not a source"));
+  EXPECT_EQ(testing::loadValid(kMinimal + "zones:\n  - {name: blue, role: source, prey: blue, ground: 0, stripe: [0, 1]}\n")
+                .world.zones[0].prey,
+            "blue");
+}
+
 TEST(ScenarioErrors, MissingModelFileNamesThePathsTried) {
   EXPECT_TRUE(hasError(load(replaced(kMinimal, "tiny.urdf", "absent.urdf")), 6, 12,
                        "robots[0].model", "tried " SWARMSIM_TEST_DATA "/scenario/absent.urdf"));

@@ -10,7 +10,7 @@ using world::Polygon;
 struct Floor {
   world::World world;
   std::vector<robots::Signals> signals;
-  Floor() : world(definition()) {}
+  explicit Floor(const world::WorldDefinition& d = definition()) : world(d) {}
   static world::WorldDefinition definition() {
     world::WorldDefinition d;
     d.arena.outline = Polygon::rectangle({0, 0}, {3, 1});
@@ -40,6 +40,26 @@ TEST(PreyHandling, GrabbingOverTheSourcePicksUpAndReleasingOverTheNestDelivers) 
   EXPECT_TRUE(f.signals[picker].carrying_prey);
   EXPECT_FALSE(f.signals[deliverer].carrying_prey);
   EXPECT_TRUE(f.signals[holder].carrying_prey);
+}
+
+// A source's `prey` names the type its prey is; the type goes with the
+// prey from robot to robot and is gone once delivered.
+TEST(PreyHandling, PreyKeepsItsSourcesTypeUntilDelivered) {
+  world::WorldDefinition d = Floor::definition();
+  d.zones[0].prey = "blue";
+  Floor f(d);
+  const auto picker = f.add(0.2, 0.5, false, PreyIntent::grab);
+  const auto giver = f.add(1.5, 0.5, true, PreyIntent::release);
+  f.signals[giver].prey_type = "red";
+  const auto taker = f.add(1.5 + 0.116 + 0.01, 0.5, false, PreyIntent::grab);
+  const auto deliverer = f.add(2.8, 0.5, true, PreyIntent::release);
+  f.signals[deliverer].prey_type = "blue";
+  const PreyEvents e = f.handle();
+  EXPECT_EQ(e.picked + e.passed + e.delivered, 3);
+  EXPECT_EQ(f.signals[picker].prey_type, "blue");
+  EXPECT_EQ(f.signals[taker].prey_type, "red");
+  EXPECT_TRUE(f.signals[giver].prey_type.empty());
+  EXPECT_TRUE(f.signals[deliverer].prey_type.empty());
 }
 
 TEST(PreyHandling, TouchingRobotsThatAgreeHandOver) {

@@ -44,11 +44,13 @@ TEST_P(TaskMetrics, FinishedUnitsAreTheHandOversAndDeliveries) {
   const double delivered = number(m, "prey_delivered"), passed = number(m, "prey_passed");
   ASSERT_GT(delivered, 5);
   // Every delivery finishes a unit of store; every hand-over one of harvest,
-  // and so does a harvester that switched and stores its own prey.
-  EXPECT_EQ(number(m, "task_finished_store"), delivered);
-  EXPECT_GE(number(m, "task_finished_harvest"), passed);
+  // and so does a harvester that switched and stores its own prey. A robot
+  // reports its unit the step after; those of the last step are not counted.
+  EXPECT_LE(number(m, "task_finished_store"), delivered);
+  EXPECT_GE(number(m, "task_finished_store"), delivered - 10);
+  EXPECT_GE(number(m, "task_finished_harvest"), passed - 10);
   EXPECT_LE(number(m, "task_finished_harvest"), delivered + 10);  // at most one load a robot in hand
-  EXPECT_NEAR(number(m, "task_throughput_store"), delivered / (6000 * 0.2 / 3600), 1e-9);
+  EXPECT_NEAR(number(m, "task_throughput_store"), number(m, "task_finished_store") / (6000 * 0.2 / 3600), 1e-9);
   EXPECT_NEAR(number(m, "task_allocation_harvest") + number(m, "task_allocation_store"), 10, 1e-9);
   const std::string csv = timeseriesCsv(*run);
   EXPECT_NE(csv.substr(0, csv.find('\n')).find(",finished_harvest,finished_store"), std::string::npos);
