@@ -110,7 +110,7 @@ void readObstacles(Reader& r, const Field& f, world::WorldDefinition& world, Tak
     r.choice(item["shape"], obstacle.cylinder, {{"box", false}, {"cylinder", true}});
     const Keys size_keys = obstacle.cylinder ? Keys{"diameter", "height"} : Keys{"size"};
     if (!r.map(item,
-               concat({"name", "shape", "position", "on", "yaw", "mass", "friction", "colour"},
+               concat({"name", "shape", "position", "on", "yaw", "mass", "friction", "colour", "type"},
                       size_keys),
                concat({"position"}, size_keys)))
       continue;
@@ -138,6 +138,9 @@ void readObstacles(Reader& r, const Field& f, world::WorldDefinition& world, Tak
     r.read(item["mass"], obstacle.mass, Range::atLeast(0));
     r.read(item["friction"], obstacle.friction, Range::atLeast(0));
     if (world::Vec3 colour; r.read(item["colour"], colour, {0, 1})) obstacle.colour = colour;
+    if (r.read(item["type"], obstacle.type) && obstacle.mass == 0)
+      r.error(item["type"], "a type marks an object to be taken and stored; '" + obstacle.name +
+                                "' is fixed in place (mass 0)");
     world.obstacles.push_back(std::move(obstacle));
   }
 }

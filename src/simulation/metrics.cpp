@@ -60,9 +60,30 @@ void Metrics::countRobots(std::string_view subtask, long robots, long waiting, l
 
 void Metrics::countFinished(std::string_view subtask) { ++finished_[subtaskIndex(subtask)]; }
 
+void Metrics::addObject(std::string name, std::string type, const world::Vec3& at) {
+  if (std::find(object_types_.begin(), object_types_.end(), type) == object_types_.end())
+    object_types_.push_back(type);
+  objects_.push_back({std::move(name), std::move(type), at, at, at.z(), 0, false, std::nullopt});
+}
+
+void Metrics::objectAt(std::size_t object, const world::Vec3& at, bool stored, double time) {
+  ObjectTrack& track = objects_[object];
+  track.path += (at - track.now).norm();
+  track.now = at;
+  track.highest = std::max(track.highest, at.z());
+  track.stored = stored;
+  if (stored && !track.stored_at) track.stored_at = time;
+}
+
 void Metrics::endStep(long step, bool finished) {
-  if (step % timeseries_every_ == 0 || finished)
-    rows_.push_back({step, current_, finished_, carrying_, delivered_});
+  if (step % timeseries_every_ == 0 || finished) {
+    std::vector<long> stored(object_types_.size(), 0);
+    for (const ObjectTrack& o : objects_)
+      if (o.stored)
+        ++stored[static_cast<std::size_t>(
+            std::find(object_types_.begin(), object_types_.end(), o.type) - object_types_.begin())];
+    rows_.push_back({step, std::move(stored), current_, finished_, carrying_, delivered_});
+  }
   std::fill(current_.begin(), current_.end(), 0);
   carrying_ = 0;
 }

@@ -3,6 +3,7 @@
 // by whichever tier runs it. See docs/outputs.md for every metric's
 // definition.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,20 @@
 
 namespace swarmsim::simulation {
 
+// A loose object's way through the run (physics tier): where it started, how
+// high it went, how far it travelled, whether and when it was stored.
+struct ObjectTrack {
+  std::string name, type;
+  world::Vec3 start{0, 0, 0}, now{0, 0, 0};
+  double highest = 0;  // m, its centre's highest z
+  double path = 0;     // m, its centre's travel, control step to control step
+  bool stored = false;
+  std::optional<double> stored_at;  // s, when it was first stored
+};
+
 struct TimeseriesRow {
   long step = 0;
+  std::vector<long> stored_per_type;  // objects stored now, indexed like Metrics::objectTypes()
   std::vector<long> robots_per_subtask;  // indexed like Metrics::subtasks()
   std::vector<long> finished_per_subtask;  // units finished so far, likewise
   long carrying = 0;
@@ -40,6 +53,10 @@ class Metrics {
   void countRobots(std::string_view subtask, long robots, long waiting, long carrying);
   // A robot finished a unit of `subtask` (ControllerStatus::finished).
   void countFinished(std::string_view subtask);
+  // Loose objects (physics tier): each added once, then told each step
+  // where it is and whether it lies stored (at rest in a nest zone).
+  void addObject(std::string name, std::string type, const world::Vec3& at);
+  void objectAt(std::size_t object, const world::Vec3& at, bool stored, double time);
   void endStep(long step, bool finished);
   // Robots left, broke down or joined at `time` (s): convergence is measured
   // again from there.
@@ -62,6 +79,9 @@ class Metrics {
   long interferenceSteps() const { return interference_steps_; }
   long partitionSteps() const { return partition_steps_; }
   const std::vector<std::string>& subtasks() const { return subtasks_; }
+  const std::vector<ObjectTrack>& objects() const { return objects_; }
+  // The objects' types, in order of first appearance ("" for untyped ones).
+  const std::vector<std::string>& objectTypes() const { return object_types_; }
   const std::vector<TimeseriesRow>& timeseries() const { return rows_; }
   const InterferenceMap& interferenceMap() const { return map_; }
   const std::vector<double>& populationChanges() const { return population_changes_; }
@@ -78,6 +98,8 @@ class Metrics {
   std::vector<std::string> subtasks_;  // in order of first appearance
   std::vector<long> current_;          // robots per subtask, this step
   std::vector<long> finished_;         // units per subtask, so far
+  std::vector<ObjectTrack> objects_;
+  std::vector<std::string> object_types_;
   long carrying_ = 0;                  // this step
   std::vector<double> population_changes_;  // s
   std::vector<TimeseriesRow> rows_;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "behaviours/harvester_storer.h"
@@ -42,6 +43,33 @@ std::vector<RatioConstraint> ratioConstraints(const tasks::TaskGraph& graph) {
   for (std::size_t t = 0; t < graph.tasks.size(); ++t)
     for (const tasks::Constraint& c : graph.tasks[t].constraints) out.push_back({t, &c});
   return out;
+}
+
+// The column, or metrics.json key, of objects of `type` stored.
+std::string storedKey(const std::string& prefix, const std::string& type) {
+  return type.empty() ? prefix : prefix + "_" + type;
+}
+
+// metrics.json's object keys: how many were stored, of each type, and when
+// the first was (docs/outputs.md, "Objects").
+std::string objectsJson(const Metrics& m) {
+  std::ostringstream out;
+  std::optional<double> first;
+  std::map<std::string, long> stored;
+  for (const std::string& type : m.objectTypes()) stored[type] = 0;
+  long total = 0;
+  for (const ObjectTrack& o : m.objects()) {
+    if (o.stored_at) first = std::min(first.value_or(*o.stored_at), *o.stored_at);
+    if (!o.stored) continue;
+    ++stored[o.type];
+    ++total;
+  }
+  out << "  \"objects\": " << m.objects().size() << ",\n";
+  out << "  \"objects_stored\": " << total << ",\n";
+  for (const std::string& type : m.objectTypes())
+    if (!type.empty()) out << "  " << jsonQuoted(storedKey("objects_stored", type)) << ": " << stored[type] << ",\n";
+  out << "  \"first_store_time\": " << numberOrNull(first) << ",\n";
+  return out.str();
 }
 
 // metrics.json's task keys (docs/outputs.md, "Task graph"): per atomic
@@ -316,8 +344,21 @@ std::string metricsJson(const SwarmRun& run) {
   }
   if (definition.outputs.division_of_labour) out << divisionOfLabourJson(run);
   out << taskGraphJson(run);
+  if (!m.objects().empty()) out << objectsJson(m);
   out << "  \"strategy_cost\": " << cost << "\n";
   out << "}\n";
+  return out.str();
+}
+
+std::string objectsCsv(const SwarmRun& run) {
+  std::ostringstream out;
+  out << "object,type,start_x,start_y,start_z,highest_z,path,stored,stored_at,end_x,end_y,end_z\n";
+  for (const ObjectTrack& o : run.metrics().objects())
+    out << csvText(o.name) << ',' << csvText(o.type) << ',' << jsonNumber(o.start.x()) << ','
+        << jsonNumber(o.start.y()) << ',' << jsonNumber(o.start.z()) << ',' << jsonNumber(o.highest)
+        << ',' << jsonNumber(o.path) << ',' << (o.stored ? "true" : "false") << ','
+        << numberOrEmpty(o.stored_at) << ',' << jsonNumber(o.now.x()) << ',' << jsonNumber(o.now.y())
+        << ',' << jsonNumber(o.now.z()) << '\n';
   return out.str();
 }
 
@@ -338,6 +379,7 @@ std::string timeseriesCsv(const SwarmRun& run) {
     for (const tasks::Part& part : graph.tasks[c.task].parts) out << ",share_" << graph.tasks[part.task].name;
     out << ",ratio_error_" << graph.tasks[c.task].name;
   }
+  for (const std::string& type : m.objectTypes()) out << ',' << csvText(storedKey("stored", type));
   out << '\n';
   const auto& rows = m.timeseries();
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -357,6 +399,7 @@ std::string timeseriesCsv(const SwarmRun& run) {
         out << ',' << (reading.shares.empty() ? "" : jsonNumber(reading.shares[k]));
       out << ',' << numberOrEmpty(reading.error);
     }
+    for (long stored : row.stored_per_type) out << ',' << stored;
     out << '\n';
   }
   return out.str();
@@ -384,6 +427,7 @@ Result<bool> writeRunOutputs(const SwarmRun& run, const std::string& directory) 
                           {"switches.csv", switchesCsv(run)}};
   if (run.metrics().keepsMap())
     files.push_back({"interference_map.csv", interferenceCsv(run.metrics().interferenceMap())});
+  if (!run.metrics().objects().empty()) files.push_back({"objects.csv", objectsCsv(run)});
   files.push_back({"metrics.json", metricsJson(run)});
   for (const auto& file : files)
     if (auto written = writeAtomically((dir / file.name).string(), file.text); !written) return written;

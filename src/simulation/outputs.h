@@ -27,5 +27,8 @@ std::string timeseriesCsv(const SwarmRun& run);
 std::string robotsCsv(const SwarmRun& run);
 // One row per t_TSD interval, in the order they began.
 std::string switchesCsv(const SwarmRun& run);
+// objects.csv: each loose object's start, highest point, path, whether and
+// when it was stored, and where it ended (written when the scenario has any).
+std::string objectsCsv(const SwarmRun& run);
 
 }  // namespace swarmsim::simulation

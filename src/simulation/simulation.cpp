@@ -24,6 +24,13 @@ Result<std::unique_ptr<Simulation>> Simulation::create(
   const auto& definition = simulation->scenario_->definition;
   // Controllers keep a pointer to their robot's stream: robots_ never moves.
   simulation->robots_.reserve(static_cast<std::size_t>(definition.robotCapacity()));
+  const auto& obstacles = definition.world.obstacles;
+  for (std::size_t k = 0; k < obstacles.size(); ++k)
+    if (obstacles[k].mass > 0 && simulation->world_.obstacleRole(k) == world::ObstacleRole::object) {
+      simulation->objects_.push_back(k);
+      simulation->metrics_.addObject(obstacles[k].name, obstacles[k].type,
+                                     simulation->world_.obstaclePosition(k));
+    }
   RandomStream placement(streamSeed(definition.seed, Stream::placement, 0));
   for (const PreparedGroup& group : simulation->scenario_->groups) {
     simulation->group_params_.push_back(group.definition->controller.params);
@@ -165,7 +172,24 @@ void Simulation::act() {
   }
 }
 
+// An object lies stored when it rests on the ground (its centre no higher
+// than half its height, and a centimetre) in a nest zone: dropped there,
+// not held over it.
+void Simulation::observeObjects() {
+  constexpr double kResting = 0.01;  // m
+  const auto& obstacles = scenario_->definition.world.obstacles;
+  for (std::size_t k = 0; k < objects_.size(); ++k) {
+    const world::Vec3 at = world_.obstaclePosition(objects_[k]);
+    const world::ZoneDefinition* zone = world_.zoneAt(at.head<2>());
+    const bool stored = zone && zone->role == world::ZoneRole::nest &&
+                        at.z() - world_.groundHeight(at.head<2>()) <=
+                            obstacles[objects_[k]].size.z() / 2 + kResting;
+    metrics_.objectAt(k, at, stored, world_.time());
+  }
+}
+
 void Simulation::observe() {
+  observeObjects();
   for (std::size_t id = 0; id < robots_.size(); ++id) {
     const Robot& robot = robots_[id];
     if (robot.presence != Presence::working) continue;

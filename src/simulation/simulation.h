@@ -80,6 +80,7 @@ class Simulation final : public SwarmRun {
   void act();
   void watch();
   void observe();
+  void observeObjects();
 
   std::shared_ptr<const PreparedScenario> scenario_;
   world::World world_;
@@ -89,6 +90,7 @@ class Simulation final : public SwarmRun {
   RandomStream event_random_;  // draws of robots to remove or disable
   std::size_t next_event_ = 0;
   Metrics metrics_;
+  std::vector<std::size_t> objects_;  // the loose objects' indices in the world's obstacles
   long steps_ = 0;
   std::optional<Diagnostic> failure_;
 };

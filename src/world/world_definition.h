@@ -81,6 +81,7 @@ struct ObstacleDefinition {
   double mass = 0.5;         // kg; 0: fixed in place
   double friction = 0.5;     // against the floor
   std::optional<Vec3> colour;  // RGB in [0, 1]; none: grey
+  std::string type;  // what kind of object it is for the task (e.g. "blue"); empty: none
   // What cameras and videos show.
   Vec3 shownColour() const { return colour.value_or(Vec3::Constant(0.6)); }
 };

@@ -30,7 +30,7 @@ static_assert(sizeof(Camera) == 224, "store the new CameraDefinition field in re
 static_assert(sizeof(world::HeightField) == 64 && sizeof(world::Step) == 48 &&
                   sizeof(world::Ramp) == 64 && sizeof(world::Trough) == 48,
               "store the new terrain field in recordings");
-static_assert(sizeof(world::ObstacleDefinition) == 144,
+static_assert(sizeof(world::ObstacleDefinition) == 176,
               "does the new ObstacleDefinition field show in videos? Then store it in Obstacle");
 static_assert(sizeof(world::CeilingDefinition) == 48,
               "does the new CeilingDefinition field show in videos? Then store it in Ceiling");

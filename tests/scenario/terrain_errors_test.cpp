@@ -154,7 +154,7 @@ TEST(TerrainErrors, ObstaclesAreChecked) {
                                     "position: [1, 0.5]}"),
                        12, 23, "obstacles[0].size",
                        "unknown key 'size'; valid: name, shape, position, on, yaw, mass, friction, "
-                       "colour, diameter, height"));
+                       "colour, type, diameter, height"));
   EXPECT_TRUE(hasError(withObstacle("{shape: cylinder, diameter: 0.1, position: [1, 0.5]}"), 12, 5,
                        "obstacles[0].height", "missing required key 'height'"));
   EXPECT_TRUE(hasError(withObstacle("{size: [0.1, 0, 0.1], position: [1, 0.5]}"), 12, 18,
