@@ -42,6 +42,15 @@ ParamSchema<RatioForagerParams> RatioForagerParams::schema() {
   return schema;
 }
 
+std::vector<MisfitParam> RatioForager::misfits(const RatioForagerParams& params,
+                                               const Surroundings& around) {
+  if (params.consensus_rate <= 0 ||
+      std::count(around.devices.begin(), around.devices.end(), "range_and_bearing") == 2)
+    return {};
+  return {{"consensus_rate", "messages need the model to declare a range_and_bearing sensor and "
+                             "actuator; this one does not"}};
+}
+
 RatioForager::RatioForager(const RatioForagerParams& params, const ControllerContext& context)
     : params_(params),
       random_(context.random),

@@ -15,6 +15,7 @@
 #include "behaviours/ground_zones.h"
 #include "control/controller.h"
 #include "control/params.h"
+#include "control/surroundings.h"
 
 namespace swarmsim::behaviours {
 
@@ -53,6 +54,8 @@ class RatioForager final : public Controller {
   static constexpr std::array<std::string_view, 5> kDevices{
       "differential_drive", "light_ring", "ground_sensors", "omnidirectional_camera", "prey_holder"};
   RatioForager(const RatioForagerParams& params, const ControllerContext& context);
+  // Messages need a range-and-bearing device.
+  static std::vector<MisfitParam> misfits(const RatioForagerParams& params, const Surroundings& around);
   void step(const Readings& in, Commands& out) override;
   ControllerStatus status() const override;
 

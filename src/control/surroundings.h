@@ -18,6 +18,8 @@ struct Surroundings {
   // their heading when the group sets one.
   double start_min_x = 0, start_min_y = 0, start_max_x = 0, start_max_y = 0;
   std::optional<double> heading;
+  // The sensor and actuator types the robots' model declares.
+  std::vector<std::string> devices;
 };
 
 // A parameter that does not fit the surroundings: its name and why.

@@ -71,8 +71,11 @@ std::optional<std::string> missingDevice(const ControllerRegistry::Type& control
 
 // Where a group's robots will work, for its controller's parameter checks.
 Surroundings surroundings(const scenario::ScenarioDefinition& d,
-                          const scenario::RobotGroupDefinition& group, const world::BodySpec& body) {
+                          const scenario::RobotGroupDefinition& group, const world::BodySpec& body,
+                          const robots::RobotModel& model) {
   Surroundings s;
+  for (const auto* devices : {&model.sensors, &model.actuators})
+    for (const auto& device : *devices) s.devices.push_back(device.type);
   const world::Box2 arena = d.world.arena.outline.bounds();
   const world::Box2 start = group.placement.bounds();
   s.min_x = arena.min.x();
@@ -168,7 +171,8 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
         continue;
       }
     const std::size_t before = errors.size();
-    reportMisfits(*controller, group.controller, surroundings(prepared->definition, group, body), errors);
+    reportMisfits(*controller, group.controller, surroundings(prepared->definition, group, body, *hardware->model),
+                  errors);
     if (errors.size() > before) continue;
     prepared->groups.push_back({&group, hardware, controller, body});
   }

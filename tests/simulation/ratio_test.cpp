@@ -3,7 +3,9 @@
 // robot's threshold rule on its own estimate, with and without messages.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "common/json.h"
@@ -64,6 +66,23 @@ TEST(E5Switching, RobotsThatAllStartOnBlueMoveSomeToRed) {
   const Delivered d = run({{"start", "blue"}}, 1);
   EXPECT_GT(d.red, 0.2 * d.prey);
   EXPECT_LT(d.blue_share, 0.8);
+}
+
+// Messages on a model without range and bearing: refused at the parameter.
+TEST(E5Errors, ConsensusNeedsRangeAndBearing) {
+  std::ifstream in(SWARMSIM_SOURCE_DIR "/scenarios/parallel/ratio.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("model: footbot\n"), 15, "model: footbot_study\n");
+  scenario::LoadOptions options;
+  options.parameters = {{"consensus", "0.05"}};
+  auto definition = scenario::loadScenarioText(yaml, SWARMSIM_SOURCE_DIR "/scenarios/parallel/ratio.yaml", options);
+  ASSERT_TRUE(definition.ok()) << formatAll(definition.errors());
+  const auto prepared = prepare(std::move(*definition));
+  ASSERT_FALSE(prepared.ok());
+  EXPECT_EQ(prepared.errors()[0].where.key_path, "robots[0].controller.params.consensus_rate");
+  EXPECT_NE(prepared.errors()[0].message.find("range_and_bearing"), std::string::npos);
 }
 
 }  // namespace
