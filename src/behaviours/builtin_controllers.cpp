@@ -1,6 +1,7 @@
 #include "behaviours/builtin_controllers.h"
 
 #include "behaviours/assembly_phototaxis.h"
+#include "behaviours/delivery_line.h"
 #include "behaviours/eyebot_ceiling.h"
 #include "behaviours/handbot_climb.h"
 #include "behaviours/handbot_transport.h"
@@ -20,6 +21,8 @@ const ControllerRegistry& builtinControllers() {
     r.add<HandbotClimb, HandbotClimbParams>("handbot_climb", "hand-bot: climb a shelf on its rope, take an object, bring it down", HandbotClimbParams::schema());
     r.add<HandbotCarrier, HandbotCarrierParams>("handbot_carrier", "foot-bot: grip a hand-bot's ring with others and carry it to the light", HandbotCarrierParams::schema());
     r.add<RatioForager, RatioForagerParams>("ratio_forager", "E5: forage blue or red prey, switching to keep a target ratio of deliveries", RatioForagerParams::schema());
+    r.add<HandbotCollector, HandbotCollectorParams>("handbot_collector", "E6 hand-bot: climb, take an object, wait for porters, ride, put it down where they let go", HandbotCollectorParams::schema());
+    r.add<HandbotPorter, HandbotPorterParams>("handbot_porter", "E6 foot-bot: grip a lit hand-bot's ring with the team, carry it to the storage under the light", HandbotPorterParams::schema());
     r.add<Idle, Idle::Params>("idle", "commands nothing: a passenger, or an obstacle that stands", ParamSchema<Idle::Params>());
     return r;
   }();

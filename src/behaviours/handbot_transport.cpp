@@ -11,6 +11,19 @@ namespace {
 constexpr double kTurnShare = 0.5;
 }  // namespace
 
+void turnToLightUnderRing(const Readings& in, double speed, Commands& out) {
+  out.turret = TurretDrive::free;
+  const double light = lightBearing(in.light).value_or(0);
+  const double turn = std::clamp(light, -1.0, 1.0) * kTurnShare * speed;
+  out.left_wheel_speed = -turn;
+  out.right_wheel_speed = turn;
+}
+
+void carryStraight(double speed, Commands& out) {
+  out.turret = TurretDrive::locked;
+  out.left_wheel_speed = out.right_wheel_speed = speed;
+}
+
 ParamSchema<HandbotCarrierParams> HandbotCarrierParams::schema() {
   using P = HandbotCarrierParams;
   ParamSchema<P> schema;
@@ -41,21 +54,10 @@ void HandbotCarrier::step(const Readings& in, Commands& out) {
     case Phase::grip:
       out.gripper_closed = true;
       return;
-    case Phase::align: {
-      out.turret = TurretDrive::free;
-      const double light = lightBearing(in.light).value_or(0);
-      const double turn = std::clamp(light, -1.0, 1.0) * kTurnShare * params_.speed;
-      out.left_wheel_speed = -turn;
-      out.right_wheel_speed = turn;
-      return;
-    }
+    case Phase::align:
+      return turnToLightUnderRing(in, params_.speed, out);
     case Phase::carry:
-      // All facing the light, turrets locked: the carriers and their load
-      // are one rigid body that drives straight; steering on their own, the
-      // rear ones would turn under the ring and stall it.
-      out.turret = TurretDrive::locked;
-      out.left_wheel_speed = out.right_wheel_speed = params_.speed;
-      return;
+      return carryStraight(params_.speed, out);
     case Phase::done:
       out.gripper_closed = false;  // there, or holding nothing: it lets go
       return;

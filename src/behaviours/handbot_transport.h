@@ -14,6 +14,14 @@
 
 namespace swarmsim::behaviours {
 
+// A carrier holding a hand-bot's ring: turret free, it turns on the spot
+// under the ring to face the light.
+void turnToLightUnderRing(const Readings& in, double speed, Commands& out);
+// All facing the light, turrets locked, the carriers and their load are one
+// rigid body that drives straight; steering on their own, the rear ones
+// would turn under the ring and stall it.
+void carryStraight(double speed, Commands& out);
+
 struct HandbotCarrierParams {
   double grip_time = 2;    // s for every carrier to close its gripper
   double align_time = 12;  // s to turn towards the light under the ring
