@@ -22,7 +22,7 @@ struct ControllerStatus {
   // The subtask of which it finished a unit this step (prey handed on,
   // prey delivered, an object put down), usually `subtask`; empty: none.
   // Subtasks' throughputs and task graphs' ratios count these.
-  std::string_view finished;
+  std::string_view finished = {};
 };
 
 // Given to a controller when it is created.
