@@ -239,6 +239,14 @@ void captureFrame(const simulation::Simulation& simulation, Frame& frame) {
     }
     state.leds = signals[i].leds;
     state.carrying = signals[i].carrying_prey;
+    state.prey_zone = -1;
+    const auto& zones = simulation.scenario().definition.world.zones;
+    if (state.carrying && !signals[i].prey_type.empty())
+      for (std::size_t z = 0; z < zones.size(); ++z)
+        if (zones[z].role == world::ZoneRole::source && zones[z].prey == signals[i].prey_type) {
+          state.prey_zone = static_cast<std::int16_t>(z);
+          break;
+        }
     state.subtask = -1;
     state.present = robot.presence != simulation::Presence::removed;
     const auto subtask = robot.status.subtask;

@@ -33,6 +33,9 @@ struct RobotState : BodyPose {
 
   Colour leds;
   bool carrying = false;
+  // The source zone (Scene::zones) whose type of prey it carries, drawn in
+  // that zone's colour; -1: none, or untyped prey.
+  std::int16_t prey_zone = -1;
   std::int16_t subtask = -1;  // index into Frame::subtasks, -1 = none reported
   // False before an event adds the robot and after one removes it.
   bool present = true;

@@ -607,6 +607,8 @@ Scene readScene(ByteReader& r) {
 constexpr int kPoseFields = 6;
 constexpr std::array<int, kPoseFields> kMaxWidth = {32, 32, 32, 16, 16, 16};
 constexpr int kWidthBits = 6;
+// A robot's prey zone + 1 (0: none), when its load changes.
+constexpr int kPreyZoneBits = 16;
 using PoseChange = std::array<std::uint32_t, kPoseFields>;
 
 std::uint32_t lengthCode(std::int32_t from, std::int32_t to) {
@@ -714,7 +716,8 @@ void encodeFrame(const Frame* previous, const Frame& frame, std::vector<std::uin
     putPose(bits, widths, a, b);
     for (std::size_t k = 0; k < b.moving_links.size(); ++k)
       putPose(bits, widths, linkFrom(i, k), b.moving_links[k]);
-    const bool leds = a.leds != b.leds, carrying = a.carrying != b.carrying,
+    const bool leds = a.leds != b.leds,
+               carrying = a.carrying != b.carrying || a.prey_zone != b.prey_zone,
                subtask = a.subtask != b.subtask, presence = a.present != b.present;
     bits.put(leds || carrying || subtask || presence, 1);
     if (!(leds || carrying || subtask || presence)) continue;
@@ -725,6 +728,10 @@ void encodeFrame(const Frame* previous, const Frame& frame, std::vector<std::uin
       bits.put(b.leds.b, 8);
     }
     bits.put(carrying, 1);
+    if (carrying) {
+      bits.put(b.carrying, 1);
+      bits.put(static_cast<std::uint32_t>(b.prey_zone + 1), kPreyZoneBits);
+    }
     bits.put(subtask, 1);
     if (subtask) bits.put(static_cast<std::uint32_t>(b.subtask + 1), subtask_width);
     bits.put(presence, 1);
@@ -802,7 +809,10 @@ void decodeFrame(std::span<const std::uint8_t> bytes, const RecordHead& head, co
       s.leds.g = static_cast<std::uint8_t>(bits.get(8));
       s.leds.b = static_cast<std::uint8_t>(bits.get(8));
     }
-    if (bits.flag()) s.carrying = !s.carrying;
+    if (bits.flag()) {
+      s.carrying = bits.flag();
+      s.prey_zone = static_cast<std::int16_t>(static_cast<int>(bits.get(kPreyZoneBits)) - 1);
+    }
     if (bits.flag()) {
       const std::uint32_t subtask = bits.get(subtask_width);
       if (subtask > frame.subtasks.size())

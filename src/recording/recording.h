@@ -15,7 +15,7 @@
 
 namespace swarmsim::recording {
 
-inline constexpr std::uint32_t kFormatVersion = 5;
+inline constexpr std::uint32_t kFormatVersion = 6;
 // Stored frames between two keyframes: a seek decodes at most this many.
 inline constexpr long kKeyframeInterval = 100;
 

@@ -29,6 +29,14 @@ using recording::VisualPart;
 
 const Rgba kWallColour{0.72f, 0.62f, 0.48f, 1};
 const Rgba kPreyColour{1.0f, 0.5f, 0.05f, 1};
+
+// Typed prey in the colour of the source it came from; untyped, orange.
+Rgba preyColour(const recording::Scene& scene, const recording::RobotState& robot) {
+  if (robot.prey_zone < 0 || static_cast<std::size_t>(robot.prey_zone) >= scene.zones.size())
+    return kPreyColour;
+  const auto& c = scene.zones[static_cast<std::size_t>(robot.prey_zone)].colour;
+  return {c[0], c[1], c[2], 1};
+}
 const Rgba kLightColour{1.0f, 0.92f, 0.35f, 1};
 // Translucent steel: the arena shows through it from above.
 const Rgba kCeilingColour{0.55f, 0.58f, 0.62f, 0.35f};
@@ -412,7 +420,7 @@ struct Renderer::Impl {
         lit.add(cylinder, Eigen::Affine3f(body * transform({0, 0, kind.height + 0.012f},
                                                            Eigen::Quaternionf::Identity(),
                                                            {2 * r, 2 * r, 0.024f})),
-                rgbaBytes(kPreyColour));
+                rgbaBytes(preyColour(scene, state)));
       }
     }
     const std::size_t obstacles = std::min(frame.obstacles.size(), scene.obstacles.size());

@@ -351,7 +351,11 @@ class RandomWalk {
       s.x = pose.x, s.y = pose.y, s.z = pose.z;
       s.yaw = pose.yaw, s.pitch = pose.pitch, s.roll = pose.roll;
       if (chance(0.002)) s.leds = chance(0.5) ? colours::red : Colour{0, 40, 255};
-      if (chance(0.002)) s.carrying = !s.carrying;
+      if (chance(0.002)) {
+        s.carrying = !s.carrying;
+        // A typed load names its source zone (any of a few), an untyped one none.
+        s.prey_zone = s.carrying && chance(0.5) ? static_cast<std::int16_t>(random_() % 3) : -1;
+      }
       if (!frame_.subtasks.empty() && chance(0.003))
         s.subtask = static_cast<std::int16_t>(random_() % (frame_.subtasks.size() + 1)) - 1;
     }
@@ -660,11 +664,11 @@ TEST_F(RecordingFile, ANewerVersionIsRefusedByNumber) {
 }
 
 TEST_F(RecordingFile, AnOlderVersionIsRefusedByNumber) {
-  // Version 4 had no moving links.
+  // Version 5 had no prey zones.
   std::vector<std::uint8_t> bytes = smallRecording();
-  bytes[8] = 4;
+  bytes[8] = 5;
   const std::string m = openError("older.rec", bytes);
-  EXPECT_NE(m.find("unsupported recording version 4 (this build reads version 5)"), std::string::npos)
+  EXPECT_NE(m.find("unsupported recording version 5 (this build reads version 6)"), std::string::npos)
       << m;
 }
 
