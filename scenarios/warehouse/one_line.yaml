@@ -56,7 +56,7 @@ robots:
     level_of_detail: dynamic
     controller: {name: handbot_porter}
 tasks:
-  line: {sequence: [collect, transport]}
+  line: {sequence: [collect, transport], delivers: blue}
 cameras:
   side: {type: perspective, position: [2.6, -0.4, 1.6], target: [0.9, 1.2, 0.3], fov: 60}
 overlay:

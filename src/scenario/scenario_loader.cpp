@@ -606,7 +606,7 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
   readGroups(r, doc["robots"], context, s.groups);
   readEvents(r, doc["events"], context, s);
   const bool sound = !r.failed();
-  readTasks(r, doc["tasks"], s.tasks);
+  readTasks(r, doc["tasks"], s.world.obstacles, s.tasks);
   if (sound && !r.failed() && !s.tasks.empty()) checkRoles(r, s.tasks, s.groups, context.controllers);
   if (doc["tier"].present()) s.tier_where = r.where(doc["tier"]);
   r.choice(doc["tier"], s.tier, {{"physics", Tier::physics}, {"abstract", Tier::abstract}});

@@ -25,7 +25,12 @@ bool isName(const std::string& text) {
 
 class TaskReader {
  public:
-  TaskReader(Reader& r, TaskGraph& graph) : r_(r), graph_(graph) {}
+  TaskReader(Reader& r, const std::vector<world::ObstacleDefinition>& obstacles, TaskGraph& graph)
+      : r_(r), graph_(graph) {
+    for (const auto& o : obstacles)
+      if (!o.type.empty() && std::find(types_.begin(), types_.end(), o.type) == types_.end())
+        types_.push_back(o.type);
+  }
 
   void read(const Field& f) {
     if (!r_.map(f)) return;
@@ -39,7 +44,7 @@ class TaskReader {
         continue;
       }
       defined_[name] = graph_.tasks.size();
-      graph_.tasks.push_back(Task{name, Kind::sequential, {}, {}, r_.where(value)});
+      graph_.tasks.push_back(Task{name, Kind::sequential, {}, {}, {}, r_.where(value)});
     }
     for (const auto& [key, value] : definitions) {
       std::string name;
@@ -49,7 +54,7 @@ class TaskReader {
 
  private:
   void define(const Field& f, std::size_t t) {
-    if (!r_.map(f, {"sequence", "parallel", "ratio"}, {})) return;
+    if (!r_.map(f, {"sequence", "parallel", "ratio", "delivers"}, {})) return;
     const auto kind = r_.oneOf(f, {"sequence", "parallel"});
     if (!kind) return;
     graph_.tasks[t].kind = *kind == "sequence" ? Kind::sequential : Kind::parallel;
@@ -57,6 +62,13 @@ class TaskReader {
     if (!r_.list(parts)) return;
     for (const Field& item : parts.items()) readPart(item, t);
     if (f["ratio"].present()) readRatio(f["ratio"], t);
+    if (std::string type; r_.read(f["delivers"], type)) {
+      if (std::find(types_.begin(), types_.end(), type) == types_.end())
+        r_.error(f["delivers"], "no obstacle has type '" + type + "'; the scenario's types: " +
+                                    (types_.empty() ? "none" : joinNames(types_, ", ")));
+      else
+        graph_.tasks[t].delivers = type;
+    }
   }
 
   // NAME, or NAME* for any number of instances.
@@ -75,7 +87,7 @@ class TaskReader {
       part = a->second;
     } else {
       part = atomic_[name] = graph_.tasks.size();
-      graph_.tasks.push_back(Task{name, Kind::atomic, {}, {}, r_.where(f)});
+      graph_.tasks.push_back(Task{name, Kind::atomic, {}, {}, {}, r_.where(f)});
     }
     graph_.tasks[t].parts.push_back(Part{part, many, r_.where(f)});
   }
@@ -114,13 +126,15 @@ class TaskReader {
   Reader& r_;
   TaskGraph& graph_;
   std::map<std::string, std::size_t> defined_, atomic_;
+  std::vector<std::string> types_;  // the obstacles' types
 };
 
 }  // namespace
 
-void readTasks(Reader& r, const Field& f, TaskGraph& graph) {
+void readTasks(Reader& r, const Field& f, const std::vector<world::ObstacleDefinition>& obstacles,
+               TaskGraph& graph) {
   if (!f.present()) return;
-  TaskReader(r, graph).read(f);
+  TaskReader(r, obstacles, graph).read(f);
   if (r.failed()) return;
   if (graph.tasks.empty()) return r.error(f, "expected at least one task");
   for (Diagnostic& d : tasks::validate(graph)) r.report(std::move(d));

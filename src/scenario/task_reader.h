@@ -9,8 +9,10 @@
 
 namespace swarmsim::scenario {
 
-// Reads mapping f into `graph` and validates it (tasks::validate).
-void readTasks(Reader& r, const Field& f, tasks::TaskGraph& graph);
+// Reads mapping f into `graph` and validates it (tasks::validate); a task's
+// `delivers` names a type of `obstacles`.
+void readTasks(Reader& r, const Field& f, const std::vector<world::ObstacleDefinition>& obstacles,
+               tasks::TaskGraph& graph);
 
 // Every atomic subtask of the graph is a role one of the groups' controllers
 // reports (ControllerRegistry::Type::subtasks), else an error where the

@@ -24,13 +24,15 @@ std::string numberOrNull(const std::optional<double>& v) { return v ? jsonNumber
 std::string numberOrEmpty(const std::optional<double>& v) { return v ? jsonNumber(*v) : ""; }
 
 // Units finished of each subtask, as of timeseries row `row`, by name.
-tasks::FinishedUnits finishedAt(const Metrics& m, const TimeseriesRow& row) {
-  return [&m, &row](const std::string& name) {
-    const auto& names = m.subtasks();
+tasks::Progress finishedAt(const Metrics& m, const TimeseriesRow& row) {
+  // The count in `counts` of `name`'s place in `names`; 0 if not there.
+  const auto lookup = [](const std::vector<std::string>& names, const std::vector<long>& counts,
+                         const std::string& name) {
     const auto it = std::find(names.begin(), names.end(), name);
-    return it == names.end() ? 0.0
-                             : static_cast<double>(row.finished_per_subtask[static_cast<std::size_t>(it - names.begin())]);
+    return it == names.end() ? 0.0 : static_cast<double>(counts[static_cast<std::size_t>(it - names.begin())]);
   };
+  return {[&m, &row, lookup](const std::string& name) { return lookup(m.subtasks(), row.finished_per_subtask, name); },
+          [&m, &row, lookup](const std::string& type) { return lookup(m.objectTypes(), row.stored_per_type, type); }};
 }
 
 // The task graph's ratio constraints, each on its parallel task.
@@ -95,9 +97,10 @@ std::string taskGraphJson(const SwarmRun& run) {
         robots += it == names.end() ? 0.0 : static_cast<double>(row.robots_per_subtask[static_cast<std::size_t>(it - names.begin())]);
         ++counted;
       }
-    out << "  \"task_finished_" << subtask << "\": " << jsonNumber(finished(subtask)) << ",\n";
+    const double units = finished.finished(subtask);
+    out << "  \"task_finished_" << subtask << "\": " << jsonNumber(units) << ",\n";
     out << "  \"task_throughput_" << subtask << "\": "
-        << numberOrNull(hours > 0 ? std::optional<double>(finished(subtask) / hours) : std::nullopt) << ",\n";
+        << numberOrNull(hours > 0 ? std::optional<double>(units / hours) : std::nullopt) << ",\n";
     out << "  \"task_allocation_" << subtask << "\": " << jsonNumber(robots / static_cast<double>(counted))
         << ",\n";
   }

@@ -105,7 +105,8 @@ std::string TaskGraph::expression() const {
 
 double delivered(const TaskGraph& graph, std::size_t task, const FinishedUnits& finished) {
   const Task& t = graph.tasks[task];
-  if (t.kind == Kind::atomic) return finished(t.name);
+  if (!t.delivers.empty()) return finished.stored(t.delivers);
+  if (t.kind == Kind::atomic) return finished.finished(t.name);
   if (t.kind == Kind::sequential) return delivered(graph, t.parts.back().task, finished);
   double sum = 0;
   for (const Part& part : t.parts) sum += delivered(graph, part.task, finished);
@@ -201,6 +202,7 @@ std::string dot(const TaskGraph& graph, const std::string& title) {
         << (parts.size() == 1 ? (task.kind == Kind::sequential ? " in sequence" : " in parallel") : "")
         << "  (rank " << graph.rank(t);
     for (const Constraint& c : task.constraints) out << "; " << constraintText(c);
+    if (!task.delivers.empty()) out << "; delivers " << task.delivers << " objects stored";
     out << ")\n";
     for (const Part& part : task.parts) define(part.task);
   };
@@ -224,6 +226,7 @@ std::string dot(const TaskGraph& graph, const std::string& title) {
     }
     std::string label = task.name + (many ? "*" : "") + " (rank " + std::to_string(graph.rank(t)) + ")";
     for (const Constraint& c : task.constraints) label += "\\n" + constraintText(c);
+    if (!task.delivers.empty()) label += "\\ndelivers " + task.delivers;
     out << indent << "subgraph cluster_" << id << " {\n"
         << indent << "  label=\"" << label << "\";\n";
     Ends ends;

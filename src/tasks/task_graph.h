@@ -37,6 +37,10 @@ struct Task {
   Kind kind = Kind::atomic;
   std::vector<Part> parts;  // none for an atomic task
   std::vector<Constraint> constraints;
+  // A composite task that delivers objects: what it delivered is the
+  // objects of this type stored (scenario obstacles' `type`); empty: what
+  // its parts finished.
+  std::string delivers;
   SourceLocation where;  // its definition; an atomic task: where it is first named
 };
 
@@ -56,12 +60,17 @@ struct TaskGraph {
   std::string expression() const;
 };
 
-// Units of each atomic subtask finished so far, by name.
-using FinishedUnits = std::function<double(const std::string& subtask)>;
+// What the run has done so far: units of each atomic subtask finished, and
+// objects of each type stored, by name.
+struct Progress {
+  std::function<double(const std::string& subtask)> finished;
+  std::function<double(const std::string& type)> stored;
+};
+using FinishedUnits = Progress;
 
-// What a task has delivered: an atomic subtask its finished units, a
-// sequence what its last part delivered, a parallel task the sum of its
-// parts'.
+// What a task has delivered: a task that `delivers` a type the objects of
+// it stored; else an atomic subtask its finished units, a sequence what its
+// last part delivered, a parallel task the sum of its parts'.
 double delivered(const TaskGraph& graph, std::size_t task, const FinishedUnits& finished);
 
 // A ratio constraint against what was delivered: each part's share of the

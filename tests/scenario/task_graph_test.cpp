@@ -156,10 +156,11 @@ TEST(TaskGraph, ARatioIsReadFromWhatEachLineDelivered) {
 )"));
   const tasks::Task& warehouse = s.tasks.tasks[s.tasks.global];
   const auto units = [](std::map<std::string, double> finished) {
-    return [finished](const std::string& name) {
-      const auto it = finished.find(name);
-      return it == finished.end() ? 0.0 : it->second;
-    };
+    return tasks::Progress{[finished](const std::string& name) {
+                             const auto it = finished.find(name);
+                             return it == finished.end() ? 0.0 : it->second;
+                           },
+                           [](const std::string&) { return 0.0; }};
   };
   // Collected but not yet transported counts for nothing.
   const auto none = tasks::readRatio(s.tasks, s.tasks.global, warehouse.constraints[0],
@@ -177,6 +178,33 @@ TEST(TaskGraph, ARatioIsReadFromWhatEachLineDelivered) {
                                          units({{"transport_blue", 6}}));
   EXPECT_DOUBLE_EQ(*all_blue.error, 1.0 / 3);
   EXPECT_DOUBLE_EQ(tasks::delivered(s.tasks, s.tasks.global, units({{"transport_blue", 6}, {"transport_red", 2}})), 8);
+}
+
+// A line that delivers objects counts what was stored of its type, not
+// what its last subtask finished (each porter reports its own unit).
+TEST(TaskGraph, ALineThatDeliversObjectsCountsThoseStored) {
+  const std::string objects = R"(obstacles:
+  - {name: b, size: [0.1, 0.1, 0.1], position: [0.5, 0.5], type: blue}
+  - {name: r, size: [0.1, 0.1, 0.1], position: [1.5, 0.5], type: red}
+)";
+  std::string text = kMinimal;
+  text.replace(text.find("    controller:"), 15, "    level_of_detail: dynamic\n    controller:");
+  const auto s = loadValid(text + objects + R"(tasks:
+  blue_line: {sequence: [collect_blue, transport_blue], delivers: blue}
+  red_line: {sequence: [collect_red, transport_red], delivers: red}
+  warehouse: {parallel: [blue_line, red_line], ratio: {blue_line: 1, red_line: 1}}
+)");
+  const tasks::Progress progress{[](const std::string&) { return 30.0; },  // porters' units
+                                 [](const std::string& type) { return type == "blue" ? 3.0 : 1.0; }};
+  const auto reading = tasks::readRatio(s.tasks, s.tasks.global, s.tasks.tasks[s.tasks.global].constraints[0], progress);
+  ASSERT_EQ(reading.shares.size(), 2u);
+  EXPECT_DOUBLE_EQ(reading.shares[0], 0.75);
+  EXPECT_DOUBLE_EQ(*reading.error, 0.25);
+}
+
+TEST(TaskGraph, ATaskDeliversATypeTheObstaclesHave) {
+  const auto result = load(withTasks("  line: {sequence: [collect_blue, transport_blue], delivers: blue}\n"));
+  EXPECT_TRUE(hasError(result, 11, 62, "tasks.line.delivers", "no obstacle has type 'blue'; the scenario's types: none"));
 }
 
 }  // namespace
