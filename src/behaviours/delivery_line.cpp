@@ -20,14 +20,6 @@ constexpr double kFront = 0.3;
 constexpr long kGripSteps = 5;
 constexpr double kCameraRange = 0.6;  // m, the study foot-bot's
 
-// The strongest IR reading ahead.
-double ahead(std::span<const ProximityReading> proximity) {
-  double best = 0;
-  for (const ProximityReading& r : proximity)
-    if (std::abs(wrapBearing(r.angle)) <= kFront) best = std::max(best, r.value);
-  return best;
-}
-
 enum class Floor { storage, floor };
 
 }  // namespace
@@ -131,7 +123,7 @@ void HandbotPorter::approach(const Readings& in, Commands& out) {
     phase_ = Phase::wait;
     return;
   }
-  const double gap = ahead(in.proximity);
+  const double gap = proximityToward(in.proximity, 0, kFront);
   double speed = handbot->distance > params_.creep_distance ? params_.approach_speed
                                                             : params_.creep_speed;
   if (gap >= params_.contact_proximity) speed = -params_.creep_speed;

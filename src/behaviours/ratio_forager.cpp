@@ -66,10 +66,11 @@ RatioForager::RatioForager(const RatioForagerParams& params, const ControllerCon
 // meet (on its own side a robot would see mostly its own), and what
 // neighbours estimate.
 void RatioForager::observe(const Readings& in, RatioZone zone) {
-  for (const CameraBlob& blob : zone == RatioZone::nest ? in.camera : std::span<const CameraBlob>{}) {
-    if (blob.colour == kCarryingBlue) blue_estimate_ += params_.learning_rate * (1 - blue_estimate_);
-    if (blob.colour == kCarryingRed) blue_estimate_ -= params_.learning_rate * blue_estimate_;
-  }
+  if (zone == RatioZone::nest)
+    for (const CameraBlob& blob : in.camera) {
+      if (blob.colour == kCarryingBlue) blue_estimate_ += params_.learning_rate * (1 - blue_estimate_);
+      if (blob.colour == kCarryingRed) blue_estimate_ -= params_.learning_rate * blue_estimate_;
+    }
   if (params_.consensus_rate <= 0) return;
   double sum = 0;
   int heard = 0;

@@ -27,15 +27,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kWanderTurn = 0.4;
 
 
-// The strongest IR reading within kTargetHalfWidth of `bearing`.
-double proximityToward(std::span<const ProximityReading> proximity, double bearing) {
-  double strongest = 0;
-  for (const ProximityReading& r : proximity)
-    if (std::abs(wrapBearing(r.angle - bearing)) <= kTargetHalfWidth)
-      strongest = std::max(strongest, r.value);
-  return strongest;
-}
-
 }  // namespace
 
 ParamSchema<SelfAssemblyParams> SelfAssemblyParams::schema() {
@@ -149,7 +140,7 @@ void SelfAssembly::approach(const Readings& in, const CameraBlob& seed,
     return drive(avoidance_.bearing(bearing, withHoles(in), std::nullopt), params_.approach_speed, out);
   }
   const bool near = seed.distance < kNearSeed;
-  const double closeness = proximityToward(in.proximity, seed.angle);
+  const double closeness = proximityToward(in.proximity, seed.angle, kTargetHalfWidth);
   if (near && closeness >= params_.contact_proximity) return drive(0, -params_.creep_speed, out);
   if (near && std::abs(seed.angle) >= kAligned) return turnOnTheSpot(seed.angle, out);
   if (near && closeness >= params_.grip_proximity) {

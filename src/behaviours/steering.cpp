@@ -30,6 +30,14 @@ std::optional<double> lightBearing(std::span<const LightReading> light) {
   return std::atan2(y, x);
 }
 
+double proximityToward(std::span<const ProximityReading> proximity, double bearing,
+                       double half_width) {
+  double strongest = 0;
+  for (const ProximityReading& r : proximity)
+    if (std::abs(wrapBearing(r.angle - bearing)) <= half_width) strongest = std::max(strongest, r.value);
+  return strongest;
+}
+
 bool perceivesObstacle(std::span<const ProximityReading> proximity, double threshold) {
   return std::any_of(proximity.begin(), proximity.end(),
                      [threshold](const ProximityReading& r) { return r.value > threshold; });

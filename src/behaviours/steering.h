@@ -27,6 +27,10 @@ std::optional<double> lightBearing(std::span<const LightReading> light);
 double towardLight(const std::optional<double>& light);
 double awayFromLight(const std::optional<double>& light);
 
+// The strongest proximity reading within `half_width` (rad) of `bearing`.
+double proximityToward(std::span<const ProximityReading> proximity, double bearing,
+                       double half_width);
+
 // True when any proximity reading exceeds `threshold`.
 bool perceivesObstacle(std::span<const ProximityReading> proximity, double threshold);
 

@@ -23,8 +23,9 @@ namespace {
 std::string numberOrNull(const std::optional<double>& v) { return v ? jsonNumber(*v) : "null"; }
 std::string numberOrEmpty(const std::optional<double>& v) { return v ? jsonNumber(*v) : ""; }
 
-// Units finished of each subtask, as of timeseries row `row`, by name.
-tasks::Progress finishedAt(const Metrics& m, const TimeseriesRow& row) {
+// Units finished of each subtask and objects stored of each type, as of
+// timeseries row `row`, by name.
+tasks::Progress progressAt(const Metrics& m, const TimeseriesRow& row) {
   // The count in `counts` of `name`'s place in `names`; 0 if not there.
   const auto lookup = [](const std::vector<std::string>& names, const std::vector<long>& counts,
                          const std::string& name) {
@@ -84,7 +85,7 @@ std::string taskGraphJson(const SwarmRun& run) {
   if (graph.empty() || rows.empty()) return "";
   std::ostringstream out;
   out << "  \"task_rank\": " << graph.rank() << ",\n";
-  const tasks::FinishedUnits finished = finishedAt(m, rows.back());
+  const tasks::Progress progress = progressAt(m, rows.back());
   const double hours = run.time() / 3600;
   const auto& names = m.subtasks();
   for (const std::string& subtask : graph.subtasks()) {
@@ -97,7 +98,7 @@ std::string taskGraphJson(const SwarmRun& run) {
         robots += it == names.end() ? 0.0 : static_cast<double>(row.robots_per_subtask[static_cast<std::size_t>(it - names.begin())]);
         ++counted;
       }
-    const double units = finished.finished(subtask);
+    const double units = progress.finished(subtask);
     out << "  \"task_finished_" << subtask << "\": " << jsonNumber(units) << ",\n";
     out << "  \"task_throughput_" << subtask << "\": "
         << numberOrNull(hours > 0 ? std::optional<double>(units / hours) : std::nullopt) << ",\n";
@@ -106,7 +107,7 @@ std::string taskGraphJson(const SwarmRun& run) {
   }
   for (const RatioConstraint& c : ratioConstraints(graph)) {
     const tasks::Task& task = graph.tasks[c.task];
-    const tasks::RatioReading reading = tasks::readRatio(graph, c.task, *c.ratio, finished);
+    const tasks::RatioReading reading = tasks::readRatio(graph, c.task, *c.ratio, progress);
     for (std::size_t k = 0; k < task.parts.size(); ++k)
       out << "  \"task_share_" << graph.tasks[task.parts[k].task].name << "\": "
           << numberOrNull(reading.shares.empty() ? std::nullopt : std::optional<double>(reading.shares[k]))
@@ -397,7 +398,7 @@ std::string timeseriesCsv(const SwarmRun& run) {
     }
     for (long units : row.finished_per_subtask) out << ',' << units;
     for (const RatioConstraint& c : ratios) {
-      const tasks::RatioReading reading = tasks::readRatio(graph, c.task, *c.ratio, finishedAt(m, row));
+      const tasks::RatioReading reading = tasks::readRatio(graph, c.task, *c.ratio, progressAt(m, row));
       for (std::size_t k = 0; k < graph.tasks[c.task].parts.size(); ++k)
         out << ',' << (reading.shares.empty() ? "" : jsonNumber(reading.shares[k]));
       out << ',' << numberOrEmpty(reading.error);

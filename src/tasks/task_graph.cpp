@@ -103,21 +103,21 @@ std::string TaskGraph::expression() const {
   return empty() ? "" : write(global, false);
 }
 
-double delivered(const TaskGraph& graph, std::size_t task, const FinishedUnits& finished) {
+double delivered(const TaskGraph& graph, std::size_t task, const Progress& progress) {
   const Task& t = graph.tasks[task];
-  if (!t.delivers.empty()) return finished.stored(t.delivers);
-  if (t.kind == Kind::atomic) return finished.finished(t.name);
-  if (t.kind == Kind::sequential) return delivered(graph, t.parts.back().task, finished);
+  if (!t.delivers.empty()) return progress.stored(t.delivers);
+  if (t.kind == Kind::atomic) return progress.finished(t.name);
+  if (t.kind == Kind::sequential) return delivered(graph, t.parts.back().task, progress);
   double sum = 0;
-  for (const Part& part : t.parts) sum += delivered(graph, part.task, finished);
+  for (const Part& part : t.parts) sum += delivered(graph, part.task, progress);
   return sum;
 }
 
 RatioReading readRatio(const TaskGraph& graph, std::size_t task, const Constraint& ratio,
-                       const FinishedUnits& finished) {
+                       const Progress& progress) {
   const Task& t = graph.tasks[task];
   std::vector<double> parts;
-  for (const Part& part : t.parts) parts.push_back(delivered(graph, part.task, finished));
+  for (const Part& part : t.parts) parts.push_back(delivered(graph, part.task, progress));
   double total = 0, weights = 0;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     total += parts[k];

@@ -66,12 +66,11 @@ struct Progress {
   std::function<double(const std::string& subtask)> finished;
   std::function<double(const std::string& type)> stored;
 };
-using FinishedUnits = Progress;
 
 // What a task has delivered: a task that `delivers` a type the objects of
 // it stored; else an atomic subtask its finished units, a sequence what its
 // last part delivered, a parallel task the sum of its parts'.
-double delivered(const TaskGraph& graph, std::size_t task, const FinishedUnits& finished);
+double delivered(const TaskGraph& graph, std::size_t task, const Progress& progress);
 
 // A ratio constraint against what was delivered: each part's share of the
 // task's deliveries and the error, half the sum of |share - target share|
@@ -82,7 +81,7 @@ struct RatioReading {
   std::optional<double> error;
 };
 RatioReading readRatio(const TaskGraph& graph, std::size_t task, const Constraint& ratio,
-                       const FinishedUnits& finished);
+                       const Progress& progress);
 
 // Checks what the composition itself guarantees nothing about, and fills
 // `global`: no cycle, exactly one global task, every task part of one task
