@@ -12,6 +12,7 @@ namespace swarmsim::behaviours {
 namespace {
 
 constexpr int kLeft = 0;
+constexpr double kArmDrawnIn = 0.2;  // m, the hand-bot's shortest reach
 // Facing the hand-bot within this (rad) it drives; else it turns on the spot.
 constexpr double kFacing = 0.15;
 // Front IR readings within this of straight ahead (rad) measure the gap to the ring.
@@ -51,6 +52,9 @@ std::vector<MisfitParam> HandbotCollector::misfits(const HandbotCollectorParams&
 void HandbotCollector::step(const Readings& in, Commands& out) {
   finished_ = {};
   const long held_by = in.gripped_by.value_or(0);
+  // Down with its object, it lets its rope go: held to the ceiling, the
+  // rope would tether it to the shelf.
+  if (phase_ != Phase::collect) out.rope_launched = false;
   switch (phase_) {
     case Phase::collect: {
       climb_.step(in, out);
@@ -67,6 +71,8 @@ void HandbotCollector::step(const Readings& in, Commands& out) {
       return;
     case Phase::ride:
       out.leds = colours::off;
+      // Its arm drawn in, the object hangs over the storage with the robot.
+      out.arms.hands[kLeft].reach = kArmDrawnIn;
       if (held_by > 0) return;
       // Put down where the porters let go: the storage.
       out.arms.hands[kLeft].claw_closed = false;
@@ -190,12 +196,12 @@ void HandbotPorter::step(const Readings& in, Commands& out) {
       }
       if (onStorage(in) || nearestShowing(in.camera, line_signal::arrived, kCameraRange))
         phase_ = Phase::arrive;
-      carryStraight(params_.speed, out);
+      carryTowardLight(in, params_.speed, out);
       break;
     case Phase::arrive:
       out.leds = line_signal::arrived;
       if (seconds < params_.into_storage) {
-        carryStraight(params_.speed, out);
+        carryTowardLight(in, params_.speed, out);
         break;
       }
       out.gripper_closed = false;

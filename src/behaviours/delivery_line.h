@@ -4,9 +4,9 @@
 // holding it, then lights its LEDs to be carried. Foot-bots transport: each
 // waits near the shelf's foot until it sees the lit hand-bot, drives to it
 // and grips its ring; with the team gripped they lift it, turn to the light
-// over the storage and carry it there; each lets go on the storage, and the
-// hand-bot, held by no one any more, opens its claw: the object drops into
-// the storage. Local sensing only: the hand-bot feels the grips on its ring,
+// over the storage and carry it there, each giving way to the pull it feels;
+// each lets go on the storage, and the hand-bot, held by no one any more,
+// opens its claw: the object drops into the storage. Local sensing only: the hand-bot feels the grips on its ring,
 // the foot-bots see its LEDs and each other's.
 #include <array>
 #include <string_view>
@@ -75,8 +75,9 @@ struct HandbotPorterParams {
 
 class HandbotPorter final : public Controller {
  public:
-  static constexpr std::array<std::string_view, 5> kDevices{
-      "gripper", "differential_drive", "light_ring", "omnidirectional_camera", "ground_sensors"};
+  static constexpr std::array<std::string_view, 6> kDevices{
+      "gripper",  "differential_drive", "light_ring", "omnidirectional_camera", "ground_sensors",
+      "traction"};
   static constexpr std::array<std::string_view, 8> kSubtasks{
       "wait", "approach", "grip", "wait_for_team", "align", "transport", "arrive", "done"};
   HandbotPorter(const HandbotPorterParams& params, const ControllerContext& context);

@@ -1,6 +1,7 @@
 #include "behaviours/handbot_transport.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "behaviours/steering.h"
 
@@ -9,6 +10,8 @@ namespace swarmsim::behaviours {
 namespace {
 // Turning on the spot under the ring, at this share of its speed.
 constexpr double kTurnShare = 0.5;
+// N of sideways pull that weighs as much as the light's direction.
+constexpr double kYield = 20;
 }  // namespace
 
 void turnToLightUnderRing(const Readings& in, double speed, Commands& out) {
@@ -17,6 +20,19 @@ void turnToLightUnderRing(const Readings& in, double speed, Commands& out) {
   const double turn = std::clamp(light, -1.0, 1.0) * kTurnShare * speed;
   out.left_wheel_speed = -turn;
   out.right_wheel_speed = turn;
+}
+
+void carryTowardLight(const Readings& in, double speed, Commands& out) {
+  out.turret = TurretDrive::free;
+  const double light = towardLight(lightBearing(in.light));
+  double x = std::cos(light), y = std::sin(light);
+  if (in.forces) {
+    x += in.forces->traction_x / kYield;
+    y += in.forces->traction_y / kYield;
+  }
+  const WheelSpeeds wheels = wheelsToward(std::atan2(y, x), speed);
+  out.left_wheel_speed = wheels.left;
+  out.right_wheel_speed = wheels.right;
 }
 
 void carryStraight(double speed, Commands& out) {

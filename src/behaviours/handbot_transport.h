@@ -17,6 +17,10 @@ namespace swarmsim::behaviours {
 // A carrier holding a hand-bot's ring: turret free, it turns on the spot
 // under the ring to face the light.
 void turnToLightUnderRing(const Readings& in, double speed, Commands& out);
+// A carrier in a team whose headings may differ: turret free, it heads for
+// the light and gives way to the pull its grip feels (the traction sensor),
+// so the team moves as one instead of wrenching itself to a stop.
+void carryTowardLight(const Readings& in, double speed, Commands& out);
 // All facing the light, turrets locked, the carriers and their load are one
 // rigid body that drives straight; steering on their own, the rear ones
 // would turn under the ring and stall it.

@@ -1,9 +1,7 @@
 // scenarios/warehouse/one_line.yaml, E6's collect (+) transport on one line,
 // as physical facts: the cube leaves the board in the hand-bot's claw, three
 // porters grip its ring and carry it, and the cube is put down in the
-// storage. The line stores its cube in 2 of 8 seeds so far (1 and 5; in the
-// others the team stalls as it turns into the storage and the cube lands
-// within 0.1 m of the storage's edge, or is still held): this is seed 1.
+// storage. Seeds 1 to 20 all store it (docs/controllers.md); three run here.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -16,9 +14,11 @@
 namespace swarmsim::simulation {
 namespace {
 
-TEST(DeliveryLine, OneLineCollectsACubeAndCarriesItIntoTheStorage) {
+class OneLine : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(OneLine, CollectsACubeAndCarriesItIntoTheStorage) {
   auto run = buildRun(testing::prepareFile(SWARMSIM_SOURCE_DIR "/scenarios/warehouse/one_line.yaml",
-                                           {}, 1, 1500));
+                                           {}, GetParam(), 1500));
   ASSERT_TRUE(run.ok()) << formatAll(run.errors());
   SwarmRun& line = **run;
   while (!line.finished()) line.step();
@@ -37,6 +37,8 @@ TEST(DeliveryLine, OneLineCollectsACubeAndCarriesItIntoTheStorage) {
   EXPECT_EQ(metrics.value->find("task_finished_transport")->number, 3);  // each porter let go there
   EXPECT_EQ(metrics.value->find("objects_stored_blue")->number, 1);
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, OneLine, ::testing::Values(1u, 2u, 3u));
 
 }  // namespace
 }  // namespace swarmsim::simulation
