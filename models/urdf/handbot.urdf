@@ -41,9 +41,9 @@
       <material name="body"/>
     </visual>
     <!-- The grippable ring on the base's rim, 1 cm proud of it, 1.5 cm
-         below the study foot-bot's jaw (0.141 m): grippers pull it up. -->
+         below the foot-bot's jaw (0.13 m): grippers pull it up. -->
     <visual>
-      <origin xyz="0 0 0.126"/>
+      <origin xyz="0 0 0.115"/>
       <geometry><cylinder radius="0.15" length="0.012"/></geometry>
       <material name="ring"/>
     </visual>
@@ -229,7 +229,7 @@
     <sensor type="arm_camera" mount="right_hand" range="1" field_of_view="1.0"/>
     <sensor type="proximity_ring" count="12" range="0.1" height="0.05"/>
     <!-- The base's rim is the ring foot-bots grip. -->
-    <sensor type="grippable_ring" radius="0.15" height="0.126" thickness="0.012"/>
+    <sensor type="grippable_ring" radius="0.15" height="0.115" thickness="0.012"/>
     <!-- Reduced 3D range and bearing: the transceiver on top, 3 m. -->
     <sensor type="range_and_bearing" range="3" height="0.36"/>
     <!-- The winch lifts the 1.8 kg (17.7 N) with a margin and slips above

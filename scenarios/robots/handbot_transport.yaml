@@ -1,9 +1,9 @@
 # Three foot-bots carry a hand-bot 2 m (docs/controllers.md,
 # handbot_carrier). They stand round it at 120 degrees, each facing it with
 # its jaw on its ring, which is built 1.5 cm below their jaws: gripping
-# together they lift it 1 cm off its base. Each frees its turret, turns on
-# the spot under the ring to face the light, locks its turret and drives
-# straight; after 22 s (2 m) they stop and let go.
+# together they lift it off its base. Each frees its turret, turns on
+# the spot under the ring to face the light and heads for it, giving way to
+# the pull it feels from the others; after 22 s (2 m) they stop and let go.
 name: handbot_transport
 description: three foot-bots grip a hand-bot's ring, lift it off its base and carry it 2 m towards the light
 seed: 1
@@ -25,23 +25,23 @@ robots:
     level_of_detail: dynamic
     controller: {name: idle}
   - group: carrier0
-    model: footbot_study
+    model: footbot
     count: 1
-    placement: {rectangle: {min: [1.2205, 1.4995], max: [1.2215, 1.5005]}}
+    placement: {rectangle: {min: [1.2495, 1.4995], max: [1.2505, 1.5005]}}
     heading: 3.14159
     level_of_detail: dynamic
     controller: {name: handbot_carrier, params: {carry_time: 22}}
   - group: carrier1
-    model: footbot_study
+    model: footbot
     count: 1
-    placement: {rectangle: {min: [0.8890, 1.6909], max: [0.8900, 1.6919]}}
+    placement: {rectangle: {min: [0.8745, 1.7160], max: [0.8755, 1.7170]}}
     heading: -1.047198
     level_of_detail: dynamic
     controller: {name: handbot_carrier, params: {carry_time: 22}}
   - group: carrier2
-    model: footbot_study
+    model: footbot
     count: 1
-    placement: {rectangle: {min: [0.8890, 1.3081], max: [0.8900, 1.3091]}}
+    placement: {rectangle: {min: [0.8745, 1.2830], max: [0.8755, 1.2840]}}
     heading: 1.047198
     level_of_detail: dynamic
     controller: {name: handbot_carrier, params: {carry_time: 22}}

@@ -35,21 +35,21 @@ robots:
     level_of_detail: dynamic
     controller: {name: handbot_collector, params: {lift: 1.2}}
   - group: porter0
-    model: footbot_study
+    model: footbot
     count: 1
     placement: {rectangle: {min: [0.499, 1.499], max: [0.501, 1.501]}}
     heading: 0
     level_of_detail: dynamic
     controller: {name: handbot_porter}
   - group: porter1
-    model: footbot_study
+    model: footbot
     count: 1
     placement: {rectangle: {min: [1.239, 1.929], max: [1.241, 1.931]}}
     heading: -2.094
     level_of_detail: dynamic
     controller: {name: handbot_porter}
   - group: porter2
-    model: footbot_study
+    model: footbot
     count: 1
     placement: {rectangle: {min: [1.239, 1.069], max: [1.241, 1.071]}}
     heading: 2.094

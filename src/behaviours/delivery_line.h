@@ -58,7 +58,7 @@ struct HandbotPorterParams {
   double approach_speed = 0.04;  // m/s
   double creep_speed = 0.01;     // m/s, the last centimetres to the ring
   double creep_distance = 0.35;  // m, centre to centre, from which it creeps
-  double grip_proximity = 0.8;   // front IR reading at which its jaw is at the ring
+  double grip_proximity = 0.7;   // front IR reading at which its jaw is at the ring
   double contact_proximity = 0.93;  // front IR reading above which it backs off
   long team = 3;                 // porters, itself included, that lift the hand-bot together
   double aligned_within = 0.05;  // rad off the light's bearing that counts as facing it
@@ -66,7 +66,7 @@ struct HandbotPorterParams {
   double speed = 0.1;            // m/s carrying
   // s it carries on once it, or a team-mate it sees, is over the storage,
   // so that the whole team and its load are in before they let go.
-  double into_storage = 5;
+  double into_storage = 8;
   double storage_level = 0.3;    // grey level of the storage
   double floor_level = 1.0;      // grey level of the floor around it
 

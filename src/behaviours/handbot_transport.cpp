@@ -11,7 +11,7 @@ namespace {
 // Turning on the spot under the ring, at this share of its speed.
 constexpr double kTurnShare = 0.5;
 // N of sideways pull that weighs as much as the light's direction.
-constexpr double kYield = 20;
+constexpr double kYield = 40;
 }  // namespace
 
 void turnToLightUnderRing(const Readings& in, double speed, Commands& out) {
@@ -33,11 +33,6 @@ void carryTowardLight(const Readings& in, double speed, Commands& out) {
   const WheelSpeeds wheels = wheelsToward(std::atan2(y, x), speed);
   out.left_wheel_speed = wheels.left;
   out.right_wheel_speed = wheels.right;
-}
-
-void carryStraight(double speed, Commands& out) {
-  out.turret = TurretDrive::locked;
-  out.left_wheel_speed = out.right_wheel_speed = speed;
 }
 
 ParamSchema<HandbotCarrierParams> HandbotCarrierParams::schema() {
@@ -73,7 +68,7 @@ void HandbotCarrier::step(const Readings& in, Commands& out) {
     case Phase::align:
       return turnToLightUnderRing(in, params_.speed, out);
     case Phase::carry:
-      return carryStraight(params_.speed, out);
+      return carryTowardLight(in, params_.speed, out);
     case Phase::done:
       out.gripper_closed = false;  // there, or holding nothing: it lets go
       return;

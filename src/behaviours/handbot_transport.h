@@ -1,10 +1,10 @@
 #pragma once
 // Foot-bots that carry a hand-bot (scenarios/robots/handbot_transport.yaml):
 // each, placed with its jaw on the hand-bot's ring, grips it, frees its
-// turret, turns on the spot under the ring to face the light, locks its
-// turret and drives straight with the others; gripped together they hold
-// the hand-bot off its base. Local sensing only: its gripper, its light
-// sensors, its clock.
+// turret, turns on the spot under the ring to face the light and carries it
+// there with the others; gripped together they hold the hand-bot off its
+// base. Local sensing only: its gripper, its light and traction sensors,
+// its clock.
 // `idle` is the hand-bot's part: it rides and commands nothing.
 #include <array>
 #include <string_view>
@@ -21,10 +21,6 @@ void turnToLightUnderRing(const Readings& in, double speed, Commands& out);
 // the light and gives way to the pull its grip feels (the traction sensor),
 // so the team moves as one instead of wrenching itself to a stop.
 void carryTowardLight(const Readings& in, double speed, Commands& out);
-// All facing the light, turrets locked, the carriers and their load are one
-// rigid body that drives straight; steering on their own, the rear ones
-// would turn under the ring and stall it.
-void carryStraight(double speed, Commands& out);
 
 struct HandbotCarrierParams {
   double grip_time = 2;    // s for every carrier to close its gripper
@@ -37,8 +33,8 @@ struct HandbotCarrierParams {
 
 class HandbotCarrier final : public Controller {
  public:
-  static constexpr std::array<std::string_view, 3> kDevices{"gripper", "differential_drive",
-                                                            "light_ring"};
+  static constexpr std::array<std::string_view, 4> kDevices{"gripper", "differential_drive",
+                                                            "light_ring", "traction"};
   // Its phases, in order.
   static constexpr std::array<std::string_view, 4> kSubtasks{"grip", "align", "carry", "done"};
   HandbotCarrier(const HandbotCarrierParams& params, const ControllerContext& context);

@@ -286,7 +286,7 @@ INSTANTIATE_TEST_SUITE_P(
                                    {.radius = 0.14,
                                     .height = 0.36,
                                     .mass = 1.8,
-                                    .ring = {.present = true, .radius = 0.15, .height = 0.126},
+                                    .ring = {.present = true, .radius = 0.15, .height = 0.115},
                                     .gripper = {},
                                     .flight = {},
                                     .climbing = {.present = true, .arms = {.present = true}}},
