@@ -1,5 +1,8 @@
 #include "scenario/regions.h"
 
+#include <cmath>
+#include <numbers>
+
 namespace swarmsim::scenario {
 
 using world::Box2;
@@ -78,10 +81,32 @@ std::optional<Box2> readRectangle(Reader& r, const Field& f) {
   return box;
 }
 
+// A circle as a polygon of this many sides: its area within 0.3 % of the
+// circle's.
+constexpr int kCircleSides = 48;
+
+std::optional<Polygon> readCircle(Reader& r, const Field& f) {
+  if (!r.map(f, {"centre", "radius"}, {"centre", "radius"})) return std::nullopt;
+  Vec2 centre{0, 0};
+  double radius = 0;
+  const bool has_centre = r.read(f["centre"], centre);
+  if (!r.read(f["radius"], radius, {0, 1e6}) || !has_centre) return std::nullopt;
+  if (!(radius > 0)) {
+    r.error(f["radius"], "must be above 0");
+    return std::nullopt;
+  }
+  Polygon circle;
+  for (int k = 0; k < kCircleSides; ++k) {
+    const double a = 2 * std::numbers::pi * k / kCircleSides;
+    circle.points.push_back(centre + radius * Vec2(std::cos(a), std::sin(a)));
+  }
+  return circle;
+}
+
 }  // namespace
 
 const Keys& regionKeys() {
-  static const Keys keys{"stripe", "rectangle", "polygon"};
+  static const Keys keys{"stripe", "rectangle", "circle", "polygon"};
   return keys;
 }
 
@@ -94,6 +119,7 @@ std::optional<Polygon> readRegion(Reader& r, const Field& f, const Polygon& aren
     if (!box) return std::nullopt;
     return Polygon::rectangle(box->min, box->max);
   }
+  if (*shape == "circle") return readCircle(r, f["circle"]);
   return readPolygon(r, f["polygon"]);
 }
 

@@ -48,6 +48,21 @@ TEST(Ceiling, RegionsAreRectanglesStripesAndPolygons) {
   EXPECT_FALSE(ceiling.ferromagneticAt({1.2, 0.8}));  // above the triangle's tip
 }
 
+TEST(Ceiling, ACircleRegionIsTheDiscItNames) {
+  const auto ceiling = loadValid(kMinimal +
+                                 "ceiling:\n"
+                                 "  height: 2.5\n"
+                                 "  ferromagnetic:\n"
+                                 "    - {circle: {centre: [1, 0.5], radius: 0.3}}\n")
+                           .world.ceiling;
+  ASSERT_EQ(ceiling.ferromagnetic.size(), 1u);
+  EXPECT_NEAR(ceiling.ferromagnetic[0].area(), 3.14159265 * 0.09, 0.003 * 0.2827);
+  EXPECT_TRUE(ceiling.ferromagneticAt({1, 0.5}));
+  EXPECT_TRUE(ceiling.ferromagneticAt({1.29, 0.5}));
+  EXPECT_TRUE(ceiling.ferromagneticAt({1.2, 0.7}));    // 0.283 m from the centre
+  EXPECT_FALSE(ceiling.ferromagneticAt({1.22, 0.72}));  // 0.311 m
+}
+
 TEST(Ceiling, AnEmptyListMakesNoneOfItFerromagnetic) {
   const auto ceiling =
       loadValid(kMinimal + "ceiling: {height: 2.5, ferromagnetic: []}\n").world.ceiling;

@@ -121,8 +121,12 @@ TEST(ScenarioErrors, BadRegionsAreLocated) {
                        "robots[0].placement.polygon", "at least 3 points, got 2"));
   EXPECT_TRUE(hasError(load(withPlacement("{rectangle: {min: [1, 0], max: [0, 1]}}")), 8, 28,
                        "robots[0].placement.rectangle", "min must be below max"));
+  EXPECT_TRUE(hasError(load(withPlacement("{circle: {centre: [1, 0.5], radius: 0}}")), 8, 52,
+                       "robots[0].placement.circle.radius", "must be above 0"));
+  EXPECT_TRUE(hasError(load(withPlacement("{circle: {radius: 0.2}}")), 8, 25,
+                       "robots[0].placement.circle.centre", "missing required key"));
   EXPECT_TRUE(hasError(load(withPlacement("{}")), 8, 16, "robots[0].placement",
-                       "expected one of stripe, rectangle, polygon"));
+                       "expected one of stripe, rectangle, circle, polygon"));
   EXPECT_TRUE(hasError(load(withPlacement("{stripe: [0, 1], rectangle: {min: [0, 0], max: [1, 1]}}")),
                        8, 44, "robots[0].placement.rectangle", "give only one of"));
   EXPECT_TRUE(hasError(load(withPlacement("{stripe: [0, 1, 2]}")), 8, 25,
