@@ -7,6 +7,7 @@
 #include "behaviours/handbot_transport.h"
 #include "behaviours/harvester_storer.h"
 #include "behaviours/ratio_forager.h"
+#include "behaviours/shelf_marker.h"
 #include "control/controller.h"
 
 namespace swarmsim::behaviours {
@@ -23,6 +24,7 @@ const ControllerRegistry& builtinControllers() {
     r.add<RatioForager, RatioForagerParams>("ratio_forager", "E5: forage blue or red prey, switching to keep a target ratio of deliveries", RatioForagerParams::schema());
     r.add<HandbotCollector, HandbotCollectorParams>("handbot_collector", "E6 hand-bot: climb, take an object, wait for porters, ride, put it down where they let go", HandbotCollectorParams::schema());
     r.add<HandbotPorter, HandbotPorterParams>("handbot_porter", "E6 foot-bot: grip a lit hand-bot's ring with the team, carry it to the storage under the light", HandbotPorterParams::schema());
+    r.add<EyebotShelfMarker, EyebotShelfMarkerParams>("eyebot_shelf_marker", "E6 eye-bot: find a shelf of an unclaimed type, hang from the ceiling before it, broadcast its type", EyebotShelfMarkerParams::schema());
     r.add<Idle, Idle::Params>("idle", "commands nothing: a passenger, or an obstacle that stands", ParamSchema<Idle::Params>());
     return r;
   }();

@@ -19,7 +19,14 @@ constexpr double kFacing = 0.15;
 constexpr double kFront = 0.3;
 // Control steps the gripper takes to close.
 constexpr long kGripSteps = 5;
-constexpr double kCameraRange = 0.6;  // m, the study foot-bot's
+constexpr double kCameraRange = 0.6;  // m: team-mates nearer than this are its team's
+constexpr double kObstacle = 0.3;     // IR reading above which it steers round
+constexpr double kSpread = 0.85;      // m: markers nearer than this push apart, to 120 degrees round the hand-bot
+constexpr double kSpreadGain = 1.0;
+constexpr double kSettled = 0.05;     // m of wanted move below which a marker stands
+constexpr double kBlocking = 0.3;
+constexpr double kNear = 0.3;         // m beyond mark_distance from the hand-bot at which it starts to wait     // rad: a robot this near its way to the hand-bot blocks it
+constexpr double kBackOff = 3;        // s backing out from under the hand-bot it let go
 
 enum class Floor { storage, floor };
 
@@ -29,7 +36,9 @@ ParamSchema<HandbotCollectorParams> HandbotCollectorParams::schema() {
   using P = HandbotCollectorParams;
   ParamSchema<P> schema;
   schema.include(HandbotClimbParams::schema(), &P::climb)
-      .integer("team", &P::team, "porters that must hold its ring before it rides", 1, 8);
+      .integer("team", &P::team, "porters that must hold its ring before it rides", 1, 8)
+      .choice("line", &P::line, {"none", "blue", "red"},
+              "the line it works in, that of its shelf (none: a scenario of one line)");
   return schema;
 }
 
@@ -42,7 +51,9 @@ HandbotClimbParams keeping(HandbotClimbParams climb) {
 
 HandbotCollector::HandbotCollector(const HandbotCollectorParams& params,
                                    const ControllerContext& context)
-    : params_(params), climb_(keeping(params.climb), context) {}
+    : params_(params),
+      climb_(keeping(params.climb), context),
+      collect_(params.line == "blue" ? kSubtasks[4] : params.line == "red" ? kSubtasks[5] : kSubtasks[0]) {}
 
 std::vector<MisfitParam> HandbotCollector::misfits(const HandbotCollectorParams& params,
                                                    const Surroundings& around) {
@@ -58,6 +69,7 @@ void HandbotCollector::step(const Readings& in, Commands& out) {
   switch (phase_) {
     case Phase::collect: {
       climb_.step(in, out);
+      out.leds = line_signal::collecting;
       const std::string_view climbing = climb_.status().subtask;
       if (climbing == "done") phase_ = Phase::wait_for_porters;
       if (climbing == "failed") phase_ = Phase::done;
@@ -66,7 +78,7 @@ void HandbotCollector::step(const Readings& in, Commands& out) {
     case Phase::wait_for_porters:
       out.leds = line_signal::carry_me;
       if (held_by < params_.team) return;
-      finished_ = kSubtasks[0];  // the object is the porters' now
+      finished_ = collect_;  // the object is the porters' now
       phase_ = Phase::ride;
       return;
     case Phase::ride:
@@ -84,7 +96,9 @@ void HandbotCollector::step(const Readings& in, Commands& out) {
 }
 
 ControllerStatus HandbotCollector::status() const {
-  return {kSubtasks[static_cast<std::size_t>(phase_)], false, false, false, finished_};
+  const std::string_view subtask = phase_ == Phase::done ? kSubtasks[3] : collect_;
+  return {collect_ == kSubtasks[0] ? kSubtasks[static_cast<std::size_t>(phase_)] : subtask, false,
+          false, false, finished_};
 }
 
 ParamSchema<HandbotPorterParams> HandbotPorterParams::schema() {
@@ -103,12 +117,115 @@ ParamSchema<HandbotPorterParams> HandbotPorterParams::schema() {
       .number("into_storage", &P::into_storage,
               "carrying on once it or a team-mate it sees is over the storage (s)", 0, 600)
       .number("storage_level", &P::storage_level, "grey level of the storage", 0, 1)
-      .number("floor_level", &P::floor_level, "grey level of the floor around it", 0, 1);
+      .number("floor_level", &P::floor_level, "grey level of the floor around it", 0, 1)
+      .boolean("find_line", &P::find_line,
+               "it picks a line whose shelf an eye-bot marks and heads for that beacon (E6)")
+      .number("blue_share", &P::blue_share, "chance it picks the blue line when it hears both", 0, 1)
+      .number("go_speed", &P::go_speed, "to a shelf (m/s)", 0.001, 1)
+      .number("mark_distance", &P::mark_distance, "from the hand-bot at which it waits (m)", 0.2, 2)
+      .number("settle_time", &P::settle_time,
+              "waiting before it counts the markers nearer the hand-bot than itself (s)", 0, 600)
+      .number("give_up_after", &P::give_up_after,
+              "going to a shelf without seeing its hand-bot, before it tries the other line (s)", 1, 1e5);
   return schema;
 }
 
 HandbotPorter::HandbotPorter(const HandbotPorterParams& params, const ControllerContext& context)
-    : params_(params), control_step_(context.control_step) {}
+    : params_(params),
+      control_step_(context.control_step),
+      phase_(params.find_line ? Phase::find_line : Phase::wait),
+      random_(context.random),
+      avoidance_(kObstacle, *context.random) {}
+
+std::vector<MisfitParam> HandbotPorter::misfits(const HandbotPorterParams& params,
+                                                const Surroundings& around) {
+  if (!params.find_line || std::count(around.devices.begin(), around.devices.end(), "range_and_bearing") == 2)
+    return {};
+  return {{"find_line", "the eye-bots' beacons need the model to declare a range_and_bearing sensor "
+                        "and actuator; this one does not"}};
+}
+
+// A line whose shelf an eye-bot marks, the other than the one it left if
+// it hears both.
+void HandbotPorter::findLine(const Readings& in) {
+  bool blue = false, red = false;
+  for (const auto& packet : in.range_and_bearing)
+    if (const auto heard = shelf_beacon::decode(packet); heard && heard->marking)
+      (heard->type == shelf_beacon::Type::blue ? blue : red) = true;
+  if (blue && red && leaving_ != shelf_beacon::Type::none)
+    (leaving_ == shelf_beacon::Type::blue ? blue : red) = false;
+  if (!blue && !red) return;
+  const bool pick_blue = blue && (!red || random_->uniform() < params_.blue_share);
+  line_ = pick_blue ? shelf_beacon::Type::blue : shelf_beacon::Type::red;
+  phase_ = Phase::go_to_line;
+}
+
+// Towards its line's beacon, round what its IR feels, until it sees the
+// line's hand-bot.
+void HandbotPorter::goToLine(const Readings& in, Commands& out) {
+  const double near = params_.mark_distance + kNear;
+  if (nearestShowing(in.camera, line_signal::collecting, near) ||
+      nearestShowing(in.camera, line_signal::carry_me, near)) {
+    phase_ = Phase::wait;
+    return;
+  }
+  if (static_cast<double>(steps_in_phase_) * control_step_ >= params_.give_up_after) {
+    leaving_ = line_;
+    phase_ = Phase::find_line;
+    return;
+  }
+  std::optional<double> bearing;
+  for (const auto& packet : in.range_and_bearing)
+    if (const auto heard = shelf_beacon::decode(packet); heard && heard->marking && heard->type == line_)
+      bearing = heard->bearing;
+  const WheelSpeeds wheels =
+      wheelsToward(avoidance_.bearing(bearing.value_or(0), in.proximity, std::nullopt), params_.go_speed);
+  out.left_wheel_speed = wheels.left;
+  out.right_wheel_speed = wheels.right;
+}
+
+void HandbotPorter::mark(const Readings& in, Commands& out) {
+  const auto loaded = nearestShowing(in.camera, line_signal::carry_me);
+  const auto handbot = loaded ? loaded : nearestShowing(in.camera, line_signal::collecting);
+  if (!handbot) {
+    phase_ = Phase::go_to_line;  // pushed out of sight of it
+    return;
+  }
+  // Body frame, x ahead, y left (m).
+  const double hx = handbot->distance * std::cos(handbot->angle);
+  const double hy = handbot->distance * std::sin(handbot->angle);
+  const double radial = handbot->distance - params_.mark_distance;
+  double mx = radial * std::cos(handbot->angle), my = radial * std::sin(handbot->angle);
+  long nearer = 0;
+  for (const CameraBlob& other : in.camera) {
+    if (other.colour != line_signal::marking && other.colour != line_signal::gripping) continue;
+    const double ox = other.distance * std::cos(other.angle), oy = other.distance * std::sin(other.angle);
+    if (std::hypot(ox - hx, oy - hy) < handbot->distance) ++nearer;
+    if (other.distance >= kSpread) continue;
+    const double push = kSpreadGain * (kSpread - other.distance);
+    mx -= push * std::cos(other.angle);
+    my -= push * std::sin(other.angle);
+  }
+  for (const ProximityReading& p : in.proximity) {  // the shelf, the hand-bot's arms
+    mx -= kSpreadGain * p.value * std::cos(p.angle);
+    my -= kSpreadGain * p.value * std::sin(p.angle);
+  }
+  const double waited = static_cast<double>(steps_in_phase_) * control_step_;
+  if (waited >= params_.settle_time && nearer >= params_.team) {
+    leaving_ = line_;  // one too many here
+    phase_ = Phase::find_line;
+    return;
+  }
+  const bool settled = std::hypot(mx, my) < kSettled;
+  if (loaded && nearer < params_.team && (settled || waited >= params_.settle_time)) {
+    phase_ = Phase::approach;  // one of the team nearest it, from its place round it
+    return;
+  }
+  if (settled) return;
+  const WheelSpeeds wheels = wheelsToward(std::atan2(my, mx), params_.creep_speed * 3);
+  out.left_wheel_speed = wheels.left;
+  out.right_wheel_speed = wheels.right;
+}
 
 long HandbotPorter::teamMates(const Readings& in, Colour showing) {
   return static_cast<long>(std::count_if(in.camera.begin(), in.camera.end(), [&](const CameraBlob& b) {
@@ -139,7 +256,18 @@ void HandbotPorter::approach(const Readings& in, Commands& out) {
     out.right_wheel_speed = turn.right;
     return;
   }
-  if (gap >= params_.grip_proximity && gap < params_.contact_proximity) {
+  // What its IR feels that close is the hand-bot's base, not a team-mate
+  // in between: its jaw would close on the team-mate's ring.
+  const bool blocked = std::any_of(in.camera.begin(), in.camera.end(), [&](const CameraBlob& b) {
+    return b.colour != line_signal::carry_me && b.colour != colours::off &&
+           b.distance < handbot->distance && std::abs(wrapBearing(b.angle - handbot->angle)) < kBlocking;
+  });
+  if (blocked) {
+    phase_ = Phase::wait;  // to a free place round it
+    return;
+  }
+  if (gap >= params_.grip_proximity && gap < params_.contact_proximity &&
+      handbot->distance <= params_.creep_distance) {
     phase_ = Phase::grip;
     return;
   }
@@ -152,11 +280,24 @@ void HandbotPorter::step(const Readings& in, Commands& out) {
   out.left_wheel_speed = out.right_wheel_speed = 0;
   out.turret = TurretDrive::locked;
   const bool gripping = in.gripper && in.gripper->gripping;
-  out.leds = gripping ? line_signal::gripping : colours::off;
+  const bool at_shelf = phase_ == Phase::wait || phase_ == Phase::approach || phase_ == Phase::grip;
+  out.leds = gripping                        ? line_signal::gripping
+             : params_.find_line && at_shelf ? line_signal::marking
+                                             : colours::off;
   const double seconds = static_cast<double>(steps_in_phase_) * control_step_;
   switch (phase_) {
+    case Phase::find_line:
+      findLine(in);
+      break;
+    case Phase::go_to_line:
+      goToLine(in, out);
+      break;
     case Phase::wait:
-      if (nearestShowing(in.camera, line_signal::carry_me)) phase_ = Phase::approach;
+      if (params_.find_line) {
+        mark(in, out);
+      } else if (nearestShowing(in.camera, line_signal::carry_me)) {
+        phase_ = Phase::approach;
+      }
       break;
     case Phase::approach:
       approach(in, out);
@@ -205,18 +346,39 @@ void HandbotPorter::step(const Readings& in, Commands& out) {
         break;
       }
       out.gripper_closed = false;
-      finished_ = kSubtasks[5];
+      finished_ = transportSubtask();
       phase_ = Phase::done;
       break;
     case Phase::done:
       out.gripper_closed = false;
+      // Back for the line's next object, or the other's.
+      if (params_.find_line && seconds >= kBackOff) {
+        leaving_ = shelf_beacon::Type::none;
+        phase_ = Phase::find_line;
+      } else if (params_.find_line) {
+        out.left_wheel_speed = out.right_wheel_speed = -params_.creep_speed;
+      }
       break;
   }
   steps_in_phase_ = phase_ == before ? steps_in_phase_ + 1 : 0;
 }
 
+std::string_view HandbotPorter::transportSubtask() const {
+  if (line_ == shelf_beacon::Type::blue) return kSubtasks[9];
+  if (line_ == shelf_beacon::Type::red) return kSubtasks[10];
+  return kSubtasks[5];
+}
+
 ControllerStatus HandbotPorter::status() const {
-  return {kSubtasks[static_cast<std::size_t>(phase_)], false, false, false, finished_};
+  std::string_view subtask;
+  if (phase_ == Phase::find_line) {
+    subtask = kSubtasks[8];
+  } else if (params_.find_line && phase_ != Phase::done) {
+    subtask = transportSubtask();
+  } else {
+    subtask = kSubtasks[static_cast<std::size_t>(phase_)];
+  }
+  return {subtask, false, false, false, finished_};
 }
 
 }  // namespace swarmsim::behaviours

@@ -9,9 +9,12 @@
 // opens its claw: the object drops into the storage. Local sensing only: the hand-bot feels the grips on its ring,
 // the foot-bots see its LEDs and each other's.
 #include <array>
+#include <string>
 #include <string_view>
 
+#include "behaviours/avoidance.h"
 #include "behaviours/handbot_climb.h"
+#include "behaviours/shelf_marker.h"
 #include "control/controller.h"
 #include "control/params.h"
 #include "control/surroundings.h"
@@ -20,7 +23,9 @@ namespace swarmsim::behaviours {
 
 // What the line's robots show with their LEDs.
 namespace line_signal {
+inline constexpr Colour collecting = colours::orange;  // a hand-bot at its shelf, climbing for an object
 inline constexpr Colour carry_me = colours::magenta;  // a hand-bot holding an object, on the floor
+inline constexpr Colour marking = colours::white;     // a porter waiting at a shelf's foot
 inline constexpr Colour gripping = colours::cyan;     // a porter holding the hand-bot's ring
 inline constexpr Colour aligned = colours::green;     // a porter facing the light under the ring, or carrying
 inline constexpr Colour arrived = colours::yellow;    // a porter in the storage, or told so by one
@@ -29,6 +34,9 @@ inline constexpr Colour arrived = colours::yellow;    // a porter in the storage
 struct HandbotCollectorParams {
   HandbotClimbParams climb;  // its `keep` is always on: it holds the object for the porters
   long team = 3;             // porters that must hold its ring before it rides
+  // The line it works in, that of the shelf it stands at: its status names
+  // it (collect_blue); "none" for a scenario of one line (collect).
+  std::string line = "none";
 
   static ParamSchema<HandbotCollectorParams> schema();
 };
@@ -38,8 +46,8 @@ class HandbotCollector final : public Controller {
   static constexpr std::array<std::string_view, 6> kDevices{"rope_launcher", "rope", "arms",
                                                             "arm_encoders", "grippable_ring",
                                                             "led_ring"};
-  static constexpr std::array<std::string_view, 4> kSubtasks{"collect", "wait_for_porters", "ride",
-                                                             "done"};
+  static constexpr std::array<std::string_view, 6> kSubtasks{
+      "collect", "wait_for_porters", "ride", "done", "collect_blue", "collect_red"};
   HandbotCollector(const HandbotCollectorParams& params, const ControllerContext& context);
   static std::vector<MisfitParam> misfits(const HandbotCollectorParams& params,
                                           const Surroundings& around);
@@ -52,6 +60,7 @@ class HandbotCollector final : public Controller {
   HandbotClimb climb_;
   Phase phase_ = Phase::collect;
   std::string_view finished_;
+  std::string_view collect_;  // its collect subtask, named for its line
 };
 
 struct HandbotPorterParams {
@@ -69,6 +78,14 @@ struct HandbotPorterParams {
   double into_storage = 8;
   double storage_level = 0.3;    // grey level of the storage
   double floor_level = 1.0;      // grey level of the floor around it
+  // E6: it picks a line whose shelf an eye-bot marks and heads for that
+  // beacon; else (one line) it waits where it stands.
+  bool find_line = false;
+  double blue_share = 0.5;       // chance it picks the blue line when it hears both
+  double go_speed = 0.15;        // m/s to a shelf
+  double mark_distance = 0.5;    // m from the hand-bot at which it waits, centre to centre
+  double settle_time = 15;       // s waiting before it counts the markers closer than itself
+  double give_up_after = 90;     // s going to a shelf without seeing its hand-bot
 
   static ParamSchema<HandbotPorterParams> schema();
 };
@@ -78,15 +95,28 @@ class HandbotPorter final : public Controller {
   static constexpr std::array<std::string_view, 6> kDevices{
       "gripper",  "differential_drive", "light_ring", "omnidirectional_camera", "ground_sensors",
       "traction"};
-  static constexpr std::array<std::string_view, 8> kSubtasks{
-      "wait", "approach", "grip", "wait_for_team", "align", "transport", "arrive", "done"};
+  // Its phases; with `find_line`, a porter of a line reports the line's
+  // transport subtask instead, and find_line until it has one.
+  static constexpr std::array<std::string_view, 11> kSubtasks{
+      "wait",   "approach", "grip", "wait_for_team", "align",         "transport",
+      "arrive", "done",     "find_line", "transport_blue", "transport_red"};
+  static std::vector<MisfitParam> misfits(const HandbotPorterParams& params, const Surroundings& around);
   HandbotPorter(const HandbotPorterParams& params, const ControllerContext& context);
   void step(const Readings& in, Commands& out) override;
   ControllerStatus status() const override;
 
  private:
-  enum class Phase { wait, approach, grip, wait_for_team, align, transport, arrive, done };
+  enum class Phase { wait, approach, grip, wait_for_team, align, transport, arrive, done, find_line, go_to_line };
   void approach(const Readings& in, Commands& out);
+  void findLine(const Readings& in);
+  void goToLine(const Readings& in, Commands& out);
+  // Waiting at the shelf's foot: it keeps `mark_distance` from the hand-bot
+  // and spreads from the other markers. Once the hand-bot holds its object,
+  // the `team` nearest it go for its ring; one with `team` markers nearer
+  // than itself after `settle_time` leaves for the other line.
+  void mark(const Readings& in, Commands& out);
+  // transport_blue or transport_red on a line, else transport.
+  std::string_view transportSubtask() const;
   bool onStorage(const Readings& in) const;
   // Porters seen near it showing `showing`.
   static long teamMates(const Readings& in, Colour showing);
@@ -96,6 +126,10 @@ class HandbotPorter final : public Controller {
   Phase phase_ = Phase::wait;
   long steps_in_phase_ = 0;
   std::string_view finished_;
+  RandomStream* random_;
+  Avoidance avoidance_;
+  shelf_beacon::Type line_ = shelf_beacon::Type::none;
+  shelf_beacon::Type leaving_ = shelf_beacon::Type::none;  // the line it left for being one too many
 };
 
 }  // namespace swarmsim::behaviours

@@ -60,10 +60,10 @@ TEST(CeilingErrors, HeightIsAboveTheWallsAndTheTerrain) {
 }
 
 TEST(CeilingErrors, RegionsAreOneShapeOverlappingTheArena) {
-  EXPECT_TRUE(hasError(withRegion("{circle: [1, 1]}"), 13, 8, "ceiling.ferromagnetic[0].circle",
-                       "unknown key 'circle'; valid: stripe, rectangle, polygon"));
+  EXPECT_TRUE(hasError(withRegion("{disc: [1, 1]}"), 13, 8, "ceiling.ferromagnetic[0].disc",
+                       "unknown key 'disc'; valid: stripe, rectangle, circle, polygon"));
   EXPECT_TRUE(hasError(withRegion("{}"), 13, 7, "ceiling.ferromagnetic[0]",
-                       "expected one of stripe, rectangle, polygon"));
+                       "expected one of stripe, rectangle, circle, polygon"));
   EXPECT_TRUE(hasError(withRegion("{stripe: [3, 4]}"), 13, 16, "ceiling.ferromagnetic[0].stripe",
                        "the stripe does not overlap the arena, which spans x from 0 to 2"));
   EXPECT_TRUE(hasError(withRegion("{rectangle: {min: [3, 0], max: [4, 1]}}"), 13, 19,
