@@ -11,7 +11,7 @@
 name: delivery_line_small
 description: E6 reduced - 2 eye-bots mark the shelves, 2 hand-bots collect, 8 foot-bots pick a line and carry each cube to the storage
 seed: 1
-control_steps: 1500         # 5 minutes at 0.2 s a step
+control_steps: 6000         # 20 minutes at 0.2 s a step
 physics:
   control_step: 0.2
 arena:
@@ -65,4 +65,4 @@ cameras:
 overlay:
   - {count: each_subtask}
 outputs:
-  video: {camera: side, speed: 4}
+  video: {camera: side, speed: 20}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "behaviours/ground_zones.h"
 #include "behaviours/handbot_transport.h"
@@ -21,8 +22,9 @@ constexpr double kFront = 0.3;
 constexpr long kGripSteps = 5;
 constexpr double kCameraRange = 0.6;  // m: team-mates nearer than this are its team's
 constexpr double kObstacle = 0.3;     // IR reading above which it steers round
-constexpr double kSpread = 0.85;      // m: markers nearer than this push apart, to 120 degrees round the hand-bot
-constexpr double kSpreadGain = 1.0;
+constexpr double kThirdTurn = 2 * std::numbers::pi / 3;
+constexpr double kSpreadGain = 0.3;   // m of move per rad too near a team-mate round the hand-bot
+constexpr double kStuck = 45;         // s going for the ring before it tries from another place
 constexpr double kSettled = 0.05;     // m of wanted move below which a marker stands
 constexpr double kBlocking = 0.3;
 constexpr double kNear = 0.3;         // m beyond mark_distance from the hand-bot at which it starts to wait     // rad: a robot this near its way to the hand-bot blocks it
@@ -166,6 +168,15 @@ void HandbotPorter::goToLine(const Readings& in, Commands& out) {
   const double near = params_.mark_distance + kNear;
   if (nearestShowing(in.camera, line_signal::collecting, near) ||
       nearestShowing(in.camera, line_signal::carry_me, near)) {
+    // It works the line of the shelf it came to: the nearest beacon's, which
+    // may not be the one it set out for.
+    double nearest = INFINITY;
+    for (const auto& packet : in.range_and_bearing)
+      if (const auto heard = shelf_beacon::decode(packet);
+          heard && heard->marking && heard->horizontal_distance < nearest) {
+        nearest = heard->horizontal_distance;
+        line_ = heard->type;
+      }
     phase_ = Phase::wait;
     return;
   }
@@ -196,15 +207,19 @@ void HandbotPorter::mark(const Readings& in, Commands& out) {
   const double hy = handbot->distance * std::sin(handbot->angle);
   const double radial = handbot->distance - params_.mark_distance;
   double mx = radial * std::cos(handbot->angle), my = radial * std::sin(handbot->angle);
+  // Round the hand-bot, away from the team-mates within a third of a turn
+  // of it: three settle a third of a turn apart.
+  const double own = std::atan2(-hy, -hx);  // its place seen from the hand-bot
   long nearer = 0;
   for (const CameraBlob& other : in.camera) {
     if (other.colour != line_signal::marking && other.colour != line_signal::gripping) continue;
     const double ox = other.distance * std::cos(other.angle), oy = other.distance * std::sin(other.angle);
     if (std::hypot(ox - hx, oy - hy) < handbot->distance) ++nearer;
-    if (other.distance >= kSpread) continue;
-    const double push = kSpreadGain * (kSpread - other.distance);
-    mx -= push * std::cos(other.angle);
-    my -= push * std::sin(other.angle);
+    const double apart = wrapBearing(own - std::atan2(oy - hy, ox - hx));
+    if (std::abs(apart) >= kThirdTurn) continue;
+    const double push = kSpreadGain * std::copysign(kThirdTurn - std::abs(apart), apart);
+    mx -= push * std::sin(own);
+    my += push * std::cos(own);
   }
   for (const ProximityReading& p : in.proximity) {  // the shelf, the hand-bot's arms
     mx -= kSpreadGain * p.value * std::cos(p.angle);
@@ -259,7 +274,7 @@ void HandbotPorter::approach(const Readings& in, Commands& out) {
   // What its IR feels that close is the hand-bot's base, not a team-mate
   // in between: its jaw would close on the team-mate's ring.
   const bool blocked = std::any_of(in.camera.begin(), in.camera.end(), [&](const CameraBlob& b) {
-    return b.colour != line_signal::carry_me && b.colour != colours::off &&
+    return (b.colour == line_signal::marking || b.colour == line_signal::gripping) &&
            b.distance < handbot->distance && std::abs(wrapBearing(b.angle - handbot->angle)) < kBlocking;
   });
   if (blocked) {
@@ -301,6 +316,7 @@ void HandbotPorter::step(const Readings& in, Commands& out) {
       break;
     case Phase::approach:
       approach(in, out);
+      if (params_.find_line && seconds >= kStuck) phase_ = Phase::wait;
       break;
     case Phase::grip:
       out.gripper_closed = true;

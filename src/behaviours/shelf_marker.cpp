@@ -45,6 +45,10 @@ using shelf_beacon::Type;
 // way to it: wide enough to take the shelf's front posts, which stand either
 // side of the objects.
 constexpr double kAheadSector = 0.6;
+// m: nearer than this is a robot beside it (eye-bots take off side by side);
+// it stops for the shelf far sooner, at stand_off.
+constexpr double kBeside = 0.25;
+constexpr double kScanMemory = 1.2;  // s: a little over the scanner's turn
 constexpr double kCarrot = 0.3;  // m ahead of itself it sets its position target
 constexpr double kForever = 1e9;  // s: it marks the shelf to the run's end
 constexpr double kLanding = 0.2;  // m/s, when the ceiling does not take it
@@ -81,7 +85,7 @@ ParamSchema<EyebotShelfMarkerParams> EyebotShelfMarkerParams::schema() {
   ParamSchema<P> schema;
   schema.number("altitude", &P::altitude, "flying height, below the shelves' tops (m)", 0.1, 50)
       .number("speed", &P::speed, "towards the shelf (m/s)", 0.01, 2)
-      .number("stand_off", &P::stand_off, "from the shelf, where it climbs to the ceiling (m)", 0.1, 5)
+      .number("stand_off", &P::stand_off, "from the shelf, where it climbs to the ceiling (m)", 0.3, 5)
       .number("climb_speed", &P::climb_speed, "up to the ceiling (m/s)", 0.01, 1)
       .number("choose_within", &P::choose_within, "it picks a shelf at a random time within this after take-off (s)", 0, 600);
   return schema;
@@ -92,6 +96,7 @@ EyebotShelfMarker::EyebotShelfMarker(const EyebotShelfMarkerParams& params,
     : params_(params),
       control_step_(context.control_step),
       choose_at_(context.random->uniform(0, params.choose_within)),
+      rank_(static_cast<std::uint8_t>(context.random->uniformInt(0, 255))),
       plan_(takeOffTo(params.altitude), land(kLanding), context.control_step) {}
 
 std::vector<MisfitParam> EyebotShelfMarker::misfits(const EyebotShelfMarkerParams& p,
@@ -125,21 +130,35 @@ void EyebotShelfMarker::choose(const Readings& in) {
 // `stand_off` ahead.
 void EyebotShelfMarker::goToShelf(const Readings& in, Commands& out) {
   const OpticalFlowReading& at = *in.optical_flow;
+  // Another claims that type too (they chose within a step of each other):
+  // the lower rank chooses again, as does one that finds the type marked.
+  for (const auto& packet : in.range_and_bearing)
+    if (const auto heard = shelf_beacon::decode(packet);
+        heard && heard->type == type_ && (heard->marking || packet.data[3] > rank_)) {
+      type_ = Type::none;
+      hover_ = {at.x, at.y, params_.altitude};
+      return enter(Phase::choose_shelf);
+    }
   if (const ImageBlob* shelf = nearestObject(in.downward_camera, [&](Type type) { return type == type_; }))
     bearing_ = at.yaw + std::atan2(shelf->left, shelf->forward);
-  const double ahead = wrapBearing(bearing_ - at.yaw);
-  // The scanner sweeps a few of its angles a step: it keeps the last reading
-  // of each.
-  constexpr double kTurn = 2 * std::numbers::pi;
-  for (const ScanReading& reading : in.distance_scanner) {
-    const double wrapped = reading.angle - kTurn * std::floor(reading.angle / kTurn);
-    sweep_[static_cast<std::size_t>(wrapped / kTurn * kScanBins) % kScanBins] = reading.distance;
-  }
+  // The scanner sweeps a few of its angles a step: it keeps the last turn's
+  // readings, in its odometry frame, as it turns to face the object.
+  const double now = static_cast<double>(steps_in_phase_) * control_step_;
+  std::erase_if(sweep_, [&](const Sweep& s) { return s.time < now - kScanMemory; });
+  for (const ScanReading& reading : in.distance_scanner)
+    sweep_.push_back({at.yaw + reading.angle, reading.distance, now});
+  // A reading towards an eye-bot it hears is that eye-bot, not the shelf.
+  const auto towardsEyebot = [&](double angle) {
+    return std::any_of(in.range_and_bearing.begin(), in.range_and_bearing.end(), [&](const auto& p) {
+      return p.data[0] == shelf_beacon::kTag &&
+             std::abs(wrapBearing(angle - at.yaw - p.bearing)) < kAheadSector;
+    });
+  };
   double shelf = INFINITY;
-  for (std::size_t k = 0; k < kScanBins; ++k) {
-    const double angle = (static_cast<double>(k) + 0.5) * kTurn / kScanBins;
-    if (std::abs(wrapBearing(angle - ahead)) <= kAheadSector) shelf = std::min(shelf, sweep_[k]);
-  }
+  for (const Sweep& s : sweep_)
+    if (s.distance > kBeside && std::abs(wrapBearing(s.angle - bearing_)) <= kAheadSector &&
+        !towardsEyebot(s.angle))
+      shelf = std::min(shelf, s.distance);
   if (shelf <= params_.stand_off) {
     plan_ = FlightPlan(hangThere(params_.climb_speed), land(kLanding), control_step_);
     return enter(Phase::attach);
@@ -177,9 +196,11 @@ void EyebotShelfMarker::step(const Readings& in, Commands& out) {
       plan_.step(in, out);
       break;
   }
-  const bool claiming = type_ != Type::none && phase_ != Phase::failed;
-  out.send_message = claiming;
+  // It broadcasts from the start, so that the others know it for an
+  // eye-bot (type none until it claims one).
+  out.send_message = phase_ != Phase::failed;
   out.message = shelf_beacon::encode(type_, phase_ == Phase::mark);
+  out.message[3] = rank_;
   out.leds = phase_ == Phase::mark ? shelf_beacon::colourOf(type_) : colours::off;
   if (phase_ == before) ++steps_in_phase_;
 }

@@ -9,6 +9,7 @@
 // scanner, odometry, magnet and range and bearing.
 #include <array>
 #include <cmath>
+#include <vector>
 #include <optional>
 #include <string_view>
 
@@ -25,6 +26,8 @@ inline constexpr std::uint8_t kTag = 'S';  // message[0]
 // (objects are painted blue or red).
 enum class Type : std::uint8_t { none = 0, blue = 1, red = 2 };
 // message[2]: 0 while it goes there, 1 once it hangs over the shelf's foot.
+// An eye-bot that has not chosen yet sends type none. message[3]: its rank,
+// drawn at random: of two that claim one type, the lower chooses again.
 Type typeOf(Colour paint);
 Colour colourOf(Type type);
 struct Heard {
@@ -70,18 +73,17 @@ class EyebotShelfMarker final : public Controller {
   Phase phase_ = Phase::take_off;
   long steps_in_phase_ = 0;
   double choose_at_;  // s after take-off
+  std::uint8_t rank_;
   FlightPlan plan_;
   shelf_beacon::Type type_ = shelf_beacon::Type::none;
   double bearing_ = 0;  // rad, odometry frame, to the shelf's object
-  static constexpr std::size_t kScanBins = 64;
-  std::array<double, kScanBins> sweep_ = filled(INFINITY);  // m, the scanner's last reading per angle
+  struct Sweep {
+    double angle;     // rad, odometry frame
+    double distance;  // m
+    double time;      // s into go_to_shelf
+  };
+  std::vector<Sweep> sweep_;  // the scanner's readings of the last turn
   Point3 hover_;
-
-  static constexpr std::array<double, kScanBins> filled(double value) {
-    std::array<double, kScanBins> a{};
-    a.fill(value);
-    return a;
-  }
 };
 
 }  // namespace swarmsim::behaviours

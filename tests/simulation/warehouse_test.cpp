@@ -1,0 +1,73 @@
+// scenarios/warehouse/delivery_line_small.yaml, E6 reduced, as physical
+// facts: the eye-bots each mark a shelf of their own type from the ceiling,
+// and each line's cube leaves its board in a hand-bot's claw and is carried
+// by foot-bots that chose that line into the storage. Over seeds 1 to 8
+// the run reaches the storage with 11 of the 16 cubes in 20 minutes
+// (docs/controllers.md, "Warehouse"); seed 2 delivers both in 5.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "common/json.h"
+#include "simulation/outputs.h"
+#include "simulation/simulation_fixture.h"
+
+namespace swarmsim::simulation {
+namespace {
+
+constexpr const char* kScenario = SWARMSIM_SOURCE_DIR "/scenarios/warehouse/delivery_line_small.yaml";
+
+class ShelfMarking : public ::testing::TestWithParam<unsigned> {};
+
+// The eye-bots are robots 2 and 3; the shelves stand at x 0.65 (red) and
+// 4.35 (blue), the storage between them at x 2.5.
+TEST_P(ShelfMarking, EachEyeBotHangsBeforeAShelfOfItsOwnType) {
+  auto created = Simulation::create(testing::prepareFile(kScenario, {}, GetParam(), 200));
+  ASSERT_TRUE(created.ok()) << formatAll(created.errors());
+  Simulation& run = **created;
+  while (!run.finished()) run.step();
+  int blue = 0, red = 0;
+  for (std::size_t k : {2u, 3u}) {
+    const Robot& eyebot = run.robots()[k];
+    EXPECT_EQ(eyebot.status.subtask, "mark") << k;
+    const world::Vec3 at = run.world().position(eyebot.body);
+    EXPECT_GT(at.z(), 1.85) << k;  // on the ceiling at 2.5 m
+    if (eyebot.commands.leds == colours::blue) {
+      ++blue;
+      EXPECT_GT(at.x(), 3.2) << k;  // on the blue shelf's side, within 1.2 m of it
+    } else if (eyebot.commands.leds == colours::red) {
+      ++red;
+      EXPECT_LT(at.x(), 1.8) << k;
+    }
+  }
+  EXPECT_EQ(blue, 1);
+  EXPECT_EQ(red, 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, ShelfMarking, ::testing::Values(1u, 2u, 3u, 4u));
+
+TEST(Warehouse, BothLinesCarryTheirCubeIntoTheStorage) {
+  auto created = Simulation::create(testing::prepareFile(kScenario, {}, 2, 2000));  // 400 s
+  ASSERT_TRUE(created.ok()) << formatAll(created.errors());
+  Simulation& run = **created;
+  while (!run.finished()) run.step();
+  ASSERT_EQ(run.metrics().objects().size(), 2u);
+  for (const ObjectTrack& cube : run.metrics().objects()) {
+    EXPECT_TRUE(cube.stored) << cube.name;
+    EXPECT_GT(cube.highest, 1.033) << cube.name;  // off the board at 1 m
+    EXPECT_GT(cube.path, 2.0) << cube.name;       // down the shelf and 1.3 m across the floor
+    EXPECT_NEAR(cube.now.z(), 0.03, 0.005) << cube.name;
+    EXPECT_LT(std::hypot(cube.now.x() - 2.5, cube.now.y() - 1.5), 0.6) << cube.name;
+  }
+  const JsonParse metrics = parseJson(metricsJson(run));
+  ASSERT_TRUE(metrics.value);
+  for (const std::string line : {"blue", "red"}) {
+    EXPECT_EQ(metrics.value->find("objects_stored_" + line)->number, 1) << line;
+    EXPECT_EQ(metrics.value->find("task_finished_collect_" + line)->number, 1) << line;
+    EXPECT_EQ(metrics.value->find("task_finished_transport_" + line)->number, 3) << line;
+  }
+}
+
+}  // namespace
+}  // namespace swarmsim::simulation
