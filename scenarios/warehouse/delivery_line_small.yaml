@@ -61,7 +61,7 @@ tasks:
   blue_line: {sequence: [collect_blue, transport_blue], delivers: blue}
   red_line: {sequence: [collect_red, transport_red], delivers: red}
 cameras:
-  side: {type: perspective, position: [2.5, -1.8, 2.6], target: [2.5, 1.5, 0.3], fov: 70}
+  side: {type: perspective, position: [2.5, -1.8, 2.6], target: [2.5, 1.5, 0.7], fov: 70}
 overlay:
   - {count: each_subtask}
 outputs:
