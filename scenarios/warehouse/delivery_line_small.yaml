@@ -11,7 +11,9 @@
 name: delivery_line_small
 description: E6 reduced - 2 eye-bots mark the shelves, 2 hand-bots collect, 8 foot-bots pick a line and carry each cube to the storage
 seed: 1
-control_steps: 6000         # 20 minutes at 0.2 s a step
+parameters:
+  control_steps: 6000       # 20 minutes at 0.2 s a step
+control_steps: ${control_steps}
 physics:
   control_step: 0.2
 arena:

@@ -287,7 +287,7 @@ Result<ReportOutcome> writeReport(const ReportOptions& options) {
     const auto& allocation = allocationMetrics();
     const auto& labour = divisionOfLabourMetrics();
     return std::find(allocation.begin(), allocation.end(), m) != allocation.end() ||
-           std::find(labour.begin(), labour.end(), m) != labour.end() || isTaskMetric(m);
+           std::find(labour.begin(), labour.end(), m) != labour.end() || isScenarioMetric(m);
   };
   std::ostringstream summary;
   summary << "scenario";

@@ -107,7 +107,9 @@ const std::vector<std::string>& divisionOfLabourMetrics() {
   return names;
 }
 
-bool isTaskMetric(std::string_view name) { return name.starts_with("task_"); }
+bool isScenarioMetric(std::string_view name) {
+  return name.starts_with("task_") || name.starts_with("objects_stored") || name == "first_store_time";
+}
 
 std::string runFolder(const std::string& sweep_folder, const RunSpec& run) {
   return (fs::path(sweep_folder) / "runs" / run.id).string();
@@ -156,10 +158,10 @@ Result<bool> writeIndex(const SweepDefinition& sweep, const std::vector<RunSpec>
     if (std::any_of(records.begin(), records.end(),
                     [&](const RunRecord& r) { return r.metrics.contains(m); }))
       metrics.push_back(m);
-  std::set<std::string> task_metrics;  // named after the scenario's subtasks and tasks
+  std::set<std::string> task_metrics;  // named after the scenario's tasks and object types
   for (const RunRecord& r : records)
     for (const auto& [name, value] : r.metrics)
-      if (isTaskMetric(name)) task_metrics.insert(name);
+      if (isScenarioMetric(name)) task_metrics.insert(name);
   metrics.insert(metrics.end(), task_metrics.begin(), task_metrics.end());
   std::ostringstream csv;
   csv << "run,scenario";

@@ -51,9 +51,10 @@ const std::vector<std::string>& allocationMetrics();
 // The division-of-labour metrics (E3, E4; a scenario's
 // outputs.division_of_labour), indexed after those in the same way.
 const std::vector<std::string>& divisionOfLabourMetrics();
-// The metrics a task graph gives (task_rank, task_finished_SUBTASK, ...,
-// docs/outputs.md): named after the scenario's subtasks, indexed when some
-// run has them.
-bool isTaskMetric(std::string_view name);
+// The metrics named after what a scenario declares: its task graph's
+// (task_rank, task_finished_SUBTASK, ...) and its loose objects'
+// (objects_stored, objects_stored_TYPE, first_store_time; docs/outputs.md),
+// indexed when some run has them.
+bool isScenarioMetric(std::string_view name);
 
 }  // namespace swarmsim::experiment

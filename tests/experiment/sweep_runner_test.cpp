@@ -327,5 +327,15 @@ TEST(SweepRunner, ACorruptRunFolderIsReportedAndRunAgain) {
   for (const auto& row : readIndex(out.path())) EXPECT_EQ(row.at("status"), "done");
 }
 
+// Named after a scenario's tasks and object types, so indexed only when a
+// run has them.
+TEST(RunIndex, TaskAndObjectMetricsAreTheScenariosOwn) {
+  for (const char* name : {"task_rank", "task_finished_collect_blue", "objects_stored",
+                           "objects_stored_red", "first_store_time"})
+    EXPECT_TRUE(isScenarioMetric(name)) << name;
+  for (const char* name : {"prey_delivered", "objects", "individual_efficiency", "tsd_mean"})
+    EXPECT_FALSE(isScenarioMetric(name)) << name;
+}
+
 }  // namespace
 }  // namespace swarmsim::experiment
