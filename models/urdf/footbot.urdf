@@ -137,6 +137,9 @@
   </joint>
 
   <swarmsim>
+    <!-- Electronics (computers, cameras, sensors, LEDs) 20 W and motors at 50 %:
+         the 37 Wh battery of the spec's 1 to 2 hours (docs/physics.md, "Energy"). -->
+    <power idle="20" motor_efficiency="0.5"/>
     <sensor type="proximity_ring" count="24" range="0.1" height="0.06"/>
     <sensor type="light_ring" count="8" range="5" height="0.1"/>
     <sensor type="ground_sensors" count="4" offset="0.06"/>

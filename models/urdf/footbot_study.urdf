@@ -112,6 +112,8 @@
   </joint>
 
   <swarmsim>
+    <!-- As the foot-bot: electronics 20 W, motors at 50 % (docs/physics.md, "Energy"). -->
+    <power idle="20" motor_efficiency="0.5"/>
     <sensor type="proximity_ring" count="24" range="0.15" height="0.06"/>
     <sensor type="light_ring" count="8" range="5" height="0.1"/>
     <sensor type="ground_sensors" count="4" offset="0.04"/>

@@ -220,6 +220,8 @@
   </joint>
 
   <swarmsim>
+    <!-- Electronics 20 W, winch at 50 %, as the foot-bot's (docs/physics.md, "Energy"). -->
+    <power idle="20" motor_efficiency="0.5"/>
     <!-- Encoders: far finer than the scenario's default noise. -->
     <sensor type="rope" noise="0.002"/>
     <sensor type="arm_encoders" noise="0.002"/>

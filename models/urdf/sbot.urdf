@@ -111,6 +111,9 @@
   </joint>
 
   <swarmsim>
+    <!-- Electronics 6 W, motors at 50 %: about 1.5 h on a 10 Wh battery
+         (docs/physics.md, "Energy"). -->
+    <power idle="6" motor_efficiency="0.5"/>
     <sensor type="proximity_ring" count="16" range="0.15" height="0.045"/>
     <sensor type="light_ring" count="8" range="5" height="0.08"/>
     <sensor type="ground_sensors" count="4" offset="0.04"/>

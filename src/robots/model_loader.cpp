@@ -393,9 +393,36 @@ class Loader {
         declare(*e, devices_.sensors, model_.sensors);
       else if (e->ValueStr() == "actuator")
         declare(*e, devices_.actuators, model_.actuators);
+      else if (e->ValueStr() == "power")
+        readPower(*e);
       else
         error(at(*e, "swarmsim/" + e->ValueStr()),
-              "unknown element <" + e->ValueStr() + ">; valid: sensor, actuator");
+              "unknown element <" + e->ValueStr() + ">; valid: sensor, actuator, power");
+    }
+  }
+
+  // <power idle="W" motor_efficiency="0..1"/>: what the robot spends
+  // besides flying (docs/physics.md, "Energy").
+  void readPower(const TiXmlElement& e) {
+    if (const auto* second = e.NextSiblingElement("power"))
+      error(at(*second, "swarmsim/power"), "a second <power>; the first is at line " + std::to_string(e.Row()));
+    world::PowerSpec& power = model_.body.power;
+    for (const auto* a = e.FirstAttribute(); a; a = a->Next()) {
+      const std::string key = "swarmsim/power." + a->NameTStr();
+      const std::optional<double> value = parseNumber(a->ValueStr());
+      if (a->NameTStr() == "idle") {
+        if (value && *value >= 0)
+          power.idle = *value;
+        else
+          error(at(e, key), "idle: '" + a->ValueStr() + "' is not a power in W (0 or more)");
+      } else if (a->NameTStr() == "motor_efficiency") {
+        if (value && *value > 0 && *value <= 1)
+          power.motor_efficiency = *value;
+        else
+          error(at(e, key), "motor_efficiency: '" + a->ValueStr() + "' is not a share in (0, 1]");
+      } else {
+        error(at(e, key), "unknown attribute '" + a->NameTStr() + "'; valid: idle, motor_efficiency");
+      }
     }
   }
 

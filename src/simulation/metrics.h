@@ -57,6 +57,9 @@ class Metrics {
   // where it is and whether it lies stored (at rest in a nest zone).
   void addObject(std::string name, std::string type, const world::Vec3& at);
   void objectAt(std::size_t object, const world::Vec3& at, bool stored, double time);
+  // J the robots have spent so far, all of them (physics tier).
+  void energySpent(double joules) { energy_ = joules; }
+  std::optional<double> energy() const { return energy_; }
   void endStep(long step, bool finished);
   // Robots left, broke down or joined at `time` (s): convergence is measured
   // again from there.
@@ -99,6 +102,7 @@ class Metrics {
   std::vector<long> current_;          // robots per subtask, this step
   std::vector<long> finished_;         // units per subtask, so far
   std::vector<ObjectTrack> objects_;
+  std::optional<double> energy_;
   std::vector<std::string> object_types_;
   long carrying_ = 0;                  // this step
   std::vector<double> population_changes_;  // s

@@ -72,6 +72,10 @@ std::string objectsJson(const Metrics& m) {
   for (const std::string& type : m.objectTypes())
     if (!type.empty()) out << "  " << jsonQuoted(storedKey("objects_stored", type)) << ": " << stored[type] << ",\n";
   out << "  \"first_store_time\": " << numberOrNull(first) << ",\n";
+  const std::optional<double> energy = m.energy();
+  out << "  \"energy_per_object\": "
+      << numberOrNull(energy && total > 0 ? std::optional(*energy / static_cast<double>(total)) : std::nullopt)
+      << ",\n";
   return out.str();
 }
 
@@ -347,6 +351,7 @@ std::string metricsJson(const SwarmRun& run) {
     out << "],\n";
   }
   if (definition.outputs.division_of_labour) out << divisionOfLabourJson(run);
+  out << "  \"energy_used\": " << numberOrNull(m.energy()) << ",\n";
   out << taskGraphJson(run);
   if (!m.objects().empty()) out << objectsJson(m);
   out << "  \"strategy_cost\": " << cost << "\n";

@@ -190,6 +190,9 @@ void Simulation::observeObjects() {
 
 void Simulation::observe() {
   observeObjects();
+  double energy = 0;
+  for (const Robot& robot : robots_) energy += world_.energyUsed(robot.body);
+  metrics_.energySpent(energy);
   for (std::size_t id = 0; id < robots_.size(); ++id) {
     const Robot& robot = robots_[id];
     if (robot.presence != Presence::working) continue;

@@ -70,6 +70,7 @@ void ClimbingRobot::startControlStep() {
   if (arms_) arms_->startControlStep();
   tension_ = time_sum_ > 0 ? tension_sum_ / time_sum_ : 0;
   tension_sum_ = time_sum_ = 0;
+  winch_work_ = 0;
 }
 
 btVector3 ClimbingRobot::launcher() const {
@@ -80,6 +81,7 @@ void ClimbingRobot::applyForces(double dt, double) {
   const btVector3 axis = body().getCenterOfMassTransform().getBasis().getColumn(2);
   body().applyTorque(axis * (command_.fans * spec_.fan_torque));
   time_sum_ += dt;
+  pull_ = 0;
   if (!end_) return;
   const btVector3 at = launcher();
   const btVector3 arm = at - body().getCenterOfMassPosition();
@@ -97,6 +99,7 @@ void ClimbingRobot::applyForces(double dt, double) {
   }
   body().applyForce(along * tension, arm);
   tension_sum_ += tension * dt;
+  pull_ = tension;
 }
 
 void ClimbingRobot::afterStep(double dt, double, const CeilingDefinition& ceiling) {
@@ -107,7 +110,9 @@ void ClimbingRobot::afterStep(double dt, double, const CeilingDefinition& ceilin
   const double step = spec_.winch_speed * dt;
   // Paying out lengthens only a taut rope: a slack one would pile up.
   const double distance = (*end_ - launcher()).length();
+  const double before = length_;
   length_ = std::min(length_ + std::clamp(target - length_, -step, step), std::max(length_, distance));
+  winch_work_ += pull_ * std::max(0.0, before - length_);  // winding in against the pull
 }
 
 // The rope flies straight up along the body's axis: it sticks where it

@@ -26,6 +26,7 @@ class ClimbingRobot final : public RigidRobot {
   void afterStep(double dt, double gravity, const CeilingDefinition& ceiling) override;
 
   RopeState rope() const;
+  double motorWork() const override { return winch_work_; }
   HandBotArms* arms() { return arms_.get(); }
   const HandBotArms* arms() const { return arms_.get(); }
 
@@ -43,6 +44,8 @@ class ClimbingRobot final : public RigidRobot {
   std::optional<btVector3> end_;  // where the rope holds to the ceiling
   double length_ = 0;             // m paid out
   double tension_sum_ = 0, time_sum_ = 0, tension_ = 0;  // N s, s, N of the last control step
+  double pull_ = 0;        // N, the rope's tension in the last sub-step
+  double winch_work_ = 0;  // J winding it in, this control step
   std::unique_ptr<HandBotArms> arms_;  // after the body it is mounted on
 };
 

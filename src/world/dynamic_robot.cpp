@@ -259,12 +259,14 @@ void DynamicWheeledRobot::measure(double dt) {
     for (const Contact& c : s->track_contacts)
       torque += c.sign * c.point->m_appliedImpulseLateral1 * spec_.wheel_radius / dt;
     s->torque_sum += torque * dt;
+    s->work_sum += std::abs(torque * spinOf(*s)) * dt;
     s->hinge->motor = nullptr;
   }
 }
 
 void DynamicWheeledRobot::startControlStep() {
   left_.torque_sum = right_.torque_sum = 0;
+  left_.work_sum = right_.work_sum = 0;
 }
 
 // Bullet keeps a contact point fixed on the wheel, so a rolling wheel

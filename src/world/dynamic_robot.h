@@ -57,6 +57,9 @@ class DynamicWheeledRobot {
   btRigidBody& chassis();
   const btRigidBody& chassis() const;
   double leftTorqueSum() const { return left_.torque_sum; }  // N m s, this control step
+  // J both motors gave their wheels and tracks this control step, braking
+  // counted as work too (the motors are not regenerative).
+  double motorWork() const { return left_.work_sum + right_.work_sum; }
   double rightTorqueSum() const { return right_.torque_sum; }
 
  private:
@@ -76,6 +79,7 @@ class DynamicWheeledRobot {
     double target = 0;         // rim speed (m/s), + forwards
     double budget = 0;         // N m s the motor can give in this sub-step
     double torque_sum = 0;     // N m s, over this control step
+    double work_sum = 0;       // J the motor gave, over this control step
     std::vector<Contact> wheel_contacts, track_contacts;  // this sub-step's
   };
   void addWheel(Side& side, double y, int group);

@@ -26,6 +26,9 @@ class RigidRobot {
   // ceiling).
   virtual void afterStep(double dt, double gravity, const CeilingDefinition& ceiling) = 0;
 
+  // J its motors did this control step (the hand-bot's winch).
+  virtual double motorWork() const { return 0; }
+
   Vec3 position() const;  // the centre of its bottom
   Eigen::Quaterniond orientation() const;
   Vec3 velocity() const;

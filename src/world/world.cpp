@@ -214,6 +214,7 @@ struct Body {
   FlyingRobot* flying = nullptr;
   ClimbingRobot* climbing = nullptr;
   bool removed = false;
+  double energy = 0;  // J spent (docs/physics.md, "Energy")
   bool kinematic() const { return !dynamic && !rigid && !removed; }
 };
 
@@ -847,6 +848,20 @@ struct World::Impl {
     }
   }
 
+  // A flying body has spent what its battery lost; any other its
+  // electronics' idle power and its motors' work at their efficiency.
+  void spendEnergy(double dt) {
+    for (Body& b : bodies) {
+      if (b.removed) continue;
+      if (b.flying) {
+        b.energy = b.spec.flight.battery - b.flying->battery();
+        continue;
+      }
+      const double work = b.dynamic ? b.dynamic->motorWork() : b.rigid ? b.rigid->motorWork() : 0;
+      b.energy += b.spec.power.idle * dt + work / b.spec.power.motor_efficiency;
+    }
+  }
+
   void releaseAllOf(BodyId id) {
     for (std::size_t i = 0; i < grips.size();)
       if (grips[i].gripper == id || grips[i].held == id)
@@ -948,9 +963,12 @@ void World::step() {
   const double dt = impl_->definition.physics.control_step;
   if (impl_->has_dynamic) impl_->stepDynamic(dt);
   impl_->stepKinematic(dt);
+  impl_->spendEnergy(dt);
   impl_->refreshQueries();
   ++impl_->steps;
 }
+
+double World::energyUsed(BodyId id) const { return impl_->bodies.at(id).energy; }
 
 double World::time() const { return impl_->steps * impl_->definition.physics.control_step; }
 

@@ -90,6 +90,14 @@ struct ArmsSpec {
   double claw_force = 50;                    // N: a claw's hold breaks above this, more than its arm pushes
 };
 
+// What a robot spends besides its flight (a flying body's flight model
+// drains its battery): its electronics, always, and its motors' mechanical
+// work (wheels, winch) at an efficiency. docs/physics.md, "Energy".
+struct PowerSpec {
+  double idle = 0;                // W
+  double motor_efficiency = 1.0;  // mechanical work over electrical energy, (0, 1]
+};
+
 // A climbing body (hand-bot): it stands on a round base, whose rim is its
 // grippable ring, under a box-shaped upper body; a rope launcher on top
 // shoots a rope straight up that sticks to a ferromagnetic ceiling, and a
@@ -133,6 +141,7 @@ struct BodySpec {
   GripperSpec gripper;
   FlightSpec flight;  // present: a flying body; the wheel fields are unused
   ClimbingSpec climbing;  // present: a climbing body; the wheel fields are unused
+  PowerSpec power;    // unused by a flying body, whose flight model drains its battery
 };
 
 // What a dynamic body's torque and traction sensors measure, averaged over
@@ -292,7 +301,10 @@ class World {
 
   // Advances one control step (definition().physics.control_step seconds).
   void step();
-  double time() const;  // s since the start
+  double time() const;
+  // J the body has spent so far: docs/physics.md, "Energy". A removed
+  // body's stays what it was.
+  double energyUsed(BodyId body) const;  // s since the start
 
   Pose2 pose(BodyId body) const;
   Vec3 position(BodyId body) const;

@@ -653,7 +653,35 @@ TEST_F(InlineModel, UnknownElementInTheSwarmsimBlock) {
 </robot>)"));
   EXPECT_EQ(error.where.line, 5);
   EXPECT_EQ(error.where.key_path, "swarmsim/gripper");
-  EXPECT_EQ(error.message, "unknown element <gripper>; valid: sensor, actuator");
+  EXPECT_EQ(error.message, "unknown element <gripper>; valid: sensor, actuator, power");
+}
+
+TEST_F(InlineModel, PowerGivesIdlePowerAndMotorEfficiency) {
+  const auto model = load(R"(<robot name="r">
+  <link name="base"/>
+  <swarmsim>
+    <power idle="12.5" motor_efficiency="0.4"/>
+  </swarmsim>
+</robot>)");
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  EXPECT_EQ(model->body.power.idle, 12.5);
+  EXPECT_EQ(model->body.power.motor_efficiency, 0.4);
+}
+
+TEST_F(InlineModel, BadPowerValuesAreLocated) {
+  const auto result = load(R"(<robot name="r">
+  <link name="base"/>
+  <swarmsim>
+    <power idle="-1" motor_efficiency="1.5" volts="12"/>
+  </swarmsim>
+</robot>)");
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 3u) << formatAll(result.errors());
+  EXPECT_EQ(result.errors()[0].where.line, 4);
+  EXPECT_EQ(result.errors()[0].where.key_path, "swarmsim/power.idle");
+  EXPECT_EQ(result.errors()[0].message, "idle: '-1' is not a power in W (0 or more)");
+  EXPECT_EQ(result.errors()[1].message, "motor_efficiency: '1.5' is not a share in (0, 1]");
+  EXPECT_EQ(result.errors()[2].message, "unknown attribute 'volts'; valid: idle, motor_efficiency");
 }
 
 TEST_F(InlineModel, DriveNamingAMissingJoint) {

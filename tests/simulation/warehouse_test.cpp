@@ -62,6 +62,12 @@ TEST(Warehouse, BothLinesCarryTheirCubeIntoTheStorage) {
   }
   const JsonParse metrics = parseJson(metricsJson(run));
   ASSERT_TRUE(metrics.value);
+  // Electronics alone: 12 robots at 20 W for 400 s, 96 kJ; the eye-bots'
+  // flights add about 100 W each for 20 s, the motors a little.
+  const double energy = metrics.value->find("energy_used")->number;
+  EXPECT_GT(energy, 96000 + 2 * 100 * 15);
+  EXPECT_LT(energy, 96000 + 2 * 100 * 40 + 3000);
+  EXPECT_DOUBLE_EQ(metrics.value->find("energy_per_object")->number, energy / 2);
   for (const std::string line : {"blue", "red"}) {
     EXPECT_EQ(metrics.value->find("objects_stored_" + line)->number, 1) << line;
     EXPECT_EQ(metrics.value->find("task_finished_collect_" + line)->number, 1) << line;
