@@ -1,7 +1,7 @@
 // scenarios/warehouse/one_line.yaml, E6's collect (+) transport on one line,
 // as physical facts: the cube leaves the board in the hand-bot's claw, three
 // porters grip its ring and carry it, and the cube is put down in the
-// storage. Seeds 1 to 20 all store it (docs/controllers.md); three run here.
+// storage. 15 of seeds 1 to 20 store it (docs/controllers.md); 1 to 3 run here.
 #include <gtest/gtest.h>
 
 #include <string>
