@@ -24,10 +24,11 @@ constexpr double kCameraRange = 0.6;  // m: team-mates nearer than this are its 
 constexpr double kObstacle = 0.3;     // IR reading above which it steers round
 constexpr double kThirdTurn = 2 * std::numbers::pi / 3;
 constexpr double kSpreadGain = 0.3;   // m of move per rad too near a team-mate round the hand-bot
+constexpr double kShyness = 0.3;      // m of move away per unit of IR reading
 constexpr double kStuck = 45;         // s going for the ring before it tries from another place
 constexpr double kSettled = 0.05;     // m of wanted move below which a marker stands
-constexpr double kBlocking = 0.3;
-constexpr double kNear = 0.3;         // m beyond mark_distance from the hand-bot at which it starts to wait     // rad: a robot this near its way to the hand-bot blocks it
+constexpr double kBlocking = 0.3;     // rad: a porter this near its way to the hand-bot blocks it
+constexpr double kNear = 0.3;         // m beyond mark_distance from the hand-bot at which it starts to wait
 constexpr double kBackOff = 3;        // s backing out from under the hand-bot it let go
 
 enum class Floor { storage, floor };
@@ -222,8 +223,8 @@ void HandbotPorter::mark(const Readings& in, Commands& out) {
     my += push * std::cos(own);
   }
   for (const ProximityReading& p : in.proximity) {  // the shelf, the hand-bot's arms
-    mx -= kSpreadGain * p.value * std::cos(p.angle);
-    my -= kSpreadGain * p.value * std::sin(p.angle);
+    mx -= kShyness * p.value * std::cos(p.angle);
+    my -= kShyness * p.value * std::sin(p.angle);
   }
   const double waited = static_cast<double>(steps_in_phase_) * control_step_;
   if (waited >= params_.settle_time && nearer >= params_.team) {
