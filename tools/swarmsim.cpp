@@ -434,9 +434,14 @@ std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulatio
   if (a.record) files.emplace_back("--record", *a.record);
   for (const auto& still : request->snapshots) files.emplace_back("--snapshot", still.path);
   if (const auto same = rendering::sameFiles(files); !same.empty()) return fail(same);
-  if (a.record)
+  if (a.record) {
+    // Its folder is made, as --out's is: a recording may go into the run's.
+    std::error_code ignored;
+    if (const auto folder = std::filesystem::path(*a.record).parent_path(); !folder.empty())
+      std::filesystem::create_directories(folder, ignored);
     if (auto problem = rendering::unwritable(*a.record))
       return fail({Diagnostic{{"command line", 0, 0, "--record"}, *problem}});
+  }
   if (request->video)
     if (auto ready = simulation::prepareOutputDirectory(out); !ready) return fail(ready.errors());
   if (!request->empty()) {

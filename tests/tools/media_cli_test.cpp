@@ -62,6 +62,15 @@ TEST_F(MediaCli, TheScenarioVideoBlockGivesAnH264VideoOfTheExpectedLength) {
   EXPECT_FALSE(anyPartialFile(*dir_));
 }
 
+TEST_F(MediaCli, ARecordingGoesIntoAFolderNotMadeYet) {
+  const fs::path folder = *dir_ / "into" / "run";
+  const auto r = swarmsim("run " + kShort + " --quiet --no-video --out " + folder.string() +
+                          " --record " + (folder / "run.rec").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_GT(fs::file_size(folder / "run.rec"), 1000u);
+  EXPECT_TRUE(fs::exists(folder / "metrics.json"));
+}
+
 TEST_F(MediaCli, RenderingTheRecordingGivesTheSameStillAsTheRun) {
   ASSERT_EQ(run_->status, 0) << run_->output;
   const auto again = swarmsim("render " + (*dir_ / "run.rec").string() + " --quiet --snapshot 30:" +
