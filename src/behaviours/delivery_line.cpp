@@ -99,9 +99,11 @@ void HandbotCollector::step(const Readings& in, Commands& out) {
 }
 
 ControllerStatus HandbotCollector::status() const {
-  const std::string_view subtask = phase_ == Phase::done ? kSubtasks[3] : collect_;
-  return {collect_ == kSubtasks[0] ? kSubtasks[static_cast<std::size_t>(phase_)] : subtask, false,
-          false, false, finished_};
+  // On a line it reports the line's collect subtask until it is done.
+  const bool on_a_line = collect_ != kSubtasks[0];
+  const std::string_view subtask =
+      on_a_line && phase_ != Phase::done ? collect_ : kSubtasks[static_cast<std::size_t>(phase_)];
+  return {subtask, false, false, false, finished_};
 }
 
 ParamSchema<HandbotPorterParams> HandbotPorterParams::schema() {
@@ -151,10 +153,9 @@ std::vector<MisfitParam> HandbotPorter::misfits(const HandbotPorterParams& param
 // A line whose shelf an eye-bot marks, the other than the one it left if
 // it hears both.
 void HandbotPorter::findLine(const Readings& in) {
-  bool blue = false, red = false;
-  for (const auto& packet : in.range_and_bearing)
-    if (const auto heard = shelf_beacon::decode(packet); heard && heard->marking)
-      (heard->type == shelf_beacon::Type::blue ? blue : red) = true;
+  using shelf_beacon::nearestMarking;
+  bool blue = nearestMarking(in.range_and_bearing, shelf_beacon::Type::blue).has_value();
+  bool red = nearestMarking(in.range_and_bearing, shelf_beacon::Type::red).has_value();
   if (blue && red && leaving_ != shelf_beacon::Type::none)
     (leaving_ == shelf_beacon::Type::blue ? blue : red) = false;
   if (!blue && !red) return;
@@ -171,27 +172,18 @@ void HandbotPorter::goToLine(const Readings& in, Commands& out) {
       nearestShowing(in.camera, line_signal::carry_me, near)) {
     // It works the line of the shelf it came to: the nearest beacon's, which
     // may not be the one it set out for.
-    double nearest = INFINITY;
-    for (const auto& packet : in.range_and_bearing)
-      if (const auto heard = shelf_beacon::decode(packet);
-          heard && heard->marking && heard->horizontal_distance < nearest) {
-        nearest = heard->horizontal_distance;
-        line_ = heard->type;
-      }
+    if (const auto nearest = shelf_beacon::nearestMarking(in.range_and_bearing)) line_ = nearest->type;
     phase_ = Phase::wait;
     return;
   }
-  if (static_cast<double>(steps_in_phase_) * control_step_ >= params_.give_up_after) {
+  if (inPhase() >= params_.give_up_after) {
     leaving_ = line_;
     phase_ = Phase::find_line;
     return;
   }
-  std::optional<double> bearing;
-  for (const auto& packet : in.range_and_bearing)
-    if (const auto heard = shelf_beacon::decode(packet); heard && heard->marking && heard->type == line_)
-      bearing = heard->bearing;
+  const auto beacon = shelf_beacon::nearestMarking(in.range_and_bearing, line_);
   const WheelSpeeds wheels =
-      wheelsToward(avoidance_.bearing(bearing.value_or(0), in.proximity, std::nullopt), params_.go_speed);
+      wheelsToward(avoidance_.bearing(beacon ? beacon->bearing : 0, in.proximity, std::nullopt), params_.go_speed);
   out.left_wheel_speed = wheels.left;
   out.right_wheel_speed = wheels.right;
 }
@@ -226,7 +218,7 @@ void HandbotPorter::mark(const Readings& in, Commands& out) {
     mx -= kShyness * p.value * std::cos(p.angle);
     my -= kShyness * p.value * std::sin(p.angle);
   }
-  const double waited = static_cast<double>(steps_in_phase_) * control_step_;
+  const double waited = inPhase();
   if (waited >= params_.settle_time && nearer >= params_.team) {
     leaving_ = line_;  // one too many here
     phase_ = Phase::find_line;
@@ -300,7 +292,7 @@ void HandbotPorter::step(const Readings& in, Commands& out) {
   out.leds = gripping                        ? line_signal::gripping
              : params_.find_line && at_shelf ? line_signal::marking
                                              : colours::off;
-  const double seconds = static_cast<double>(steps_in_phase_) * control_step_;
+  const double seconds = inPhase();
   switch (phase_) {
     case Phase::find_line:
       findLine(in);
@@ -317,7 +309,7 @@ void HandbotPorter::step(const Readings& in, Commands& out) {
       break;
     case Phase::approach:
       approach(in, out);
-      if (params_.find_line && seconds >= kStuck) phase_ = Phase::wait;
+      if (params_.find_line && phase_ == Phase::approach && seconds >= kStuck) phase_ = Phase::wait;
       break;
     case Phase::grip:
       out.gripper_closed = true;

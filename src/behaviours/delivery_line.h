@@ -115,6 +115,7 @@ class HandbotPorter final : public Controller {
   // the `team` nearest it go for its ring; one with `team` markers nearer
   // than itself after `settle_time` leaves for the other line.
   void mark(const Readings& in, Commands& out);
+  double inPhase() const { return static_cast<double>(steps_in_phase_) * control_step_; }  // s
   // transport_blue or transport_red on a line, else transport.
   std::string_view transportSubtask() const;
   bool onStorage(const Readings& in) const;

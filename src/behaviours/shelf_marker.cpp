@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <span>
 
 #include "behaviours/steering.h"
@@ -23,16 +22,29 @@ Colour colourOf(Type type) {
 
 std::optional<Heard> decode(const RangeAndBearingPacket& packet) {
   const auto type = static_cast<Type>(packet.data[1]);
-  if (packet.data[0] != kTag || (type != Type::blue && type != Type::red)) return std::nullopt;
-  return Heard{type, packet.data[2] == 1, packet.bearing, packet.range * std::cos(packet.elevation)};
+  if (packet.data[0] != kTag || (type != Type::none && type != Type::blue && type != Type::red))
+    return std::nullopt;
+  return Heard{type, type != Type::none && packet.data[2] == 1, packet.data[3], packet.bearing,
+               packet.range * std::cos(packet.elevation)};
 }
 
-Message encode(Type type, bool marking) {
+Message encode(Type type, bool marking, std::uint8_t rank) {
   Message m{};
   m[0] = kTag;
   m[1] = static_cast<std::uint8_t>(type);
   m[2] = marking ? 1 : 0;
+  m[3] = rank;
   return m;
+}
+
+std::optional<Heard> nearestMarking(std::span<const RangeAndBearingPacket> packets, Type type) {
+  std::optional<Heard> nearest;
+  for (const auto& packet : packets)
+    if (const auto heard = decode(packet); heard && heard->marking &&
+                                           (type == Type::none || heard->type == type) &&
+                                           (!nearest || heard->horizontal_distance < nearest->horizontal_distance))
+      nearest = heard;
+  return nearest;
 }
 
 }  // namespace shelf_beacon
@@ -52,7 +64,6 @@ constexpr double kScanMemory = 1.2;  // s: a little over the scanner's turn
 constexpr double kCarrot = 0.3;  // m ahead of itself it sets its position target
 constexpr double kForever = 1e9;  // s: it marks the shelf to the run's end
 constexpr double kLanding = 0.2;  // m/s, when the ceiling does not take it
-
 
 // The nearest object below whose type `wanted` takes, if any.
 template <class Wanted>
@@ -118,11 +129,13 @@ void EyebotShelfMarker::choose(const Readings& in) {
   std::array<bool, 3> claimed{};
   for (const auto& packet : in.range_and_bearing)
     if (const auto heard = shelf_beacon::decode(packet)) claimed[static_cast<int>(heard->type)] = true;
-  const ImageBlob* nearest = nearestObject(
-      in.downward_camera, [&](Type type) { return type != Type::none && !claimed[static_cast<int>(type)]; });
+  claimed[static_cast<int>(Type::none)] = true;  // an unpainted object marks no line
+  const ImageBlob* nearest =
+      nearestObject(in.downward_camera, [&](Type type) { return !claimed[static_cast<int>(type)]; });
   if (!nearest) return;
   type_ = shelf_beacon::typeOf(nearest->colour);
   bearing_ = in.optical_flow->yaw + std::atan2(nearest->left, nearest->forward);
+  sweep_.clear();  // readings of an earlier way are not of this one
   enter(Phase::go_to_shelf);
 }
 
@@ -134,7 +147,7 @@ void EyebotShelfMarker::goToShelf(const Readings& in, Commands& out) {
   // the lower rank chooses again, as does one that finds the type marked.
   for (const auto& packet : in.range_and_bearing)
     if (const auto heard = shelf_beacon::decode(packet);
-        heard && heard->type == type_ && (heard->marking || packet.data[3] > rank_)) {
+        heard && heard->type == type_ && (heard->marking || heard->rank > rank_)) {
       type_ = Type::none;
       hover_ = {at.x, at.y, params_.altitude};
       return enter(Phase::choose_shelf);
@@ -150,8 +163,8 @@ void EyebotShelfMarker::goToShelf(const Readings& in, Commands& out) {
   // A reading towards an eye-bot it hears is that eye-bot, not the shelf.
   const auto towardsEyebot = [&](double angle) {
     return std::any_of(in.range_and_bearing.begin(), in.range_and_bearing.end(), [&](const auto& p) {
-      return p.data[0] == shelf_beacon::kTag &&
-             std::abs(wrapBearing(angle - at.yaw - p.bearing)) < kAheadSector;
+      const auto heard = shelf_beacon::decode(p);
+      return heard && std::abs(wrapBearing(angle - at.yaw - heard->bearing)) < kAheadSector;
     });
   };
   double shelf = INFINITY;
@@ -174,7 +187,10 @@ void EyebotShelfMarker::step(const Readings& in, Commands& out) {
   switch (phase_) {
     case Phase::take_off:
       plan_.step(in, out);
-      if (plan_.failed()) enter(Phase::failed);
+      if (plan_.failed()) {
+        enter(Phase::failed);
+        break;
+      }
       if (!plan_.finished()) break;
       hover_ = {in.optical_flow->x, in.optical_flow->y, params_.altitude};
       enter(Phase::choose_shelf);
@@ -199,8 +215,7 @@ void EyebotShelfMarker::step(const Readings& in, Commands& out) {
   // It broadcasts from the start, so that the others know it for an
   // eye-bot (type none until it claims one).
   out.send_message = phase_ != Phase::failed;
-  out.message = shelf_beacon::encode(type_, phase_ == Phase::mark);
-  out.message[3] = rank_;
+  out.message = shelf_beacon::encode(type_, phase_ == Phase::mark, rank_);
   out.leds = phase_ == Phase::mark ? shelf_beacon::colourOf(type_) : colours::off;
   if (phase_ == before) ++steps_in_phase_;
 }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "behaviours/flight.h"
@@ -31,12 +32,16 @@ enum class Type : std::uint8_t { none = 0, blue = 1, red = 2 };
 Type typeOf(Colour paint);
 Colour colourOf(Type type);
 struct Heard {
-  Type type;
+  Type type;  // none: an eye-bot that has not chosen yet
   bool marking;
+  std::uint8_t rank;
   double bearing, horizontal_distance;  // rad, body frame; m
 };
+// Any eye-bot's message; nullopt for others'.
 std::optional<Heard> decode(const RangeAndBearingPacket& packet);
-Message encode(Type type, bool marking);
+Message encode(Type type, bool marking, std::uint8_t rank);
+// The nearest eye-bot heard marking a shelf, of `type` unless that is none.
+std::optional<Heard> nearestMarking(std::span<const RangeAndBearingPacket> packets, Type type = Type::none);
 }  // namespace shelf_beacon
 
 struct EyebotShelfMarkerParams {

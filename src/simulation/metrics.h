@@ -57,7 +57,7 @@ class Metrics {
   // where it is and whether it lies stored (at rest in a nest zone).
   void addObject(std::string name, std::string type, const world::Vec3& at);
   void objectAt(std::size_t object, const world::Vec3& at, bool stored, double time);
-  // J the robots have spent so far, all of them (physics tier).
+  // J all the robots spent in the run (physics tier), told at its end.
   void energySpent(double joules) { energy_ = joules; }
   std::optional<double> energy() const { return energy_; }
   void endStep(long step, bool finished);

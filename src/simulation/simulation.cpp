@@ -190,9 +190,6 @@ void Simulation::observeObjects() {
 
 void Simulation::observe() {
   observeObjects();
-  double energy = 0;
-  for (const Robot& robot : robots_) energy += world_.energyUsed(robot.body);
-  metrics_.energySpent(energy);
   for (std::size_t id = 0; id < robots_.size(); ++id) {
     const Robot& robot = robots_[id];
     if (robot.presence != Presence::working) continue;
@@ -207,6 +204,11 @@ void Simulation::observe() {
                        (body.gripper.present || body.ring.present);
     metrics_.countRobotStep(static_cast<long>(id), steps_ - 1, status.subtask,
                             status.switching_over, grips ? sampleGrip(world_, robot.body) : GripSample{});
+  }
+  if (finished()) {  // the world keeps each robot's count: summed once, at the end
+    double energy = 0;
+    for (const Robot& robot : robots_) energy += world_.energyUsed(robot.body);
+    metrics_.energySpent(energy);
   }
   metrics_.endStep(steps_, finished());
 }
