@@ -203,14 +203,17 @@ Prepared e1(const std::string& file, const char* level_of_detail, long robots, d
   return prepareOrExit(std::move(definition));
 }
 
-// E6 reduced as shipped: 2 eye-bots, 2 hand-bots, 8 foot-bots, all dynamic.
-Prepared warehouse(std::uint64_t seed, long steps) {
-  scenario::LoadOptions options;
-  options.seed = seed;
-  auto definition = bench::orExit(
-      scenario::loadScenario(SWARMSIM_SOURCE_DIR "/scenarios/warehouse/delivery_line_small.yaml", options));
-  definition.control_steps = steps;
-  return prepareOrExit(std::move(definition));
+// E6 as shipped, all dynamic: `file` in scenarios/warehouse/, the full one
+// (10 eye-bots, 10 hand-bots, 40 foot-bots) or the reduced one (2, 2, 8).
+std::function<Prepared(std::uint64_t, long)> warehouse(std::string file) {
+  return [file](std::uint64_t seed, long steps) {
+    scenario::LoadOptions options;
+    options.seed = seed;
+    auto definition = bench::orExit(
+        scenario::loadScenario(SWARMSIM_SOURCE_DIR "/scenarios/warehouse/" + file, options));
+    definition.control_steps = steps;
+    return prepareOrExit(std::move(definition));
+  };
 }
 
 // The rough strip: 0.5 m across the 5 m x 2 m arena, also its exchange zone.
@@ -497,7 +500,8 @@ int main(int argc, char** argv) {
       {"5x2 pairs gripped still", "dynamic", 40, 500 / k_5x2, 0, paired(true, true), 0, -1, 1},
       {"10x10 eye-bots flying", "dynamic", 20, 600 / k_5x2, 20, eyebots},
       {"3x3 hand-bot climbing", "dynamic", 1, 1200 / k_5x2, 5, handbot},
-      {"E6 small", "dynamic", 12, 1500 / k_5x2, 10, warehouse},
+      {"E6 small", "dynamic", 12, 1500 / k_5x2, 10, warehouse("delivery_line_small.yaml")},
+      {"E6", "dynamic", 60, 1500 / k_5x2, 1, warehouse("delivery_line.yaml")},
   };
   std::vector<const Case*> chosen;
   for (const Case& c : cases) {
