@@ -30,10 +30,42 @@ constexpr double kSettled = 0.05;     // m of wanted move below which a marker s
 constexpr double kBlocking = 0.3;     // rad: a porter this near its way to the hand-bot blocks it
 constexpr double kNear = 0.3;         // m beyond mark_distance from the hand-bot at which it starts to wait
 constexpr double kBackOff = 3;        // s backing out from under the hand-bot it let go
+// m: a hand-bot heard this near is the one it sees, within mark_distance +
+// kNear; the next shelf's is farther.
+constexpr double kHandbotHere = 1.2;
 
 enum class Floor { storage, floor };
 
+shelf_beacon::Type lineNamed(std::string_view line) {
+  using shelf_beacon::Type;
+  return line == "blue" ? Type::blue : line == "red" ? Type::red : Type::none;
+}
+
 }  // namespace
+
+namespace line_beacon {
+
+Message encode(shelf_beacon::Type line) {
+  Message m{};
+  m[0] = kTag;
+  m[1] = static_cast<std::uint8_t>(line);
+  return m;
+}
+
+shelf_beacon::Type nearestLine(std::span<const RangeAndBearingPacket> packets, double within) {
+  // Horizontally: a hand-bot that climbs is up to a metre above.
+  const auto across = [](const RangeAndBearingPacket& p) { return p.range * std::cos(p.elevation); };
+  const RangeAndBearingPacket* nearest = nullptr;
+  for (const auto& packet : packets)
+    if (packet.data[0] == kTag && across(packet) <= within && (!nearest || across(packet) < across(*nearest)))
+      nearest = &packet;
+  if (!nearest) return shelf_beacon::Type::none;
+  using shelf_beacon::Type;
+  const auto line = static_cast<Type>(nearest->data[1]);
+  return line == Type::blue || line == Type::red ? line : Type::none;
+}
+
+}  // namespace line_beacon
 
 ParamSchema<HandbotCollectorParams> HandbotCollectorParams::schema() {
   using P = HandbotCollectorParams;
@@ -56,7 +88,8 @@ HandbotCollector::HandbotCollector(const HandbotCollectorParams& params,
                                    const ControllerContext& context)
     : params_(params),
       climb_(keeping(params.climb), context),
-      collect_(params.line == "blue" ? kSubtasks[4] : params.line == "red" ? kSubtasks[5] : kSubtasks[0]) {}
+      collect_(params.line == "blue" ? kSubtasks[4] : params.line == "red" ? kSubtasks[5] : kSubtasks[0]),
+      line_(lineNamed(params.line)) {}
 
 std::vector<MisfitParam> HandbotCollector::misfits(const HandbotCollectorParams& params,
                                                    const Surroundings& around) {
@@ -66,6 +99,8 @@ std::vector<MisfitParam> HandbotCollector::misfits(const HandbotCollectorParams&
 void HandbotCollector::step(const Readings& in, Commands& out) {
   finished_ = {};
   const long held_by = in.gripped_by.value_or(0);
+  out.send_message = line_ != shelf_beacon::Type::none;
+  out.message = line_beacon::encode(line_);
   // Down with its object, it lets its rope go: held to the ceiling, the
   // rope would tether it to the shelf.
   if (phase_ != Phase::collect) out.rope_launched = false;
@@ -170,9 +205,11 @@ void HandbotPorter::goToLine(const Readings& in, Commands& out) {
   const double near = params_.mark_distance + kNear;
   if (nearestShowing(in.camera, line_signal::collecting, near) ||
       nearestShowing(in.camera, line_signal::carry_me, near)) {
-    // It works the line of the shelf it came to: the nearest beacon's, which
-    // may not be the one it set out for.
-    if (const auto nearest = shelf_beacon::nearestMarking(in.range_and_bearing)) line_ = nearest->type;
+    // It works the line of the hand-bot it came to, which may not be the one
+    // it set out for.
+    if (const auto line = line_beacon::nearestLine(in.range_and_bearing, kHandbotHere);
+        line != shelf_beacon::Type::none)
+      line_ = line;
     phase_ = Phase::wait;
     return;
   }

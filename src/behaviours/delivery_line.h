@@ -9,6 +9,7 @@
 // opens its claw: the object drops into the storage. Local sensing only: the hand-bot feels the grips on its ring,
 // the foot-bots see its LEDs and each other's.
 #include <array>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -31,6 +32,17 @@ inline constexpr Colour aligned = colours::green;     // a porter facing the lig
 inline constexpr Colour arrived = colours::yellow;    // a porter in the storage, or told so by one
 }  // namespace line_signal
 
+// What a hand-bot of a line broadcasts (range and bearing): its line, so
+// that the porters round it know which line they work, whatever beacon
+// brought them there.
+namespace line_beacon {
+inline constexpr std::uint8_t kTag = 'H';  // message[0]; message[1]: shelf_beacon::Type
+Message encode(shelf_beacon::Type line);
+// The line of the nearest hand-bot heard within `within` m horizontally;
+// none if none.
+shelf_beacon::Type nearestLine(std::span<const RangeAndBearingPacket> packets, double within);
+}  // namespace line_beacon
+
 struct HandbotCollectorParams {
   HandbotClimbParams climb;  // its `keep` is always on: it holds the object for the porters
   long team = 3;             // porters that must hold its ring before it rides
@@ -43,9 +55,9 @@ struct HandbotCollectorParams {
 
 class HandbotCollector final : public Controller {
  public:
-  static constexpr std::array<std::string_view, 6> kDevices{"rope_launcher", "rope", "arms",
+  static constexpr std::array<std::string_view, 7> kDevices{"rope_launcher", "rope", "arms",
                                                             "arm_encoders", "grippable_ring",
-                                                            "led_ring"};
+                                                            "led_ring", "range_and_bearing"};
   static constexpr std::array<std::string_view, 6> kSubtasks{
       "collect", "wait_for_porters", "ride", "done", "collect_blue", "collect_red"};
   HandbotCollector(const HandbotCollectorParams& params, const ControllerContext& context);
@@ -61,6 +73,7 @@ class HandbotCollector final : public Controller {
   Phase phase_ = Phase::collect;
   std::string_view finished_;
   std::string_view collect_;  // its collect subtask, named for its line
+  shelf_beacon::Type line_;
 };
 
 struct HandbotPorterParams {
@@ -68,7 +81,7 @@ struct HandbotPorterParams {
   double creep_speed = 0.01;     // m/s, the last centimetres to the ring
   double creep_distance = 0.35;  // m, centre to centre, from which it creeps
   double grip_proximity = 0.7;   // front IR reading at which its jaw is at the ring
-  double contact_proximity = 0.93;  // front IR reading above which it backs off
+  double contact_proximity = 0.86;  // front IR reading above which it backs off
   long team = 3;                 // porters, itself included, that lift the hand-bot together
   double aligned_within = 0.05;  // rad off the light's bearing that counts as facing it
   double align_time = 40;        // s turning to the light at most, when team-mates do not show aligned

@@ -95,9 +95,9 @@ constexpr double kStuckDistance = 0.1;  // m
 constexpr double kBackOff = 0.5;  // m
 constexpr Arrival kBackedOff{0.15, 0.1};
 // m between eye-bots flying at one height (their rotors span 0.5 m), and
-// rad of elevation within which one flies at its height.
+// rad of elevation within which one is in its way (they are 0.57 m tall).
 constexpr double kPersonalSpace = 0.8;
-constexpr double kLevel = 0.3;
+constexpr double kLevel = 0.9;
 // s without its object in sight: it has passed it, or what it saw is gone.
 constexpr double kLostAfter = 5;
 
