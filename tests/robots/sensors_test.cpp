@@ -74,7 +74,7 @@ TEST(LightRing, ALightBeyondRangeIsNotSensed) {
 
 TEST(GroundSensors, ReadTheZoneUnderThem) {
   WorldDefinition d = square(2);
-  d.zones.push_back({"nest", world::ZoneRole::nest, 0.25, Polygon::rectangle({1, 0}, {2, 2}), {}});
+  d.zones.push_back({"nest", world::ZoneRole::nest, 0.25, Polygon::rectangle({1, 0}, {2, 2}), {}, ""});
   Bench bench(d);
   const BodyId robot = bench.add(1, 1, 0);  // front sensors over the nest, rear ones not
   const auto sensor = makeSensor("ground_sensors", {{"count", "4"}, {"offset", "0.04"}});

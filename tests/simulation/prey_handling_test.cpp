@@ -14,8 +14,8 @@ struct Floor {
   static world::WorldDefinition definition() {
     world::WorldDefinition d;
     d.arena.outline = Polygon::rectangle({0, 0}, {3, 1});
-    d.zones.push_back({"source", world::ZoneRole::source, 0, Polygon::rectangle({0, 0}, {0.5, 1}), {}});
-    d.zones.push_back({"nest", world::ZoneRole::nest, 0.25, Polygon::rectangle({2.5, 0}, {3, 1}), {}});
+    d.zones.push_back({"source", world::ZoneRole::source, 0, Polygon::rectangle({0, 0}, {0.5, 1}), {}, ""});
+    d.zones.push_back({"nest", world::ZoneRole::nest, 0.25, Polygon::rectangle({2.5, 0}, {3, 1}), {}, ""});
     return d;
   }
   world::BodyId add(double x, double y, bool carrying, PreyIntent intent) {

@@ -41,7 +41,7 @@ TEST(Energy, AKinematicRobotSpendsItsIdlePowerOnly) {
 // its weight times the height, m g h = 17.7 J, over the efficiency.
 TEST(Energy, TheWinchSpendsTheWorkOfLiftingTheRobot) {
   WorldDefinition hall = testing::squareArena(4);
-  hall.ceiling = {.present = true, .height = 2.5, .all_ferromagnetic = true};
+  hall.ceiling = {.present = true, .height = 2.5, .all_ferromagnetic = true, .ferromagnetic = {}};
   BodySpec hand_bot;
   hand_bot.radius = 0.14;
   hand_bot.height = 0.36;
@@ -61,7 +61,7 @@ TEST(Energy, TheWinchSpendsTheWorkOfLiftingTheRobot) {
 
 TEST(Energy, AFlyingRobotSpendsWhatItsBatteryLoses) {
   WorldDefinition hall = testing::squareArena(6);
-  hall.ceiling = {.present = true, .height = 3, .all_ferromagnetic = true};
+  hall.ceiling = {.present = true, .height = 3, .all_ferromagnetic = true, .ferromagnetic = {}};
   World w(hall);
   const BodyId id = w.addRobot(testing::eyeBot(), {3, 3, 0});
   w.setFlightTarget(id, testing::flyTo({3, 3, 1}));

@@ -122,8 +122,8 @@ TEST(Queries, LineOfSightBetweenBodiesInConvexAndConcaveArenas) {
 
 TEST(Queries, GroundReadsTheTopmostZoneOrTheFloor) {
   WorldDefinition d = squareArena(2);
-  d.zones.push_back({"source", ZoneRole::source, 0.0, Polygon::rectangle({0, 0}, {0.5, 2}), {}});
-  d.zones.push_back({"spot", ZoneRole::plain, 0.7, Polygon::rectangle({0.4, 0}, {0.6, 2}), {}});
+  d.zones.push_back({"source", ZoneRole::source, 0.0, Polygon::rectangle({0, 0}, {0.5, 2}), {}, ""});
+  d.zones.push_back({"spot", ZoneRole::plain, 0.7, Polygon::rectangle({0.4, 0}, {0.6, 2}), {}, ""});
   World world(d);
   EXPECT_EQ(world.groundAt({0.2, 1}), 0.0);
   EXPECT_EQ(world.groundAt({0.45, 1}), 0.7);
