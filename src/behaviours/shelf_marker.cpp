@@ -302,13 +302,14 @@ void EyebotShelfMarker::goToShelf(const Readings& in, Commands& out) {
     if (s.distance > kBeside && std::abs(wrapBearing(s.angle - bearing_)) <= kAheadSector &&
         !towardsEyebot(s.angle))
       shelf = std::min(shelf, s.distance);
-  std::vector<shelf_beacon::Heard> flying;
+  // Eye-bots in the air near its height, climbing to the ceiling ones too.
+  std::vector<shelf_beacon::Heard> airborne;
   for (const auto& packet : in.range_and_bearing)
     if (const auto heard = shelf_beacon::decode(packet);
-        heard && !heard->at_shelf && std::abs(packet.elevation) < kLevel)
-      flying.push_back(*heard);
+        heard && !heard->marking && std::abs(packet.elevation) < kLevel)
+      airborne.push_back(*heard);
   // Held up by another eye-bot is not held up by the shelf.
-  const bool crowded = std::any_of(flying.begin(), flying.end(),
+  const bool crowded = std::any_of(airborne.begin(), airborne.end(),
                                    [](const auto& h) { return h.horizontal_distance < kPersonalSpace; });
   if (crowded || std::hypot(at.x - progress_.x, at.y - progress_.y) >= kStuckDistance)
     progress_ = {at.x, at.y, now};
@@ -336,7 +337,7 @@ void EyebotShelfMarker::goToShelf(const Readings& in, Commands& out) {
   // Round the eye-bots flying near it, at its own height.
   const double step = std::min(kCarrot, params_.speed * control_step_ * 5);
   double cx = step * std::cos(bearing_), cy = step * std::sin(bearing_);
-  for (const auto& heard : flying)
+  for (const auto& heard : airborne)
     if (heard.horizontal_distance < kPersonalSpace) {
       const double push = step * (kPersonalSpace - heard.horizontal_distance) / kPersonalSpace * 2;
       cx -= push * std::cos(at.yaw + heard.bearing);
