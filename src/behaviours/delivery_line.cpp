@@ -88,7 +88,6 @@ HandbotCollector::HandbotCollector(const HandbotCollectorParams& params,
                                    const ControllerContext& context)
     : params_(params),
       climb_(keeping(params.climb), context),
-      collect_(params.line == "blue" ? kSubtasks[4] : params.line == "red" ? kSubtasks[5] : kSubtasks[0]),
       line_(lineNamed(params.line)) {}
 
 std::vector<MisfitParam> HandbotCollector::misfits(const HandbotCollectorParams& params,
@@ -116,7 +115,7 @@ void HandbotCollector::step(const Readings& in, Commands& out) {
     case Phase::wait_for_porters:
       out.leds = line_signal::carry_me;
       if (held_by < params_.team) return;
-      finished_ = collect_;  // the object is the porters' now
+      finished_ = collectSubtask();  // the object is the porters' now
       phase_ = Phase::ride;
       return;
     case Phase::ride:
@@ -133,11 +132,17 @@ void HandbotCollector::step(const Readings& in, Commands& out) {
   }
 }
 
+std::string_view HandbotCollector::collectSubtask() const {
+  if (line_ == shelf_beacon::Type::blue) return kSubtasks[4];
+  if (line_ == shelf_beacon::Type::red) return kSubtasks[5];
+  return kSubtasks[0];
+}
+
 ControllerStatus HandbotCollector::status() const {
   // On a line it reports the line's collect subtask until it is done.
-  const bool on_a_line = collect_ != kSubtasks[0];
+  const bool on_a_line = line_ != shelf_beacon::Type::none;
   const std::string_view subtask =
-      on_a_line && phase_ != Phase::done ? collect_ : kSubtasks[static_cast<std::size_t>(phase_)];
+      on_a_line && phase_ != Phase::done ? collectSubtask() : kSubtasks[static_cast<std::size_t>(phase_)];
   return {subtask, false, false, false, finished_};
 }
 

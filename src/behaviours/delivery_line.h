@@ -72,8 +72,9 @@ class HandbotCollector final : public Controller {
   HandbotClimb climb_;
   Phase phase_ = Phase::collect;
   std::string_view finished_;
-  std::string_view collect_;  // its collect subtask, named for its line
-  shelf_beacon::Type line_;
+  shelf_beacon::Type line_;  // that of its shelf; none for a scenario of one line
+  // collect_blue or collect_red on a line, else collect.
+  std::string_view collectSubtask() const;
 };
 
 struct HandbotPorterParams {

@@ -263,14 +263,17 @@ void EyebotShelfMarker::goToShelf(const Readings& in, Commands& out) {
   // Another set off for that type too, and the other type has fewer
   // claims: the lower rank goes for the other type, once (two that swap
   // back and forth would never leave).
-  for (const auto& packet : in.range_and_bearing)
-    if (const auto heard = shelf_beacon::decode(packet);
-        !yielded_ && heard && heard->type == type_ && !heard->at_shelf && heard->rank > rank_)
-      if (const auto other = choice(in); other && other->type != type_) {
-        goTo(*other);
-        yielded_ = true;
-        return;
-      }
+  const auto& packets = in.range_and_bearing;
+  const bool contested = std::any_of(packets.begin(), packets.end(), [&](const auto& p) {
+    const auto heard = shelf_beacon::decode(p);
+    return heard && heard->type == type_ && !heard->at_shelf && heard->rank > rank_;
+  });
+  if (contested && !yielded_)
+    if (const auto other = choice(in); other && other->type != type_) {
+      goTo(*other);
+      yielded_ = true;
+      return;
+    }
   // It keeps to its object: the one of its type nearest the bearing it
   // set off on.
   double off = kAheadSector;
@@ -311,7 +314,9 @@ void EyebotShelfMarker::goToShelf(const Readings& in, Commands& out) {
   // Held up by another eye-bot is not held up by the shelf.
   const bool crowded = std::any_of(airborne.begin(), airborne.end(),
                                    [](const auto& h) { return h.horizontal_distance < kPersonalSpace; });
-  if (crowded || std::hypot(at.x - progress_.x, at.y - progress_.y) >= kStuckDistance)
+  // (NaN: it has just set off.)
+  if (std::isnan(progress_.x) || crowded ||
+      std::hypot(at.x - progress_.x, at.y - progress_.y) >= kStuckDistance)
     progress_ = {at.x, at.y, now};
   const bool pressed = now - progress_.z >= kStuckTime;
   if (shelf <= params_.stand_off || pressed) {

@@ -301,10 +301,10 @@ class World {
 
   // Advances one control step (definition().physics.control_step seconds).
   void step();
-  double time() const;
+  double time() const;  // s since the start
   // J the body has spent so far: docs/physics.md, "Energy". A removed
   // body's stays what it was.
-  double energyUsed(BodyId body) const;  // s since the start
+  double energyUsed(BodyId body) const;
 
   Pose2 pose(BodyId body) const;
   Vec3 position(BodyId body) const;
