@@ -79,9 +79,8 @@ TEST(Warehouse, BothLinesCarryTheirCubeIntoTheStorage) {
 
 // The full warehouse, 3 simulated minutes: the eye-bots (robots 10 to 19)
 // hang from the ceiling, at least 8 of them before a shelf, marking at
-// least 7 of the 10 shelves. Over seeds 1 to 8, 6 to 9 shelves are marked
-// by 4 minutes; 4 of the 70 eye-bots that hang do so astray, between a
-// shelf and the storage, and some shelves get two (docs/controllers.md,
+// least 7 of the 10 shelves. Over seeds 1 to 8, 7 to 9 shelves are marked
+// by 4 minutes, and some shelves get two (docs/controllers.md,
 // "Warehouse").
 TEST(Warehouse, TheEyeBotsSpreadOverTheShelves) {
   auto created = Simulation::create(testing::prepareFile(
