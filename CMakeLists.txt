@@ -13,6 +13,22 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)
 endif()
 
+# A second build for the tests under AddressSanitizer and
+# UndefinedBehaviorSanitizer (tools/test does both), and with SWARMSIM_FUZZ,
+# under clang, the coverage that libFuzzer's fuzzers need (tools/fuzz).
+option(SWARMSIM_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWARMSIM_FUZZ "also build the libFuzzer fuzzers (clang; implies SWARMSIM_SANITIZE)" OFF)
+if(SWARMSIM_SANITIZE OR SWARMSIM_FUZZ)
+  # -O1: the tests run a few times slower than optimised, not tens of times;
+  # line tables only: reports name lines, and the build takes half as long.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SWARMSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: float rays are millimetres off for 0.15 m IR rays
 # (shared notes). The define and the libraries must match; a test checks it.

@@ -11,7 +11,7 @@ function(swarmsim_test dir)
 endfunction()
 
 swarmsim_test(control swarmsim_control)
-swarmsim_test(world swarmsim_world)
+swarmsim_test(world swarmsim_world PkgConfig::BULLET)  # motion_check_test builds bodies
 swarmsim_test(robots swarmsim_robots)
 swarmsim_test(behaviours swarmsim_behaviours)
 swarmsim_test(scenario swarmsim_scenario PkgConfig::LIBPNG)
@@ -31,3 +31,33 @@ add_test(NAME bench_smoke COMMAND swarmsim_bench --runs 1 --quick)
 add_test(NAME render_bench_smoke COMMAND swarmsim_render_bench --runs 1 --quick)
 add_test(NAME sweep_bench_smoke COMMAND swarmsim_sweep_bench --runs 1 --quick)
 add_test(NAME tier_bench_smoke COMMAND swarmsim_tier_bench --runs 1 --quick)
+
+# Fuzz targets (tests/fuzz): each always builds into a replay program that the
+# tests run over its regression corpus and the project's own files; with
+# SWARMSIM_FUZZ (clang) each also builds into a libFuzzer fuzzer (tools/fuzz).
+set(fuzz_targets
+  scenario_loader swarmsim_scenario
+  sweep_loader swarmsim_experiment
+  robot_model swarmsim_robots
+  recording_reader swarmsim_recording)
+set(fuzz_inputs_scenario_loader ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/tests/data/scenario
+    ${PROJECT_SOURCE_DIR}/tests/data/cli)
+set(fuzz_inputs_sweep_loader ${PROJECT_SOURCE_DIR}/tests/data/experiment ${PROJECT_SOURCE_DIR}/scenarios)
+set(fuzz_inputs_robot_model ${PROJECT_SOURCE_DIR}/models/urdf ${PROJECT_SOURCE_DIR}/tests/data/models)
+set(fuzz_inputs_recording_reader)
+while(fuzz_targets)
+  list(POP_FRONT fuzz_targets target library)
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${target}.cpp)
+  add_executable(replay_${target} ${source} fuzz/replay_main.cpp)
+  target_link_libraries(replay_${target} PRIVATE ${library})
+  target_compile_definitions(replay_${target} PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME fuzz_replay_${target}
+           COMMAND replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
+                   ${fuzz_inputs_${target}})
+  if(SWARMSIM_FUZZ)
+    add_executable(fuzz_${target} ${source})
+    target_link_libraries(fuzz_${target} PRIVATE ${library})
+    target_compile_definitions(fuzz_${target} PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endif()
+endwhile()

@@ -461,10 +461,13 @@ int main(int argc, char** argv) {
     else
       rest.push_back(argv[i]);
   }
-  const auto [file, runs, quick] = bench::parseOptions(
+  const bench::Options options = bench::parseOptions(
       static_cast<int>(rest.size()), rest.data(), "swarmsim_bench",
       "  --only TEXT      only the cases whose `arena detail robots` contain TEXT\n"
       "                   (repeatable: any of them), e.g. --only 5x2 --only \"dynamic 500\"\n");
+  const std::string& file = options.scenario;
+  const bool quick = options.quick;
+  const int runs = options.runs;
   const long k = quick ? 10 : 1;
   const long k_5x2 = quick ? 20 : 1;  // the 5x2 cases: 25 steps in a smoke test
   auto onE1 = [&file](const char* detail, long robots, double factor) {

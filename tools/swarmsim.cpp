@@ -28,6 +28,7 @@
 #include "simulation/outputs.h"
 #include "simulation/prepared_scenario.h"
 #include "simulation/run.h"
+#include "simulation/watchdog.h"
 #include "swarmsim/version.h"
 
 namespace {
@@ -500,6 +501,9 @@ int run(const Arguments& a) {
     for (const auto& path : media->files) std::filesystem::remove(path, ignored);
     return kRunFailed;
   }
+  for (const auto& fault : simulation->metrics().physicsFaults())
+    std::cerr << "warning: the physics broke down, the robot left the world: "
+              << simulation::describe(fault) << "\n";
   if (!a.quiet) {
     std::fprintf(stderr, "%s: %ld robots, %ld steps in %.2f s, results in %s\n",
                  definition.name.c_str(), definition.robotCount(), definition.control_steps,

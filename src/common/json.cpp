@@ -77,7 +77,7 @@ class Parser {
         if (!literal(":")) return false;
         Json value;
         if (!parse(value, depth + 1)) return false;
-        out.members.emplace_back(std::move(key), std::move(value));
+        out.members.push_back({std::move(key), std::move(value)});
         space();
         if (at_ < text_.size() && text_[at_] == ',') { ++at_; continue; }
         return literal("}");

@@ -5,10 +5,11 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 namespace swarmsim {
+
+struct JsonMember;
 
 struct Json {
   enum class Type { null, boolean, number, string, array, object };
@@ -17,9 +18,15 @@ struct Json {
   double number = 0;
   std::string text;  // Type::string, and the literal of a Type::number
   std::vector<Json> items;
-  std::vector<std::pair<std::string, Json>> members;
+  // A pair would need Json complete where Json is declared (clang refuses it).
+  std::vector<JsonMember> members;
 
   const Json* find(std::string_view key) const;  // of an object; nullptr when absent
+};
+
+struct JsonMember {
+  std::string key;
+  Json value;
 };
 
 // The document, or why it is not one (with the byte offset).

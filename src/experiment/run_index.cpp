@@ -109,7 +109,7 @@ const std::vector<std::string>& divisionOfLabourMetrics() {
 
 bool isScenarioMetric(std::string_view name) {
   return name.starts_with("task_") || name.starts_with("objects_stored") || name == "first_store_time" ||
-         name.starts_with("energy_");
+         name.starts_with("energy_") || name == "physics_faults";
 }
 
 std::string runFolder(const std::string& sweep_folder, const RunSpec& run) {

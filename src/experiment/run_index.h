@@ -54,7 +54,8 @@ const std::vector<std::string>& divisionOfLabourMetrics();
 // The metrics named after what a scenario declares: its task graph's
 // (task_rank, task_finished_SUBTASK, ...) and its loose objects'
 // (objects_stored, objects_stored_TYPE, first_store_time, and the energy
-// keys; docs/outputs.md), indexed when some run has them.
+// keys; docs/outputs.md), and the watchdog's physics_faults, indexed when
+// some run has them.
 bool isScenarioMetric(std::string_view name);
 
 }  // namespace swarmsim::experiment

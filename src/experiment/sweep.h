@@ -63,5 +63,8 @@ std::uint64_t runSeed(std::uint64_t base, const std::string& scenario,
 // built-in ones).
 Result<SweepDefinition> loadSweep(const std::string& file,
                                   const ControllerRegistry* controllers = nullptr);
+// The same from text; `file` names it in errors and anchors its scenario paths.
+Result<SweepDefinition> loadSweepText(std::string text, const std::string& file,
+                                      const ControllerRegistry* controllers = nullptr);
 
 }  // namespace swarmsim::experiment

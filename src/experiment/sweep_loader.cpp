@@ -99,8 +99,13 @@ Result<SweepDefinition> loadSweep(const std::string& file, const ControllerRegis
   if (!in) return fileError(file, "cannot read the sweep file");
   std::stringstream text;
   text << in.rdbuf();
+  return loadSweepText(text.str(), file, controllers);
+}
+
+Result<SweepDefinition> loadSweepText(std::string text, const std::string& file,
+                                      const ControllerRegistry* controllers) {
   SweepDefinition sweep;
-  sweep.text = text.str();
+  sweep.text = std::move(text);
   std::error_code ignored;
   sweep.file = fs::absolute(file, ignored).lexically_normal().string();
   Reader r(file);

@@ -245,6 +245,18 @@ class Loader {
         devices_(devices) {}
 
   Result<RobotModel> load() {
+    std::ifstream in(file_);
+    if (!in) {
+      error(location(), "cannot read the robot model file");
+      return errors_;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return load(text.str());
+  }
+
+  Result<RobotModel> load(std::string text) {
+    text_ = std::move(text);
     if (!readXml()) return errors_;
     const TiXmlElement& robot = *doc_.RootElement();
     indexNamed(robot, "link", links_);
@@ -280,19 +292,15 @@ class Loader {
   }
 
   bool readXml() {
-    std::ifstream in(file_);
-    if (!in) {
-      error(location(), "cannot read the robot model file");
-      return false;
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    text_ = text.str();
     doc_.SetTabSize(1);  // columns count characters, as compilers do
     doc_.Parse(text_.c_str());
     if (doc_.Error()) {
       error(location(doc_.ErrorRow(), doc_.ErrorCol()),
             std::string("XML error: ") + doc_.ErrorDesc());
+      return false;
+    }
+    if (!doc_.RootElement()) {  // a declaration, comments or text only
+      error(location(1, 1), "expected a <robot> element, found none");
       return false;
     }
     if (doc_.RootElement()->ValueStr() != "robot") {
@@ -976,6 +984,11 @@ class Loader {
 
 Result<RobotModel> loadRobotModel(const std::string& urdf_path, const DeviceRegistries& devices) {
   return Loader(urdf_path, devices).load();
+}
+
+Result<RobotModel> loadRobotModelText(const std::string& text, const std::string& urdf_path,
+                                      const DeviceRegistries& devices) {
+  return Loader(urdf_path, devices).load(text);
 }
 
 }  // namespace swarmsim::robots

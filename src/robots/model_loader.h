@@ -12,5 +12,8 @@ namespace swarmsim::robots {
 // <swarmsim> block, checking every declaration against `devices`. Errors
 // name the file, line and element.
 Result<RobotModel> loadRobotModel(const std::string& urdf_path, const DeviceRegistries& devices);
+// The same from text; `urdf_path` names it in errors and anchors its meshes.
+Result<RobotModel> loadRobotModelText(const std::string& text, const std::string& urdf_path,
+                                      const DeviceRegistries& devices);
 
 }  // namespace swarmsim::robots

@@ -103,15 +103,17 @@ struct EventDefinition {
     disable,  // robots stop where they are: still obstacles, no longer working
     add,      // new robots join, placed at random in `placement`
     set,      // controller parameters change
+    push,     // robots get an impulse (a test of the physics watchdog)
   };
   Action action = Action::remove;
   double at = 0;           // s of simulated time
   long step = 0;           // fires before this control step (at / control_step, rounded)
   std::size_t group = 0;   // index into ScenarioDefinition::groups
-  long count = 0;          // remove, disable (drawn at random), add
-  std::vector<long> robots;  // remove, disable: these robot ids instead of a draw
+  long count = 0;          // remove, disable, push (drawn at random), add
+  std::vector<long> robots;  // remove, disable, push: these robot ids instead of a draw
   world::Polygon placement;  // add
   std::vector<ParamEntry> params;  // set: the group's whole parameter list from now on
+  world::Vec3 impulse{0, 0, 0};    // push: N s, at each robot's centre of mass
   SourceLocation where;
 };
 
@@ -120,6 +122,13 @@ struct EventDefinition {
 enum class Tier {
   physics,   // bodies, sensors and actuators in the 3D world
   abstract,  // agents with travel times and a hand-over queue, no bodies
+};
+
+// What the physics watchdog does with a robot whose motion the physics has
+// lost (docs/physics.md, "The watchdog").
+enum class OnPhysicsFault {
+  stop,     // the run ends with an error, and writes no metrics.json
+  disable,  // the robot leaves the world, and the run goes on
 };
 
 struct ScenarioDefinition {
@@ -132,6 +141,7 @@ struct ScenarioDefinition {
   double handover_distance = 0.02;  // m, max gap between two bodies passing prey
   Tier tier = Tier::physics;
   SourceLocation tier_where;
+  OnPhysicsFault on_physics_fault = OnPhysicsFault::stop;
   world::WorldDefinition world;
   std::vector<RobotGroupDefinition> groups;
   std::vector<EventDefinition> events;  // in the order they fire

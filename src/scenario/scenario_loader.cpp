@@ -43,7 +43,7 @@ fs::path absolutePath(const fs::path& path) {
 }
 
 void readPhysics(Reader& r, const Field& f, world::PhysicsSettings& physics) {
-  if (!r.map(f, {"control_step", "substeps", "gravity"}, {})) return;
+  if (!r.map(f, {"control_step", "substeps", "gravity", "on_fault"}, {})) return;
   r.read(f["control_step"], physics.control_step, Range::positive(10));
   r.read(f["substeps"], physics.substeps, {1, 1000});
   r.read(f["gravity"], physics.gravity, {0, 100});
@@ -245,10 +245,12 @@ struct Roster {
   std::vector<bool> drawn;
 };
 
-// remove: 3 (a seeded draw among the group's working robots) or remove: [0, 4] (ids).
-void readAffectedRobots(Reader& r, const Field& f, const ScenarioDefinition& s, Roster& roster,
-                        EventDefinition& event) {
-  const std::string verb = event.action == EventDefinition::Action::remove ? "remove" : "disable";
+// remove: 3 (a seeded draw among the group's working robots) or remove: [0, 4]
+// (ids); `verb` is the event's key. Removed and disabled robots stop working.
+void readAffectedRobots(Reader& r, const Field& f, const std::string& verb,
+                        const ScenarioDefinition& s, Roster& roster, EventDefinition& event) {
+  const bool stops = event.action == EventDefinition::Action::remove ||
+                     event.action == EventDefinition::Action::disable;
   const auto mixed = [&](std::size_t group) {
     return "robots of group '" + s.groups[group].name +
            "' were drawn at random by an earlier event, which may have taken this one; name "
@@ -266,24 +268,24 @@ void readAffectedRobots(Reader& r, const Field& f, const ScenarioDefinition& s, 
       } else if (const auto group = roster.owner[static_cast<std::size_t>(id)];
                  roster.drawn[group]) {
         r.error(item, mixed(group));
-      } else if (!roster.named.insert(id).second) {
+      } else if (stops ? !roster.named.insert(id).second : roster.named.contains(id)) {
         r.error(item, "robot " + std::to_string(id) + " is already removed or disabled by then");
       } else {
         event.robots.push_back(id);
-        --roster.working[roster.owner[static_cast<std::size_t>(id)]];
+        if (stops) --roster.working[roster.owner[static_cast<std::size_t>(id)]];
       }
     }
     return;
   }
   if (!r.read(f, event.count, Range::atLeast(0))) return;
   if (event.count == 0) return;
-  roster.drawn[event.group] = true;
+  if (stops) roster.drawn[event.group] = true;
   long& working = roster.working[event.group];
   if (event.count > working)
     return r.error(f, "cannot " + verb + " " + std::to_string(event.count) + " robots: group '" +
                           s.groups[event.group].name + "' has " + std::to_string(working) +
                           " working at " + formatNumber(event.at) + " s");
-  working -= event.count;
+  if (stops) working -= event.count;
 }
 
 // The group's parameters with the event's written over them; returns where
@@ -317,20 +319,29 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
   const double length = static_cast<double>(s.control_steps) * control_step;
   std::vector<std::pair<EventDefinition, Field>> read;
   for (const auto& item : f.items()) {
-    if (!r.map(item, {"at", "remove", "disable", "add", "set", "group", "placement"}, {"at"})) continue;
+    if (!r.map(item, {"at", "remove", "disable", "add", "set", "push", "group", "placement", "impulse"},
+               {"at"}))
+      continue;
     EventDefinition event;
     event.where = r.where(item);
     r.read(item["at"], event.at, Range::atLeast(0));
     // Clamped: a time far past any run must not wrap round to step 0.
     event.step = std::lround(std::min(event.at / control_step, 1e15));
-    const auto action = r.oneOf(item, {"remove", "disable", "add", "set"});
+    const auto action = r.oneOf(item, {"remove", "disable", "add", "set", "push"});
     if (!action) continue;
     event.action = *action == "remove"    ? Action::remove
                    : *action == "disable" ? Action::disable
                    : *action == "add"     ? Action::add
+                   : *action == "push"    ? Action::push
                                           : Action::set;
     if (item["placement"].present() && event.action != Action::add)
       r.error(item["placement"], "only an 'add' event places robots");
+    if (event.action == Action::push) {
+      if (!item["impulse"].present()) r.error(item, "a 'push' event needs an 'impulse' [x, y, z] in N s");
+      r.read(item["impulse"], event.impulse, {-1e6, 1e6});
+    } else if (item["impulse"].present()) {
+      r.error(item["impulse"], "only a 'push' event has an impulse");
+    }
     read.emplace_back(std::move(event), item);
   }
   // Events fire in time order; events at the same time, in file order. The
@@ -351,7 +362,8 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
   }
   for (const std::size_t k : order) {
     auto& [event, item] = read[k];
-    const bool by_id = item["remove"].node.IsSequence() || item["disable"].node.IsSequence();
+    const bool by_id = item["remove"].node.IsSequence() || item["disable"].node.IsSequence() ||
+                       item["push"].node.IsSequence();
     if (item["group"].present()) {
       std::string name;
       if (!r.read(item["group"], name)) continue;
@@ -371,10 +383,13 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
     const auto& group = s.groups[event.group];
     switch (event.action) {
       case Action::remove:
-        readAffectedRobots(r, item["remove"], s, roster, event);
+        readAffectedRobots(r, item["remove"], "remove", s, roster, event);
         break;
       case Action::disable:
-        readAffectedRobots(r, item["disable"], s, roster, event);
+        readAffectedRobots(r, item["disable"], "disable", s, roster, event);
+        break;
+      case Action::push:
+        readAffectedRobots(r, item["push"], "push", s, roster, event);
         break;
       case Action::add:
         if (!r.read(item["add"], event.count, {0, 100000})) break;
@@ -433,7 +448,8 @@ void readCameras(Reader& r, const Field& f, const world::Polygon& arena, long ro
     r.choice(item["type"], c.kind,
              {{"top_down", Kind::top_down}, {"perspective", Kind::perspective},
               {"follow", Kind::follow}, {"orbit", Kind::orbit}});
-    const auto only = [&](const char* name, std::initializer_list<Kind> kinds) {
+    // clang 14 cannot capture a structured binding, only a copy of it.
+    const auto only = [&, item = item](const char* name, std::initializer_list<Kind> kinds) {
       if (item[name].present() && std::find(kinds.begin(), kinds.end(), c.kind) == kinds.end())
         r.error(item[name], std::string("'") + name + "' does not apply to this camera type");
     };
@@ -589,6 +605,8 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
   r.read(doc["control_steps"], s.control_steps, Range::atLeast(1));
   r.read(doc["sensor_noise"], s.sensor_noise, {0, 1});
   readPhysics(r, doc["physics"], s.world.physics);
+  r.choice(doc["physics"]["on_fault"], s.on_physics_fault,
+           {{"stop", OnPhysicsFault::stop}, {"disable", OnPhysicsFault::disable}});
   if (r.map(doc["prey"], {"handover_distance"}, {}))
     r.read(doc["prey"]["handover_distance"], s.handover_distance, {0, 0.5});
   readArena(r, doc["arena"], s.world.arena);
@@ -615,6 +633,10 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
                          {"shelves", !s.world.shelves.empty()},
                          {"obstacles", s.world.obstacles.size() > shelf_parts}});
   checkTierForWheelTorque(r, doc, s);
+  if (s.tier == Tier::abstract)
+    for (const auto& event : s.events)
+      if (event.action == EventDefinition::Action::push)
+        r.report({event.where, "a 'push' event needs tier: physics (the abstract tier has no bodies)"});
   readCameras(r, doc["cameras"], s.world.arena.outline, s.robotCount(), s.cameras);
   readOverlay(r, doc["overlay"], s.overlay);
   readOutputs(r, doc["outputs"], s);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cassert>
 #include <cmath>
 
 #include "model/flow_model.h"
@@ -226,6 +227,7 @@ void AbstractSimulation::fire(const scenario::EventDefinition& event) {
         agent.rule = behaviours::makeSwitchingRule(p, agent.random, agent.rule.get());
     return;
   }
+  assert(event.action != Action::push);  // the loader refuses it: no bodies to push
   metrics_.populationChanged(time());
   if (event.action == Action::add) {
     RandomStream placement = additionPlacement(scenario_->definition, event);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "simulation/robot_metrics.h"
@@ -21,6 +22,15 @@ struct ObjectTrack {
   double path = 0;     // m, its centre's travel, control step to control step
   bool stored = false;
   std::optional<double> stored_at;  // s, when it was first stored
+};
+
+// A robot the physics watchdog caught (docs/physics.md, "The watchdog").
+struct PhysicsFault {
+  long step = 0;  // the control step after which it was caught
+  double time = 0;  // s
+  long robot = 0;
+  std::string group;
+  std::string cause;
 };
 
 struct TimeseriesRow {
@@ -76,6 +86,8 @@ class Metrics {
   // Removed or disabled before control step `step`.
   void robotStopped(long robot, long step, RobotFate fate);
   const RobotLedger& ledger() const { return ledger_; }
+  const PhysicsFault& physicsFault(PhysicsFault fault) { return faults_.emplace_back(std::move(fault)); }
+  const std::vector<PhysicsFault>& physicsFaults() const { return faults_; }
 
   long preyDelivered() const { return delivered_; }
   long preyPassed() const { return passed_; }
@@ -109,6 +121,7 @@ class Metrics {
   std::vector<TimeseriesRow> rows_;
   InterferenceMap map_;
   RobotLedger ledger_;
+  std::vector<PhysicsFault> faults_;
 };
 
 }  // namespace swarmsim::simulation

@@ -352,10 +352,20 @@ std::string metricsJson(const SwarmRun& run) {
   }
   if (definition.outputs.division_of_labour) out << divisionOfLabourJson(run);
   out << "  \"energy_used\": " << numberOrNull(m.energy()) << ",\n";
+  out << "  \"physics_faults\": " << m.physicsFaults().size() << ",\n";
   out << taskGraphJson(run);
   if (!m.objects().empty()) out << objectsJson(m);
   out << "  \"strategy_cost\": " << cost << "\n";
   out << "}\n";
+  return out.str();
+}
+
+std::string physicsFaultsCsv(const Metrics& m) {
+  std::ostringstream out;
+  out << "step,time,robot,group,cause\n";
+  for (const PhysicsFault& f : m.physicsFaults())
+    out << f.step << ',' << jsonNumber(f.time) << ',' << f.robot << ',' << csvText(f.group) << ','
+        << csvText(f.cause) << '\n';
   return out.str();
 }
 
@@ -437,6 +447,8 @@ Result<bool> writeRunOutputs(const SwarmRun& run, const std::string& directory) 
   if (run.metrics().keepsMap())
     files.push_back({"interference_map.csv", interferenceCsv(run.metrics().interferenceMap())});
   if (!run.metrics().objects().empty()) files.push_back({"objects.csv", objectsCsv(run)});
+  if (!run.metrics().physicsFaults().empty())
+    files.push_back({"physics_faults.csv", physicsFaultsCsv(run.metrics())});
   files.push_back({"metrics.json", metricsJson(run)});
   for (const auto& file : files)
     if (auto written = writeAtomically((dir / file.name).string(), file.text); !written) return written;

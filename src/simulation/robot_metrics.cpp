@@ -16,6 +16,7 @@ const char* fateName(RobotFate fate) {
     case RobotFate::working: return "working";
     case RobotFate::disabled: return "disabled";
     case RobotFate::removed: return "removed";
+    case RobotFate::faulted: return "faulted";
   }
   return "?";
 }

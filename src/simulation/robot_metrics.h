@@ -23,7 +23,7 @@ struct GripSample {
 GripSample sampleGrip(const world::World& world, world::BodyId body);
 
 // How a robot's run ended.
-enum class RobotFate { working, disabled, removed };
+enum class RobotFate { working, disabled, removed, faulted };  // faulted: by the watchdog
 const char* fateName(RobotFate fate);
 
 inline constexpr std::size_t kNoSubtask = static_cast<std::size_t>(-1);

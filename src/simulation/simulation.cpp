@@ -1,7 +1,11 @@
 #include "simulation/simulation.h"
 
+#include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "simulation/prey_handling.h"
 #include "simulation/streams.h"
@@ -60,6 +64,7 @@ Result<bool> Simulation::addRobot(const PreparedGroup& group, const world::Polyg
   const double yaw = group.definition->heading.value_or(drawn);
   const auto index = static_cast<std::uint64_t>(robots_.size());
   const world::BodyId body = world_.addRobot(group.body, {at->x(), at->y(), yaw});
+  assert(body == robots_.size());  // the watchdog finds robots by body
   Robot& robot = robots_.emplace_back(
       Robot{body, &group, Presence::working,
             RandomStream(streamSeed(scenario_->definition.seed, Stream::sensor_noise, index)),
@@ -96,7 +101,7 @@ void Simulation::fire(const scenario::EventDefinition& event) {
         group.controller->reconfigure(*robot.controller, event.params);
     return;
   }
-  metrics_.populationChanged(world_.time());
+  if (event.action != Action::push) metrics_.populationChanged(world_.time());
   if (event.action == Action::add) {
     RandomStream placement = additionPlacement(scenario_->definition, event);
     for (long k = 0; k < event.count; ++k)
@@ -117,6 +122,10 @@ void Simulation::fire(const scenario::EventDefinition& event) {
   }
   for (Robot* robot : chosen) {
     if (robot->presence == Presence::removed) continue;  // drawn earlier: nothing left to do
+    if (event.action == Action::push) {
+      world_.push(robot->body, event.impulse);
+      continue;
+    }
     robots::Signals& signals = signals_[robot->body];
     const auto id = static_cast<long>(robot - robots_.data());
     if (event.action == Action::remove) {
@@ -228,22 +237,30 @@ void Simulation::step() {
   observe();
 }
 
-// Ends the run at the first body that left the world: its metrics would be
-// garbage from then on.
+// Each robot whose body left the world or whose motion the physics lost
+// either ends the run (its metrics would be garbage from then on) or, as
+// the scenario chooses, leaves the world; either way it is recorded.
 void Simulation::watch() {
   const world::WorldDefinition& definition = scenario_->definition.world;
   const world::Box2 arena = definition.arena.outline.bounds();
+  std::vector<std::optional<std::string>> causes(robots_.size());
+  for (const world::MotionFault& fault : world_.motionFaults())
+    causes[fault.body] = fault.cause;  // robots' bodies are added in their order
   for (std::size_t id = 0; id < robots_.size(); ++id) {
-    if (robots_[id].presence == Presence::removed) continue;
-    const auto problem = outOfWorld(world_.position(robots_[id].body), arena, definition.ceiling);
-    if (!problem) continue;
-    char when[48];
-    std::snprintf(when, sizeof when, "%.1f s (control step %ld)", world_.time(), steps_);
-    failure_ = fileError(scenario_->definition.file,
-                         "the physics broke down: robot " + std::to_string(id) + " of group '" +
-                             robots_[id].group->definition->name + "' at " + when + ": " +
-                             *problem);
-    return;
+    Robot& robot = robots_[id];
+    if (robot.presence == Presence::removed) continue;
+    if (!causes[id]) causes[id] = outOfWorld(world_.position(robot.body), arena, definition.ceiling);
+    if (!causes[id]) continue;
+    const PhysicsFault& fault = metrics_.physicsFault(
+        {steps_, world_.time(), static_cast<long>(id), robot.group->definition->name, *causes[id]});
+    if (scenario_->definition.on_physics_fault == scenario::OnPhysicsFault::stop) {
+      failure_ = fileError(scenario_->definition.file, "the physics broke down: " + describe(fault));
+      return;
+    }
+    metrics_.robotStopped(static_cast<long>(id), steps_, RobotFate::faulted);
+    robot.presence = Presence::removed;
+    world_.removeBody(robot.body);
+    signals_[robot.body] = {};
   }
 }
 

@@ -17,4 +17,11 @@ std::optional<std::string> outOfWorld(const world::Vec3& p, const world::Box2& a
   return std::nullopt;
 }
 
+std::string describe(const PhysicsFault& fault) {
+  char when[48];
+  std::snprintf(when, sizeof when, "%.1f s (control step %ld)", fault.time, fault.step);
+  return "robot " + std::to_string(fault.robot) + " of group '" + fault.group + "' at " + when +
+         ": " + fault.cause;
+}
+
 }  // namespace swarmsim::simulation

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "simulation/metrics.h"
 #include "world/geometry.h"
 #include "world/world_definition.h"
 
@@ -22,5 +23,8 @@ inline constexpr double kOpenSky = 20.0;
 // Why a body at `position` has left the world, or nullopt while it has not.
 std::optional<std::string> outOfWorld(const world::Vec3& position, const world::Box2& arena,
                                       const world::CeilingDefinition& ceiling);
+
+// "robot 3 of group 'g' at 12.4 s (control step 62): " and the cause.
+std::string describe(const PhysicsFault& fault);
 
 }  // namespace swarmsim::simulation

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "world/body_grid.h"
@@ -15,6 +16,7 @@
 #include "world/dynamic_robot.h"
 #include "world/climbing_robot.h"
 #include "world/flying_robot.h"
+#include "world/motion_check.h"
 #include "world/terrain.h"
 
 namespace swarmsim::world {
@@ -929,6 +931,14 @@ BodyId World::addRobot(const BodySpec& spec, const Pose2& start) {
   return id;
 }
 
+void World::push(BodyId id, const Vec3& impulse) {
+  Body& b = impl_->bodies.at(id);
+  btRigidBody* body = b.dynamic ? &b.dynamic->chassis() : b.rigid ? &b.rigid->body() : nullptr;
+  if (!body) return;
+  body->activate(true);
+  body->applyCentralImpulse(toBullet(impulse));
+}
+
 void World::removeBody(BodyId id) {
   auto& impl = *impl_;
   Body& b = impl.bodies.at(id);
@@ -966,6 +976,35 @@ void World::step() {
   impl_->spendEnergy(dt);
   impl_->refreshQueries();
   ++impl_->steps;
+}
+
+std::vector<MotionFault> World::motionFaults() const {
+  auto& impl = *impl_;
+  std::vector<std::optional<std::string>> causes(impl.bodies.size());
+  for (BodyId id = 0; id < impl.bodies.size(); ++id) {
+    const Body& b = impl.bodies[id];
+    if (b.dynamic) causes[id] = bodyFault(b.dynamic->chassis(), "its body");
+    if (b.rigid) causes[id] = bodyFault(b.rigid->body(), "its body");
+  }
+  // A joint belongs to its first body that is a robot's own (wheels, arms
+  // and turrets are parts, with user index -1).
+  for (int i = 0; i < impl.bullet.getNumConstraints(); ++i) {
+    btTypedConstraint& joint = *impl.bullet.getConstraint(i);
+    const int a = joint.getRigidBodyA().getUserIndex(), b = joint.getRigidBodyB().getUserIndex();
+    const int owner = a >= 0 ? a : b;
+    if (owner < 0 || causes[owner]) continue;
+    causes[owner] = bodyFault(joint.getRigidBodyA(), "a jointed part");
+    if (!causes[owner]) causes[owner] = bodyFault(joint.getRigidBodyB(), "a jointed part");
+    if (const double stretch = jointStretch(joint); !causes[owner] && stretch > kTornJoint) {
+      char text[64];
+      std::snprintf(text, sizeof text, "a joint is torn %.3g m apart", stretch);
+      causes[owner] = text;
+    }
+  }
+  std::vector<MotionFault> faults;
+  for (BodyId id = 0; id < causes.size(); ++id)
+    if (causes[id]) faults.push_back({id, std::move(*causes[id])});
+  return faults;
 }
 
 double World::energyUsed(BodyId id) const { return impl_->bodies.at(id).energy; }

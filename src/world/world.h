@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "world/geometry.h"
@@ -239,6 +240,12 @@ struct FlightState {
   double thrust = 0;       // N, the main rotor's now
 };
 
+// A body whose motion the physics has lost (src/world/motion_check.h).
+struct MotionFault {
+  BodyId body;
+  std::string cause;  // e.g. "a joint is torn 0.12 m apart"
+};
+
 class World {
  public:
   explicit World(const WorldDefinition& definition);
@@ -252,6 +259,9 @@ class World {
 
   // Adds a robot body standing on the floor at `start`.
   BodyId addRobot(const BodySpec& spec, const Pose2& start);
+  // Gives a dynamic body an impulse (N s) at its centre of mass; a
+  // kinematic one has no momentum to change.
+  void push(BodyId body, const Vec3& impulse);
   // Takes the body out of the world for good: nothing collides with it or
   // senses it any more; its id stays taken and its last pose readable.
   void removeBody(BodyId body);
@@ -302,6 +312,10 @@ class World {
   // Advances one control step (definition().physics.control_step seconds).
   void step();
   double time() const;  // s since the start
+  // As of the last step, each body whose state is not a number, that moves
+  // or spins as no robot can, or whose joints (wheels, gripper, magnet,
+  // arms) are torn apart: one per body, by id.
+  std::vector<MotionFault> motionFaults() const;
   // J the body has spent so far: docs/physics.md, "Energy". A removed
   // body's stays what it was.
   double energyUsed(BodyId body) const;

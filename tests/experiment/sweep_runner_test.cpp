@@ -88,7 +88,7 @@ TEST(SweepRunner, RunsEveryRunAndIndexesEachWithItsSeedStatusAndMetrics) {
   EXPECT_EQ(index.substr(0, index.find('\n')),
             "run,scenario,param_robots,param_strategy,repetition,seed,status,robots,prey_delivered,"
             "individual_efficiency,prey_passed,interference_steps,partition_steps,strategy_cost,"
-            "optimal_ratio,prey_bound,ratio,ratio_error,storer_share,convergence_time,energy_used,"
+            "optimal_ratio,prey_bound,ratio,ratio_error,storer_share,convergence_time,energy_used,physics_faults,"
             "message");
   const auto rows = readIndex(out.path());
   const auto runs = sweep.runs();

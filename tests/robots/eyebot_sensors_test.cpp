@@ -56,7 +56,7 @@ TEST(DownwardCamera, SeesALitRobotBelowWhereTheFishEyePutsIt) {
   const auto camera = downwardCamera();
   auto r = bench.read(*camera, eye);
   ASSERT_EQ(r.downward_camera.size(), 1u);
-  const ImageBlob& blob = r.downward_camera[0];
+  const ImageBlob blob = r.downward_camera[0];  // a copy: r is read again below
   EXPECT_EQ(blob.kind, SeenKind::robot);
   EXPECT_EQ(blob.colour, colours::red);
   // Its top is `below` under the lens and 1 m out: that far off the axis,

@@ -474,6 +474,14 @@ TEST_F(InlineModel, MalformedXmlGivesTheLine) {
   EXPECT_NE(error.message.find("XML error"), std::string::npos) << error.message;
 }
 
+// Found by fuzzing (tests/fuzz/corpus/robot_model/no_root_element.urdf):
+// TinyXML takes a declaration followed by text for a document.
+TEST_F(InlineModel, ADocumentWithoutElementsIsRefused) {
+  const auto error = onlyError(load("<?xml version=\"1.0\"?> !-- not a comment -->\n"));
+  EXPECT_EQ(error.where.file, path());
+  EXPECT_EQ(error.message, "expected a <robot> element, found none");
+}
+
 TEST_F(InlineModel, MissingMeshNamesTheFileTheElementAndThePathTried) {
   const auto error = onlyError(load(R"(<robot name="r">
   <link name="base">

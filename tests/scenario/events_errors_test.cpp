@@ -59,6 +59,40 @@ Result<ScenarioDefinition> loadBuiltin(const std::string& text) {
 
 // --- errors -----------------------------------------------------------------
 
+TEST(EventErrors, APushNeedsAnImpulseAndOnlyAPushHasOne) {
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, push: [1]}\n")), 13, 5, "events[0]",
+                       "a 'push' event needs an 'impulse' [x, y, z] in N s"));
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, remove: 1, impulse: [1, 0, 0]}\n")), 13, 33,
+                       "events[0].impulse", "only a 'push' event has an impulse"));
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, push: [1], impulse: [1, 0]}\n")), 13, 33,
+                       "events[0].impulse", ""));
+  const auto pushed = load(withEvents("  - {at: 5, push: 2, impulse: [0, 0, 3]}\n"));
+  ASSERT_TRUE(pushed.ok()) << formatAll(pushed.errors());
+  EXPECT_EQ(pushed->events[0].action, Action::push);
+  EXPECT_EQ(pushed->events[0].count, 2);
+  EXPECT_EQ(pushed->events[0].impulse, world::Vec3(0, 0, 3));
+}
+
+// A pushed robot goes on working: it can be pushed again, or removed.
+TEST(EventErrors, PushedRobotsStillWork) {
+  EXPECT_TRUE(load(withEvents("  - {at: 5, push: 3, impulse: [1, 0, 0]}\n"
+                              "  - {at: 6, push: [2], impulse: [1, 0, 0]}\n"
+                              "  - {at: 7, remove: 3}\n"))
+                  .ok());
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, remove: [2]}\n"
+                                      "  - {at: 6, push: [2], impulse: [1, 0, 0]}\n")),
+                       14, 20, "events[1].push[0]", "robot 2 is already removed or disabled by then"));
+}
+
+TEST(EventErrors, TheWatchdogsChoiceIsStopOrDisable) {
+  const auto chosen = load(kMinimal + "physics: {on_fault: disable}\n");
+  ASSERT_TRUE(chosen.ok()) << formatAll(chosen.errors());
+  EXPECT_EQ(chosen->on_physics_fault, OnPhysicsFault::disable);
+  EXPECT_EQ(load(kMinimal)->on_physics_fault, OnPhysicsFault::stop);
+  EXPECT_TRUE(hasError(load(kMinimal + "physics: {on_fault: ignore}\n"), 10, 21,
+                       "physics.on_fault", "unknown value 'ignore'; valid: stop, disable"));
+}
+
 TEST(EventErrors, AnEventAfterTheEndOfTheRunIsLocatedAtItsTime) {
   const auto result = load(withEvents("  - {at: 30, remove: 1}\n"));
   EXPECT_TRUE(hasError(result, 13, 10, "events[0].at", "the run ends at 20 s"));
@@ -183,9 +217,9 @@ TEST(EventErrors, PlacementBelongsToAddEventsOnly) {
 
 TEST(EventErrors, AnEventDoesExactlyOneThing) {
   EXPECT_TRUE(hasError(load(withEvents("  - {at: 1}\n")), 13, 5, "events[0]",
-                       "expected one of remove, disable, add, set"));
+                       "expected one of remove, disable, add, set, push"));
   EXPECT_TRUE(hasError(load(withEvents("  - {at: 1, remove: 1, add: 1}\n")), 13, 29,
-                       "events[0].add", "give only one of remove, disable, add, set; 'remove' is given already"));
+                       "events[0].add", "give only one of remove, disable, add, set, push; 'remove' is given already"));
   EXPECT_TRUE(hasError(load(withEvents("  - {remove: 1}\n")), 13, 5, "events[0].at",
                        "missing required key 'at'"));
   EXPECT_TRUE(hasError(load(withEvents("  - {at: -1, remove: 1}\n")), 13, 10, "events[0].at",

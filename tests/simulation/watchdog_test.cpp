@@ -1,10 +1,12 @@
-// The physics watchdog: which positions mean the simulation broke.
+// The physics watchdog: which positions mean the simulation broke, and what
+// it does about a robot the physics lost, as the scenario chooses.
 #include "simulation/watchdog.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
+#include "simulation/outputs.h"
 #include "simulation/simulation_fixture.h"
 
 namespace swarmsim::simulation {
@@ -53,6 +55,68 @@ TEST(Watchdog, AHealthyDynamicRunNeverTripsIt) {
   ASSERT_TRUE(run);
   EXPECT_FALSE(run->failure());
   EXPECT_EQ(run->stepsDone(), 300);
+  EXPECT_TRUE(run->metrics().physicsFaults().empty());
+}
+
+// tests/data/simulation/unstable.yaml: robot 1 is pushed at 2 s (before
+// control step 10) at hundreds of metres a second.
+std::shared_ptr<const PreparedScenario> unstable(const std::string& on_fault) {
+  return testing::prepareFile(SWARMSIM_TEST_DATA "/simulation/unstable.yaml",
+                              {{"on_fault", on_fault}}, 1, 50);
+}
+
+TEST(Watchdog, ARobotGivenAnAbsurdImpulseStopsTheRunWithItsIdTimeAndCause) {
+  const auto run = testing::runToEnd(unstable("stop"));
+  ASSERT_TRUE(run);
+  ASSERT_TRUE(run->failure());
+  EXPECT_EQ(run->stepsDone(), 11);  // caught after the step it was pushed in
+  const std::string message = run->failure()->format();
+  EXPECT_NE(message.find("unstable.yaml"), std::string::npos) << message;
+  EXPECT_NE(message.find("robot 1 of group 'footbots' at 2.2 s (control step 11): its body moves at"),
+            std::string::npos)
+      << message;
+  ASSERT_EQ(run->metrics().physicsFaults().size(), 1u);
+}
+
+TEST(Watchdog, OrTakesThatRobotOutOfTheWorldAndRecordsIt) {
+  const auto run = testing::runToEnd(unstable("disable"));
+  ASSERT_TRUE(run);
+  EXPECT_FALSE(run->failure());
+  EXPECT_EQ(run->stepsDone(), 50);
+  const auto& faults = run->metrics().physicsFaults();
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].robot, 1);
+  EXPECT_EQ(faults[0].step, 11);
+  EXPECT_EQ(faults[0].group, "footbots");
+  EXPECT_NE(faults[0].cause.find("m/s"), std::string::npos) << faults[0].cause;
+  EXPECT_EQ(run->robots()[1].presence, Presence::removed);
+  EXPECT_TRUE(run->world().removed(run->robots()[1].body));
+  EXPECT_EQ(run->metrics().ledger().records()[1].fate, RobotFate::faulted);
+  // The others go on working, where they were: nothing hit them.
+  EXPECT_EQ(run->workingRobots(), 3);
+  for (long id : {0, 2, 3}) {
+    const world::Vec3 at = run->world().position(run->robots()[id].body);
+    EXPECT_LT(at.x(), 5.0);
+    EXPECT_GT(at.x(), 0.0);
+  }
+  const std::string metrics = metricsJson(*run);
+  EXPECT_NE(metrics.find("\"physics_faults\": 1,"), std::string::npos) << metrics;
+}
+
+// A push below the watchdog's limits is physics like any other: the robot
+// slides, and the run goes on.
+TEST(Watchdog, AGentlePushIsNoFault) {
+  auto text = std::string("name: pushed\nseed: 1\ncontrol_steps: 50\n") +
+              "physics: {control_step: 0.2}\narena: {rectangle: [5, 2]}\n"
+              "robots:\n  - {group: footbots, model: footbot_study, count: 1, heading: 0,\n"
+              "     placement: {stripe: [2, 2.01]}, level_of_detail: dynamic,\n"
+              "     controller: {name: homing, params: {speed: 0}}}\n"
+              "events:\n  - {at: 1, push: [0], impulse: [0, 0.5, 0]}\n";
+  const auto run = testing::runToEnd(testing::prepareText(text));
+  ASSERT_TRUE(run);
+  EXPECT_FALSE(run->failure());
+  EXPECT_TRUE(run->metrics().physicsFaults().empty());
+  EXPECT_GT(run->world().position(run->robots()[0].body).y() - run->world().startPose(0).y, 0.01);
 }
 
 }  // namespace
