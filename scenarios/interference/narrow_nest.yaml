@@ -8,6 +8,11 @@ parameters:
   strategy: partitioned    # partitioned | non_partitioned (theta = 0)
   level_of_detail: kinematic
   control_steps: 18000     # one simulated hour at 0.2 s a step
+  # Faults that strike at fault_at (docs/scenario.md, "Faults"); 0: none.
+  fault_at: 1800           # s
+  dead: 0                  # robots that break down where they are
+  blind: 0                 # robots whose proximity ring goes silent
+  weak: 0                  # robots whose wheels give half the speed commanded
 seed: 1
 control_steps: ${control_steps}
 sensor_noise: 0.1
@@ -34,6 +39,10 @@ robots:
       params: {strategy: "${strategy}"}
 cameras:                   # besides the built-in top, perspective, orbit, follow:ID
   store_area: {type: perspective, position: [2.2, -0.9, 1.4], target: [3.5, 0.8, 0], fov: 55}
+events:
+  - {at: "${fault_at}", disable: "${dead}", group: sbots}
+  - {at: "${fault_at}", fault: "${blind}", group: sbots, sensor: proximity_ring, mode: silent}
+  - {at: "${fault_at}", fault: "${weak}", group: sbots, wheels: 0.5}
 overlay:
   - {label: harvesters, subtask: harvest}
   - {label: storers, subtask: store}

@@ -16,6 +16,11 @@ description: E6 - 10 eye-bots mark 10 shelves, 10 hand-bots collect, 40 foot-bot
 seed: 1
 parameters:
   control_steps: 9000       # 30 minutes at 0.2 s a step
+  # Faults that strike at fault_at (docs/scenario.md, "Faults"); 0: none.
+  fault_at: 600             # s
+  eyebots_down: 0           # eye-bots whose battery empties: they let go of the ceiling and fall
+  jammed: 0                 # porters whose gripper jams open
+  collector_down: 0         # 1: the first blue shelf's hand-bot breaks down
 control_steps: ${control_steps}
 physics:
   control_step: 0.2
@@ -143,6 +148,10 @@ tasks:
   red_line: {sequence: [collect_red, transport_red], delivers: red}
 cameras:
   side: {type: perspective, position: [3.7, -2.6, 4.2], target: [3.7, 3.7, 0.5], fov: 70}
+events:
+  - {at: "${fault_at}", fault: "${eyebots_down}", group: eyebots, battery: empty}
+  - {at: "${fault_at}", fault: "${jammed}", group: porters, gripper: jammed}
+  - {at: "${fault_at}", disable: "${collector_down}", group: blue_collector_1}
 overlay:
   - {count: each_subtask}
 outputs:

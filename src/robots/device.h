@@ -164,6 +164,12 @@ class Sensor {
   virtual double bodyReach() const = 0;
 };
 
+// What a silent sensor (a fault) leaves its robot: `sensor`, read once into
+// empty buffers, shows which readings are its own; in `buffers` those lists
+// are emptied and those rings read zero. A single reading (the gripper's,
+// the battery's) stays as last read: silent, it reads as stuck.
+void silence(const Sensor& sensor, const SensingContext& context, ReadingBuffers& buffers);
+
 struct ActuationContext {
   world::World& world;
   world::BodyId body;

@@ -94,6 +94,23 @@ struct OutputsDefinition {
   std::optional<VideoDefinition> video;
 };
 
+// A part of a robot that fails (docs/scenario.md, "Faults"): what the
+// robot's controller sees or can do changes, and nothing else.
+struct FaultDefinition {
+  enum class Kind {
+    sensor,   // a sensor type sticks, gets noisy or goes silent
+    wheels,   // the wheel motors give a share of the speed commanded
+    gripper,  // the gripper no longer closes
+    battery,  // an eye-bot's battery is empty
+  };
+  enum class Mode { stuck, noisy, silent };
+  Kind kind = Kind::sensor;
+  std::string sensor;  // sensor: its device type, as the model declares it
+  Mode mode = Mode::stuck;  // sensor
+  double noise = 0.5;       // sensor, noisy: relative uniform noise from then on
+  double strength = 1;      // wheels: the share of the commanded speed, [0, 1]
+};
+
 // Something that happens to a group at a given time of the run: robots leave,
 // break down or join, or their controllers' parameters change
 // (docs/scenario.md, "Events").
@@ -104,16 +121,18 @@ struct EventDefinition {
     add,      // new robots join, placed at random in `placement`
     set,      // controller parameters change
     push,     // robots get an impulse (a test of the physics watchdog)
+    fault,    // a part of the robots fails
   };
   Action action = Action::remove;
   double at = 0;           // s of simulated time
   long step = 0;           // fires before this control step (at / control_step, rounded)
   std::size_t group = 0;   // index into ScenarioDefinition::groups
-  long count = 0;          // remove, disable, push (drawn at random), add
-  std::vector<long> robots;  // remove, disable, push: these robot ids instead of a draw
+  long count = 0;          // remove, disable, push, fault (drawn at random), add
+  std::vector<long> robots;  // remove, disable, push, fault: these robot ids instead of a draw
   world::Polygon placement;  // add
   std::vector<ParamEntry> params;  // set: the group's whole parameter list from now on
   world::Vec3 impulse{0, 0, 0};    // push: N s, at each robot's centre of mass
+  FaultDefinition fault;           // fault
   SourceLocation where;
 };
 

@@ -312,6 +312,39 @@ std::vector<SourceLocation> readParameterChange(Reader& r, const Field& f,
   return where;
 }
 
+// What a fault event breaks: exactly one of sensor (with its mode), wheels,
+// gripper or battery.
+void readFault(Reader& r, const Field& item, FaultDefinition& fault) {
+  using Kind = FaultDefinition::Kind;
+  using Mode = FaultDefinition::Mode;
+  const auto part = r.oneOf(item, {"sensor", "wheels", "gripper", "battery"});
+  if (!part) return;
+  if (*part == "sensor") {
+    fault.kind = Kind::sensor;
+    r.read(item["sensor"], fault.sensor);
+    if (!item["mode"].present()) r.error(item, "a sensor fault needs a 'mode': stuck, noisy or silent");
+    r.choice(item["mode"], fault.mode,
+             {{"stuck", Mode::stuck}, {"noisy", Mode::noisy}, {"silent", Mode::silent}});
+    if (item["noise"].present() && fault.mode != Mode::noisy)
+      r.error(item["noise"], "only a noisy sensor has a 'noise'");
+    r.read(item["noise"], fault.noise, {0, 10});
+    return;
+  }
+  for (const char* key : {"mode", "noise"})
+    if (item[key].present()) r.error(item[key], std::string("only a sensor fault has a '") + key + "'");
+  bool value = true;  // the one value gripper and battery take
+  if (*part == "wheels") {
+    fault.kind = Kind::wheels;
+    r.read(item["wheels"], fault.strength, {0, 1});
+  } else if (*part == "gripper") {
+    fault.kind = Kind::gripper;
+    r.choice(item["gripper"], value, {{"jammed", true}});
+  } else {
+    fault.kind = Kind::battery;
+    r.choice(item["battery"], value, {{"empty", true}});
+  }
+}
+
 void readEvents(Reader& r, const Field& f, const GroupContext& context, ScenarioDefinition& s) {
   using Action = EventDefinition::Action;
   if (!f.present() || !r.list(f)) return;
@@ -319,7 +352,8 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
   const double length = static_cast<double>(s.control_steps) * control_step;
   std::vector<std::pair<EventDefinition, Field>> read;
   for (const auto& item : f.items()) {
-    if (!r.map(item, {"at", "remove", "disable", "add", "set", "push", "group", "placement", "impulse"},
+    if (!r.map(item, {"at", "remove", "disable", "add", "set", "push", "fault", "group", "placement",
+                      "impulse", "sensor", "mode", "noise", "wheels", "gripper", "battery"},
                {"at"}))
       continue;
     EventDefinition event;
@@ -327,12 +361,13 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
     r.read(item["at"], event.at, Range::atLeast(0));
     // Clamped: a time far past any run must not wrap round to step 0.
     event.step = std::lround(std::min(event.at / control_step, 1e15));
-    const auto action = r.oneOf(item, {"remove", "disable", "add", "set", "push"});
+    const auto action = r.oneOf(item, {"remove", "disable", "add", "set", "push", "fault"});
     if (!action) continue;
     event.action = *action == "remove"    ? Action::remove
                    : *action == "disable" ? Action::disable
                    : *action == "add"     ? Action::add
                    : *action == "push"    ? Action::push
+                   : *action == "fault"   ? Action::fault
                                           : Action::set;
     if (item["placement"].present() && event.action != Action::add)
       r.error(item["placement"], "only an 'add' event places robots");
@@ -341,6 +376,13 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
       r.read(item["impulse"], event.impulse, {-1e6, 1e6});
     } else if (item["impulse"].present()) {
       r.error(item["impulse"], "only a 'push' event has an impulse");
+    }
+    if (event.action == Action::fault) {
+      readFault(r, item, event.fault);
+    } else {
+      for (const char* key : {"sensor", "mode", "noise", "wheels", "gripper", "battery"})
+        if (item[key].present())
+          r.error(item[key], std::string("only a 'fault' event has a '") + key + "'");
     }
     read.emplace_back(std::move(event), item);
   }
@@ -363,7 +405,7 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
   for (const std::size_t k : order) {
     auto& [event, item] = read[k];
     const bool by_id = item["remove"].node.IsSequence() || item["disable"].node.IsSequence() ||
-                       item["push"].node.IsSequence();
+                       item["push"].node.IsSequence() || item["fault"].node.IsSequence();
     if (item["group"].present()) {
       std::string name;
       if (!r.read(item["group"], name)) continue;
@@ -390,6 +432,9 @@ void readEvents(Reader& r, const Field& f, const GroupContext& context, Scenario
         break;
       case Action::push:
         readAffectedRobots(r, item["push"], "push", s, roster, event);
+        break;
+      case Action::fault:
+        readAffectedRobots(r, item["fault"], "fault", s, roster, event);
         break;
       case Action::add:
         if (!r.read(item["add"], event.count, {0, 100000})) break;
@@ -635,8 +680,10 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
   checkTierForWheelTorque(r, doc, s);
   if (s.tier == Tier::abstract)
     for (const auto& event : s.events)
-      if (event.action == EventDefinition::Action::push)
-        r.report({event.where, "a 'push' event needs tier: physics (the abstract tier has no bodies)"});
+      if (event.action == EventDefinition::Action::push || event.action == EventDefinition::Action::fault)
+        r.report({event.where, std::string("a '") +
+                                   (event.action == EventDefinition::Action::push ? "push" : "fault") +
+                                   "' event needs tier: physics (the abstract tier has no bodies)"});
   readCameras(r, doc["cameras"], s.world.arena.outline, s.robotCount(), s.cameras);
   readOverlay(r, doc["overlay"], s.overlay);
   readOutputs(r, doc["outputs"], s);

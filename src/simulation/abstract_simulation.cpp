@@ -227,7 +227,8 @@ void AbstractSimulation::fire(const scenario::EventDefinition& event) {
         agent.rule = behaviours::makeSwitchingRule(p, agent.random, agent.rule.get());
     return;
   }
-  assert(event.action != Action::push);  // the loader refuses it: no bodies to push
+  // The loader refuses these: no bodies to push or break.
+  assert(event.action != Action::push && event.action != Action::fault);
   metrics_.populationChanged(time());
   if (event.action == Action::add) {
     RandomStream placement = additionPlacement(scenario_->definition, event);

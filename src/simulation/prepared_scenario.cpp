@@ -123,6 +123,56 @@ std::optional<Diagnostic> mapProblem(const scenario::ScenarioDefinition& d) {
                         "): use larger cells or interference_map: false"};
 }
 
+// Why robots of `group` cannot have `fault`: the part it breaks is not theirs.
+std::optional<std::string> faultMisfit(const scenario::FaultDefinition& fault,
+                                       const PreparedGroup& group) {
+  using Kind = scenario::FaultDefinition::Kind;
+  const std::string robots = "robots of group '" + group.definition->name + "' (" +
+                             group.hardware->model->name + ") have ";
+  switch (fault.kind) {
+    case Kind::sensor: {
+      std::vector<std::string> types;
+      for (const auto& d : group.hardware->model->sensors)
+        if (std::find(types.begin(), types.end(), d.type) == types.end()) types.push_back(d.type);
+      if (std::find(types.begin(), types.end(), fault.sensor) != types.end()) return std::nullopt;
+      return robots + "no sensor '" + fault.sensor + "'; theirs: " + joinNames(types, ", ");
+    }
+    case Kind::wheels:
+      if (group.body.flight.present || group.body.climbing.present) return robots + "no wheels";
+      return std::nullopt;
+    case Kind::gripper:
+      if (!group.body.gripper.present) return robots + "no gripper";
+      return std::nullopt;
+    case Kind::battery:
+      if (!group.body.flight.present) return robots + "no battery: only flying robots run on one";
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+// Every fault event fits each robot it may strike: those it names, or the
+// group it draws from. Robot ids number the groups' robots, then those
+// that add events bring, in firing order.
+void reportFaultMisfits(const PreparedScenario& p, Diagnostics& errors) {
+  using Action = scenario::EventDefinition::Action;
+  std::vector<std::size_t> owner;
+  for (std::size_t g = 0; g < p.definition.groups.size(); ++g)
+    owner.insert(owner.end(), static_cast<std::size_t>(p.definition.groups[g].count), g);
+  for (const auto& event : p.definition.events) {
+    if (event.action == Action::add)
+      owner.insert(owner.end(), static_cast<std::size_t>(event.count), event.group);
+    if (event.action != Action::fault) continue;
+    std::vector<std::size_t> groups;
+    for (long id : event.robots) groups.push_back(owner.at(static_cast<std::size_t>(id)));
+    if (event.robots.empty()) groups.push_back(event.group);
+    for (std::size_t g : groups)
+      if (auto misfit = faultMisfit(event.fault, p.groups[g])) {
+        errors.push_back({event.where, *misfit});
+        break;
+      }
+  }
+}
+
 }  // namespace
 
 Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefinition definition,
@@ -177,6 +227,7 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
     prepared->groups.push_back({&group, hardware, controller, body});
   }
   if (auto problem = mapProblem(prepared->definition)) errors.push_back(*problem);
+  if (errors.empty()) reportFaultMisfits(*prepared, errors);  // groups line up with the definition's
   if (!errors.empty()) return errors;
   return std::shared_ptr<const PreparedScenario>(std::move(prepared));
 }

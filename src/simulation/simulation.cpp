@@ -69,7 +69,7 @@ Result<bool> Simulation::addRobot(const PreparedGroup& group, const world::Polyg
       Robot{body, &group, Presence::working,
             RandomStream(streamSeed(scenario_->definition.seed, Stream::sensor_noise, index)),
             RandomStream(streamSeed(scenario_->definition.seed, Stream::controller, index)),
-            nullptr, {}, {}, {}, {}});
+            nullptr, {}, {}, {}, {}, {}});
   const auto group_index = static_cast<std::size_t>(&group - scenario_->groups.data());
   metrics_.addRobot(group_index, true);  // its id: robots_ and the ledger grow together
   const ControllerContext context{body, scenario_->definition.world.physics.control_step,
@@ -101,7 +101,9 @@ void Simulation::fire(const scenario::EventDefinition& event) {
         group.controller->reconfigure(*robot.controller, event.params);
     return;
   }
-  if (event.action != Action::push) metrics_.populationChanged(world_.time());
+  // Robots pushed or broken still work: the population is the same.
+  if (event.action != Action::push && event.action != Action::fault)
+    metrics_.populationChanged(world_.time());
   if (event.action == Action::add) {
     RandomStream placement = additionPlacement(scenario_->definition, event);
     for (long k = 0; k < event.count; ++k)
@@ -124,6 +126,10 @@ void Simulation::fire(const scenario::EventDefinition& event) {
     if (robot->presence == Presence::removed) continue;  // drawn earlier: nothing left to do
     if (event.action == Action::push) {
       world_.push(robot->body, event.impulse);
+      continue;
+    }
+    if (event.action == Action::fault) {
+      breakPart(*robot, event.fault);
       continue;
     }
     robots::Signals& signals = signals_[robot->body];
@@ -156,10 +162,19 @@ void Simulation::sense() {
     const RobotHardware& hardware = *robot.group->hardware;
     for (std::size_t k = 0; k < hardware.sensors.size(); ++k) {
       const double own = hardware.sensor_noise[k];
-      const robots::SensingContext context{world_,  robot.body,         pose,
-                                           heading, signals_,           nearby,
-                                           robot.sensor_noise, std::isnan(own) ? noise : own};
-      hardware.sensors[k]->read(context, robot.buffers);
+      auto* fault = k < robot.faults.sensors.size() && robot.faults.sensors[k]
+                        ? &*robot.faults.sensors[k]
+                        : nullptr;
+      using Mode = scenario::FaultDefinition::Mode;
+      const robots::SensingContext context{
+          world_,  robot.body, pose,   heading, signals_, nearby, robot.sensor_noise,
+          fault && fault->mode == Mode::noisy ? fault->noise : std::isnan(own) ? noise : own};
+      if (!fault || fault->mode == Mode::noisy) {
+        hardware.sensors[k]->read(context, robot.buffers);
+      } else if (fault->mode == Mode::silent && !fault->silenced) {
+        robots::silence(*hardware.sensors[k], context, robot.buffers);
+        fault->silenced = true;
+      }  // else stuck, or silenced already: its readings stay as they are
     }
   }
 }
@@ -176,8 +191,16 @@ void Simulation::act() {
   for (Robot& robot : robots_) {
     if (robot.presence != Presence::working) continue;
     robots::ActuationContext context{world_, robot.body, signals_[robot.body]};
-    for (const auto& actuator : robot.group->hardware->actuators)
-      actuator->apply(robot.commands, context);
+    const Commands* commands = &robot.commands;
+    Commands broken;
+    if (robot.faults.inActuation()) {
+      broken = robot.commands;
+      broken.left_wheel_speed *= robot.faults.wheel_strength;
+      broken.right_wheel_speed *= robot.faults.wheel_strength;
+      if (robot.faults.gripper_jammed) broken.gripper_closed = false;
+      commands = &broken;
+    }
+    for (const auto& actuator : robot.group->hardware->actuators) actuator->apply(*commands, context);
   }
 }
 
@@ -235,6 +258,28 @@ void Simulation::step() {
   watch();
   if (failure_) return;
   observe();
+}
+
+void Simulation::breakPart(Robot& robot, const scenario::FaultDefinition& fault) {
+  using Kind = scenario::FaultDefinition::Kind;
+  switch (fault.kind) {
+    case Kind::sensor: {
+      const auto& declared = robot.group->hardware->model->sensors;
+      robot.faults.sensors.resize(declared.size());
+      for (std::size_t k = 0; k < declared.size(); ++k)
+        if (declared[k].type == fault.sensor) robot.faults.sensors[k] = {fault.mode, fault.noise};
+      break;
+    }
+    case Kind::wheels:
+      robot.faults.wheel_strength = fault.strength;
+      break;
+    case Kind::gripper:
+      robot.faults.gripper_jammed = true;
+      break;
+    case Kind::battery:
+      world_.emptyBattery(robot.body);
+      break;
+  }
 }
 
 // Each robot whose body left the world or whose motion the physics lost

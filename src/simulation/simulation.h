@@ -32,6 +32,20 @@ enum class Presence {
   removed,   // out of the world; its prey is lost
 };
 
+// What fault events broke in a robot (scenario::FaultDefinition).
+struct RobotFaults {
+  struct Sensor {
+    scenario::FaultDefinition::Mode mode;
+    double noise;           // noisy
+    bool silenced = false;  // silent: its readings were blanked
+  };
+  // Per sensor of its hardware, in order: how it fails, if it does.
+  std::vector<std::optional<Sensor>> sensors;
+  double wheel_strength = 1;  // the share of the commanded wheel speeds its motors give
+  bool gripper_jammed = false;
+  bool inActuation() const { return wheel_strength < 1 || gripper_jammed; }
+};
+
 struct Robot {
   world::BodyId body;
   const PreparedGroup* group;
@@ -43,6 +57,7 @@ struct Robot {
   world::Pose2 sensed_at;  // where this step's readings were taken
   Commands commands;
   ControllerStatus status;
+  RobotFaults faults;
 };
 
 class Simulation final : public SwarmRun {
@@ -79,6 +94,9 @@ class Simulation final : public SwarmRun {
   void decide();
   void act();
   void watch();
+  // A fault event strikes `robot`: from now on its controller sees or can
+  // do less (docs/scenario.md, "Faults").
+  void breakPart(Robot& robot, const scenario::FaultDefinition& fault);
   void observe();
   void observeObjects();
 

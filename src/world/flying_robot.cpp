@@ -45,6 +45,12 @@ FlyingRobot::FlyingRobot(btDiscreteDynamicsWorld& world, const BodySpec& spec, c
 
 FlyingRobot::~FlyingRobot() { detach(); }
 
+void FlyingRobot::emptyBattery() {
+  battery_ = 0;
+  magnet_on_ = may_attach_ = false;
+  detach();
+}
+
 void FlyingRobot::setMagnet(bool on) {
   if (battery_ <= 0 || on == magnet_on_) return;  // switching the magnet takes power
   magnet_on_ = on;

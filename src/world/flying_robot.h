@@ -29,6 +29,8 @@ class FlyingRobot final : public RigidRobot {
 
   bool attached() const { return magnet_joint_ != nullptr; }
   double battery() const { return battery_; }
+  // A fault: the rotors stop and the magnet lets go of the ceiling.
+  void emptyBattery();
   double thrust() const { return actual_.thrust; }
 
  private:

@@ -931,6 +931,10 @@ BodyId World::addRobot(const BodySpec& spec, const Pose2& start) {
   return id;
 }
 
+void World::emptyBattery(BodyId id) {
+  if (FlyingRobot* flying = impl_->bodies.at(id).flying) flying->emptyBattery();
+}
+
 void World::push(BodyId id, const Vec3& impulse) {
   Body& b = impl_->bodies.at(id);
   btRigidBody* body = b.dynamic ? &b.dynamic->chassis() : b.rigid ? &b.rigid->body() : nullptr;

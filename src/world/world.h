@@ -288,6 +288,8 @@ class World {
   // it touches (now or later) until switched off or pulled off.
   void setFlightTarget(BodyId body, const FlightTarget& target);
   void setMagnet(BodyId body, bool on);
+  // The battery of a flying body is empty from now on (a fault); others have none.
+  void emptyBattery(BodyId body);
   FlightState flight(BodyId body) const;
   // Climbing bodies (hand-bot); others ignore it and read as no rope.
   void setRope(BodyId body, const RopeCommand& command);

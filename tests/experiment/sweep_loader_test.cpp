@@ -135,7 +135,7 @@ TEST(SweepSeeds, RunSeedMixesEveryPart) {
 TEST(SweepErrors, AnUndeclaredParameterIsLocatedAtItsGridKeyAndListsTheDeclaredOnes) {
   EXPECT_TRUE(hasError("undeclared_parameter.yaml", 5, 3, "grid.speed",
                        {"parameter 'speed' is not declared by", "narrow_nest.yaml",
-                        "(declared: control_steps, level_of_detail, robots, strategy)"}));
+                        "(declared: blind, control_steps, dead, fault_at, level_of_detail, robots, strategy, weak)"}));
 }
 
 TEST(SweepErrors, AnEmptyGridIsRefused) {

@@ -84,6 +84,33 @@ TEST(EventErrors, PushedRobotsStillWork) {
                        14, 20, "events[1].push[0]", "robot 2 is already removed or disabled by then"));
 }
 
+TEST(EventErrors, AFaultBreaksExactlyOnePart) {
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, fault: [1]}\n")), 13, 5, "events[0]",
+                       "expected one of sensor, wheels, gripper, battery"));
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, fault: [1], wheels: 0.5, gripper: jammed}\n")),
+                       13, 47, "events[0].gripper", "give only one of"));
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, fault: [1], sensor: light_ring}\n")), 13, 5,
+                       "events[0]", "a sensor fault needs a 'mode': stuck, noisy or silent"));
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, fault: [1], sensor: light_ring, mode: stuck, noise: 0.5}\n")),
+                       13, 65, "events[0].noise", "only a noisy sensor has a 'noise'"));
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, fault: [1], wheels: 1.5}\n")), 13, 33,
+                       "events[0].wheels", "[0, 1]"));
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, fault: [1], gripper: broken}\n")), 13, 34,
+                       "events[0].gripper", "unknown value 'broken'; valid: jammed"));
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, fault: [1], wheels: 0.5, mode: stuck}\n")), 13,
+                       44, "events[0].mode", "only a sensor fault has a 'mode'"));
+  EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, remove: 1, battery: empty}\n")), 13, 33,
+                       "events[0].battery", "only a 'fault' event has a 'battery'"));
+  const auto noisy = load(withEvents("  - {at: 5, fault: 2, sensor: light_ring, mode: noisy, noise: 0.3}\n"));
+  ASSERT_TRUE(noisy.ok()) << formatAll(noisy.errors());
+  const FaultDefinition& fault = noisy->events[0].fault;
+  EXPECT_EQ(fault.kind, FaultDefinition::Kind::sensor);
+  EXPECT_EQ(fault.sensor, "light_ring");
+  EXPECT_EQ(fault.mode, FaultDefinition::Mode::noisy);
+  EXPECT_EQ(fault.noise, 0.3);
+  EXPECT_EQ(noisy->events[0].count, 2);
+}
+
 TEST(EventErrors, TheWatchdogsChoiceIsStopOrDisable) {
   const auto chosen = load(kMinimal + "physics: {on_fault: disable}\n");
   ASSERT_TRUE(chosen.ok()) << formatAll(chosen.errors());
@@ -217,9 +244,9 @@ TEST(EventErrors, PlacementBelongsToAddEventsOnly) {
 
 TEST(EventErrors, AnEventDoesExactlyOneThing) {
   EXPECT_TRUE(hasError(load(withEvents("  - {at: 1}\n")), 13, 5, "events[0]",
-                       "expected one of remove, disable, add, set, push"));
+                       "expected one of remove, disable, add, set, push, fault"));
   EXPECT_TRUE(hasError(load(withEvents("  - {at: 1, remove: 1, add: 1}\n")), 13, 29,
-                       "events[0].add", "give only one of remove, disable, add, set, push; 'remove' is given already"));
+                       "events[0].add", "give only one of remove, disable, add, set, push, fault; 'remove' is given already"));
   EXPECT_TRUE(hasError(load(withEvents("  - {remove: 1}\n")), 13, 5, "events[0].at",
                        "missing required key 'at'"));
   EXPECT_TRUE(hasError(load(withEvents("  - {at: -1, remove: 1}\n")), 13, 10, "events[0].at",

@@ -21,6 +21,7 @@ class Homing : public Controller {
  public:
   struct Params {
     double speed = 0.1;
+    double grip = 0;  // > 0: keeps its gripper closed
   };
   Homing(const Params& p, const ControllerContext&) : p_(p) {}
   void step(const Readings& in, Commands& out) override {
@@ -32,6 +33,7 @@ class Homing : public Controller {
     out.left_wheel_speed = p_.speed * (turn == 0 ? 1 : -turn);
     out.right_wheel_speed = p_.speed * (turn == 0 ? 1 : turn);
     out.prey = in.carrying_prey ? PreyIntent::release : PreyIntent::grab;
+    out.gripper_closed = p_.grip > 0;
     obstacle_ = false;
     for (const auto& r : in.proximity) obstacle_ |= r.value > 0;
   }
@@ -68,7 +70,9 @@ inline const ControllerRegistry& testControllers() {
     ControllerRegistry r = behaviours::builtinControllers();
     r.add<Homing, Homing::Params>(
         "homing", "test: drive to the light",
-        ParamSchema<Homing::Params>().number("speed", &Homing::Params::speed, "m/s", 0, 1));
+        ParamSchema<Homing::Params>()
+            .number("speed", &Homing::Params::speed, "m/s", 0, 1)
+            .number("grip", &Homing::Params::grip, "1", 0, 1));
     using R = Reacher::Params;
     r.add<Reacher, R>("reacher", "test: hold a hand-bot's arms at their targets",
                       ParamSchema<R>()

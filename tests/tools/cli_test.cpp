@@ -25,7 +25,7 @@ TEST(Cli, AnUndeclaredParameterIsRefusedAndNothingIsWritten) {
 TEST(Cli, RobotsThatDoNotFitAreBadInputLocatedAtThePlacement) {
   const auto result = swarmsim("validate " + kNarrow + " --param robots=5000");
   EXPECT_EQ(result.status, 2);
-  EXPECT_NE(result.output.find("narrow_nest.yaml:30:16: robots[0].placement: cannot place robot"),
+  EXPECT_NE(result.output.find("narrow_nest.yaml:35:16: robots[0].placement: cannot place robot"),
             std::string::npos)
       << result.output;
 }
