@@ -68,7 +68,7 @@ else, and for `render`, the ones shown):
 
 const std::string kRunUsage = std::string(R"(usage: swarmsim run SCENARIO [--param NAME=VALUE]... [--seed N] [--out DIR]
                     [--video FILE | --no-video] [--record FILE] [--snapshot TIME:FILE]...
-                    [VIDEO OPTIONS] [--quiet]
+                    [--time-limit S] [--memory-limit MB] [VIDEO OPTIONS] [--quiet]
 
 Runs SCENARIO to its end and writes into DIR (default results/NAME-seedN):
   metrics.json            P, P/N, T_int, T_part, C, seed, scenario hash, version
@@ -87,6 +87,9 @@ Runs SCENARIO to its end and writes into DIR (default results/NAME-seedN):
   --no-video          skip the scenario's outputs.video block
   --record FILE       keep a recording of every step, for swarmsim render
   --snapshot T:FILE   write a PNG still at simulated time T s (repeatable)
+  --time-limit S      stop the run after S s of wall-clock time (exit status 1,
+                      no results)
+  --memory-limit MB   stop the run once it holds more than MB megabytes
   --quiet             no progress display
 )") + kVideoOptions;
 
@@ -198,6 +201,7 @@ struct Arguments {
   bool figures = true;
   bool json = false;                      // model
   std::optional<std::string> timeseries;  // model
+  simulation::ResourceLimits limits;  // run
   bool quiet = false;
   bool help = false;
 };
@@ -339,6 +343,16 @@ Arguments parseArguments(int argc, char** argv) {
       a.record = value();
     } else if (a.command == "run" && arg == "--no-video") {
       a.media.no_video = true;
+    } else if (a.command == "run" && arg == "--time-limit") {
+      const std::string text = value();
+      const auto seconds = parseNumber(text);
+      if (!seconds || !(*seconds > 0)) badUsage("--time-limit expects seconds > 0, got '" + text + "'", usage);
+      a.limits.wall_seconds = *seconds;
+    } else if (a.command == "run" && arg == "--memory-limit") {
+      const std::string text = value();
+      const auto mb = parseInteger(text);
+      if (!mb || *mb < 1) badUsage("--memory-limit expects megabytes >= 1, got '" + text + "'", usage);
+      a.limits.memory_mb = *mb;
     } else if ((makes_media || a.command == "sweep") && arg == "--quiet") {
       a.quiet = true;
     } else if (a.command == "collect" && !arg.starts_with("-") && !a.scenario.empty()) {
@@ -491,6 +505,7 @@ int run(const Arguments& a) {
   Progress progress(!a.quiet && isatty(STDERR_FILENO));
   simulation::RunOptions options;
   options.output_directory = out;
+  options.limits = a.limits;
   options.progress = std::ref(progress);
   if (media->capture) options.observers.push_back(media->capture.get());
   const auto result = simulation::runToEnd(*simulation, options);

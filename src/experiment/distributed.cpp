@@ -34,7 +34,7 @@ Result<std::string> jobLines(const SweepDefinition& sweep, const std::string& sw
   count = 0;
   for (const auto& run : sweep.runs()) {
     if (readRun(run, runFolder(sweep_folder, run)).status == RunRecord::Status::done) continue;
-    lines += runCommand(swarmsim, run, sweep_folder) + "\n";
+    lines += runCommand(swarmsim, sweep, run, sweep_folder) + "\n";
     ++count;
   }
   return lines;
@@ -42,12 +42,14 @@ Result<std::string> jobLines(const SweepDefinition& sweep, const std::string& sw
 
 }  // namespace
 
-std::string runCommand(const std::string& swarmsim, const RunSpec& run,
+std::string runCommand(const std::string& swarmsim, const SweepDefinition& sweep, const RunSpec& run,
                        const std::string& sweep_folder) {
   std::string command = shellQuoted(absolute(swarmsim)) + " run " + shellQuoted(run.scenario->file);
   for (const auto& [name, value] : run.parameters) command += " --param " + shellQuoted(name + "=" + value);
   command += " --seed " + std::to_string(run.seed) + " --out " +
              shellQuoted(absolute(runFolder(sweep_folder, run))) + " --no-video --quiet";
+  if (sweep.time_limit > 0) command += " --time-limit " + formatNumber(sweep.time_limit);
+  if (sweep.memory_limit > 0) command += " --memory-limit " + std::to_string(sweep.memory_limit);
   return command;
 }
 

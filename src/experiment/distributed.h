@@ -10,9 +10,10 @@
 
 namespace swarmsim::experiment {
 
-// `swarmsim run` for one run into its folder under `sweep_folder`, runnable
-// from any working directory on any host that sees the same paths.
-std::string runCommand(const std::string& swarmsim, const RunSpec& run,
+// `swarmsim run` for one run of `sweep` into its folder under
+// `sweep_folder`, with the sweep's limits, runnable from any working
+// directory on any host that sees the same paths.
+std::string runCommand(const std::string& swarmsim, const SweepDefinition& sweep, const RunSpec& run,
                        const std::string& sweep_folder);
 
 // One command per unfinished run, one per line (GNU parallel: `parallel <

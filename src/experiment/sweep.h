@@ -44,6 +44,7 @@ struct SweepDefinition {
   long repetitions = 1;
   std::uint64_t seed = 1;
   double time_limit = 0;  // s of wall time per run; 0 = none
+  long memory_limit = 0;  // MB resident per run; 0 = none
   std::string out;        // default output folder, relative to the working directory
   std::uint64_t hash = 0;  // of every run's id and seed: what identifies the sweep's results
 

@@ -117,12 +117,13 @@ Result<SweepDefinition> loadSweepText(std::string text, const std::string& file,
       return r.diagnostics();
     }
     r.map(doc, {"name", "description", "scenarios", "parameters", "grid", "repetitions", "seed",
-                "time_limit", "out"},
+                "time_limit", "memory_limit", "out"},
           {"name", "scenarios", "repetitions"});
     r.read(doc["name"], sweep.name);
     r.read(doc["repetitions"], sweep.repetitions, {1, 1e6});
     r.read(doc["seed"], sweep.seed, Range::atLeast(0));
     r.read(doc["time_limit"], sweep.time_limit, Range::atLeast(0));
+    r.read(doc["memory_limit"], sweep.memory_limit, Range::atLeast(0));
     r.read(doc["out"], sweep.out);
 
     std::map<std::string, scenario::ScenarioDefinition> defaults;  // by file

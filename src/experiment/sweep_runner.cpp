@@ -65,10 +65,14 @@ Result<bool> claimSweepFolder(const SweepDefinition& sweep, const std::string& o
 
 namespace {
 
+// s after its time limit that a run which has not stopped itself is killed.
+constexpr double kKillGrace = 10;
+
 std::string describeExit(int status, double limit, bool timed_out) {
   if (timed_out) {
     std::ostringstream out;
-    out << "time limit of " << limit << " s exceeded";
+    out << "time limit of " << limit << " s exceeded, and the run did not stop within " << kKillGrace
+        << " s: killed";
     return out.str();
   }
   if (WIFSIGNALED(status))
@@ -98,7 +102,8 @@ struct Child {
 
 // In the child: never returns.
 [[noreturn]] void childMain(const RunSpec& run, const std::string& folder,
-                            const ControllerRegistry* controllers, pid_t sweep) {
+                            const ControllerRegistry* controllers,
+                            const simulation::ResourceLimits& limits, pid_t sweep) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // an orphan must not race a resumed sweep
   if (getppid() != sweep) std::_Exit(4);  // the sweep died before prctl took effect
   signal(SIGINT, SIG_DFL);
@@ -114,7 +119,7 @@ struct Child {
   }
   int code = 0;
   try {
-    const auto done = runOne(run, folder, controllers);
+    const auto done = runOne(run, folder, controllers, limits);
     if (!done) {
       std::cerr << formatAll(done.errors());
       code = 1;
@@ -130,7 +135,7 @@ struct Child {
 }  // namespace
 
 Result<bool> runOne(const RunSpec& run, const std::string& folder,
-                    const ControllerRegistry* controllers) {
+                    const ControllerRegistry* controllers, const simulation::ResourceLimits& limits) {
   scenario::LoadOptions options;
   options.controllers = controllers;
   options.parameters = run.parameters;
@@ -140,6 +145,7 @@ Result<bool> runOne(const RunSpec& run, const std::string& folder,
   if (!built) return built.errors();
   simulation::RunOptions run_options;
   run_options.output_directory = folder;
+  run_options.limits = limits;
   return simulation::runToEnd(*built.value(), run_options);
 }
 
@@ -193,7 +199,8 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
       std::cerr.flush();
       const pid_t sweep_pid = getpid();
       const pid_t pid = fork();
-      if (pid == 0) childMain(runs[i], folder, options.controllers, sweep_pid);
+      if (pid == 0)
+        childMain(runs[i], folder, options.controllers, {sweep.time_limit, sweep.memory_limit}, sweep_pid);
       if (pid < 0) return fileError(options.out, std::string("cannot start a run: ") + std::strerror(errno));
       children.push_back({pid, i, Clock::now()});
     }
@@ -228,9 +235,10 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
       continue;
     }
     const auto now = Clock::now();
+    // A run stops itself at its time limit; one stuck inside a step is killed.
     for (auto& c : children)
       if (sweep.time_limit > 0 && !c.timed_out &&
-          std::chrono::duration<double>(now - c.started).count() > sweep.time_limit) {
+          std::chrono::duration<double>(now - c.started).count() > sweep.time_limit + kKillGrace) {
         kill(c.pid, SIGKILL);
         c.timed_out = true;
       }

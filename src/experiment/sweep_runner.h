@@ -11,6 +11,7 @@
 #include "control/registry.h"
 #include "experiment/run_index.h"
 #include "experiment/sweep.h"
+#include "simulation/run.h"
 
 namespace swarmsim::experiment {
 
@@ -47,6 +48,7 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
 // One run in this process, into `folder` (created; emptied first). What a
 // sweep's child process does, and what `swarmsim run` does for an emitted job.
 Result<bool> runOne(const RunSpec& run, const std::string& folder,
-                    const ControllerRegistry* controllers = nullptr);
+                    const ControllerRegistry* controllers = nullptr,
+                    const simulation::ResourceLimits& limits = {});
 
 }  // namespace swarmsim::experiment

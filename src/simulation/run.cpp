@@ -1,8 +1,41 @@
 #include "simulation/run.h"
 
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+
 #include "simulation/outputs.h"
 
 namespace swarmsim::simulation {
+namespace {
+
+// MB the process holds in memory now (Linux), or 0 when it cannot tell.
+long residentMegabytes() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  if (!(statm >> pages >> resident)) return 0;
+  return resident * (sysconf(_SC_PAGESIZE) / 1024) / 1024;
+}
+
+// Why the run must stop now, or nullopt while it is within its limits.
+std::optional<std::string> overLimit(const ResourceLimits& limits, double elapsed, long step) {
+  constexpr long kMemoryEvery = 25;  // control steps between two looks at memory
+  if (limits.wall_seconds > 0 && elapsed > limits.wall_seconds) {
+    char text[96];
+    std::snprintf(text, sizeof text, "the wall-time limit of %g s is reached", limits.wall_seconds);
+    return text;
+  }
+  if (limits.memory_mb > 0 && step % kMemoryEvery == 0)
+    if (const long mb = residentMegabytes(); mb > limits.memory_mb)
+      return "the memory limit of " + std::to_string(limits.memory_mb) + " MB is exceeded (" +
+             std::to_string(mb) + " MB resident)";
+  return std::nullopt;
+}
+
+}  // namespace
 
 Result<bool> runToEnd(SwarmRun& run, const RunOptions& options) {
   if (auto ready = prepareOutputDirectory(options.output_directory); !ready) return ready;
@@ -13,9 +46,18 @@ Result<bool> runToEnd(SwarmRun& run, const RunOptions& options) {
     return true;
   };
   if (auto seen = observe(); !seen) return seen;
+  const auto start = std::chrono::steady_clock::now();
   while (!run.finished()) {
     run.step();
     if (run.failure()) return *run.failure();
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (auto limit = overLimit(options.limits, elapsed, run.stepsDone())) {
+      char when[64];
+      std::snprintf(when, sizeof when, " at %.1f s simulated (control step %ld of %ld)", run.time(),
+                    run.stepsDone(), total);
+      return fileError(run.scenario().definition.file,
+                       "run stopped: " + *limit + when + "; no results written");
+    }
     if (auto seen = observe(); !seen) return seen;
     if (options.progress && run.stepsDone() % options.progress_every == 0)
       options.progress(run.stepsDone(), total);

@@ -19,8 +19,16 @@ class RunObserver {
   virtual Result<bool> finish() = 0;
 };
 
+// What one run may use before it is stopped (0: no limit). A run stopped
+// writes no result files; its error says which limit and where it was.
+struct ResourceLimits {
+  double wall_seconds = 0;  // s of wall-clock time
+  long memory_mb = 0;       // MB resident
+};
+
 struct RunOptions {
   std::string output_directory;
+  ResourceLimits limits;
   std::vector<RunObserver*> observers;
   // Called every `progress_every` steps with (steps done, total steps).
   std::function<void(long, long)> progress;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiment/experiment_test_support.h"
+#include "experiment/distributed.h"
 #include "experiment/run_index.h"
 #include "experiment/sweep_runner.h"
 
@@ -226,10 +227,39 @@ TEST(SweepRunner, ARunOverItsTimeLimitIsStoppedAndFailed) {
   EXPECT_EQ(summary->failed, 2);
   EXPECT_EQ(summary->done, 0);
   EXPECT_LT(took, 5.0);  // each run alone would take tens of seconds
+  // Each run stops itself at its limit, writing no results.
   for (const auto& row : readIndex(out.path())) {
     EXPECT_EQ(row.at("status"), "failed");
-    EXPECT_EQ(row.at("message").rfind("time limit of 0.2 s exceeded", 0), 0u) << row.at("message");
+    EXPECT_NE(row.at("message").find("run stopped: the wall-time limit of 0.2 s is reached at "),
+              std::string::npos)
+        << row.at("message");
   }
+  for (const auto& run : sweep.runs())
+    EXPECT_FALSE(fs::exists(fs::path(runFolder(out.str(), run)) / "metrics.json"));
+}
+
+// Jobs for GNU parallel or Slurm carry the limits to each run.
+TEST(SweepRunner, EmittedRunsHaveTheSweepsLimits) {
+  const auto timed = loadValid("time_limit.yaml");
+  const std::string command = runCommand("swarmsim", timed, timed.runs()[0], "/tmp/out");
+  EXPECT_NE(command.find(" --no-video --quiet --time-limit 0.2"), std::string::npos) << command;
+  EXPECT_EQ(command.find("--memory-limit"), std::string::npos) << command;
+  const auto capped = loadValid("memory_limit.yaml");
+  EXPECT_NE(runCommand("swarmsim", capped, capped.runs()[0], "/tmp/out").find(" --memory-limit 1"),
+            std::string::npos);
+}
+
+TEST(SweepRunner, ARunOverItsMemoryLimitIsStoppedAndFailed) {
+  const auto sweep = loadValid("memory_limit.yaml");
+  ASSERT_EQ(sweep.memory_limit, 1);
+  const TempFolder out("memory-limit");
+  const auto summary = runSweep(sweep, optionsFor(out));
+  ASSERT_TRUE(summary) << formatAll(summary.errors());
+  EXPECT_EQ(summary->failed, 1);
+  for (const auto& row : readIndex(out.path()))
+    EXPECT_NE(row.at("message").find("run stopped: the memory limit of 1 MB is exceeded ("),
+              std::string::npos)
+        << row.at("message");
 }
 
 TEST(SweepRunner, AFolderOfAnotherSweepIsRefusedUnlessExtended) {

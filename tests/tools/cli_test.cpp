@@ -30,6 +30,20 @@ TEST(Cli, RobotsThatDoNotFitAreBadInputLocatedAtThePlacement) {
       << result.output;
 }
 
+// An hour of E1 in a tenth of a second: the run stops itself, says why and
+// where, and leaves no metrics.json to pass for a finished run.
+TEST(Cli, ARunOverItsTimeLimitStopsWithStatusOneAndNoResults) {
+  const fs::path out = freshDirectory("time-limit");
+  const auto result = swarmsim("run " + kNarrow + " --no-video --quiet --time-limit 0.1 --out " + out.string());
+  EXPECT_EQ(result.status, 1);
+  EXPECT_NE(result.output.find("narrow_nest.yaml: run stopped: the wall-time limit of 0.1 s is reached at "),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(out / "metrics.json"));
+  EXPECT_EQ(swarmsim("run " + kNarrow + " --time-limit 0").status, 2);
+  EXPECT_EQ(swarmsim("run " + kNarrow + " --memory-limit lots").status, 2);
+}
+
 TEST(Cli, BadCommandLinesAreRefusedWithUsage) {
   EXPECT_EQ(swarmsim("fly").status, 2);
   EXPECT_EQ(swarmsim("run").status, 2);
