@@ -61,3 +61,11 @@ while(fuzz_targets)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endif()
 endwhile()
+
+# The reduced reliability soaks (docs/reliability.md): seeds run twice and
+# compared byte for byte, and a sweep killed three times, resumed and
+# compared with an uninterrupted one.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME reliability_soaks_quick
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/reliability --quick --no-report
+                 --work ${CMAKE_BINARY_DIR}/reliability-quick --swarmsim $<TARGET_FILE:swarmsim>)
