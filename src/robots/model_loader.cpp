@@ -336,6 +336,31 @@ class Loader {
         else if (!links_.contains(link))
           error(*e, "joint '" + name + "': " + end + " link '" + link + "' is not defined");
       }
+    if (errors_.empty()) checkTree();
+  }
+
+  // Links joined into a tree: urdfdom leaks the links of a loop (found by
+  // fuzzing, tests/fuzz/corpus/robot_model/joint_loop.urdf).
+  void checkTree() {
+    std::map<std::string, std::string> parent_joint;  // by child link
+    for (const auto& [name, joint] : joints_) {
+      const TiXmlElement& child = *joint->FirstChildElement("child");
+      const auto [taken, fresh] = parent_joint.emplace(child.Attribute("link"), name);
+      if (!fresh)
+        error(child, "link '" + taken->first + "' is the child of joints '" + taken->second +
+                         "' and '" + name + "'");
+    }
+    if (!errors_.empty()) return;
+    for (const auto& [link, joint] : parent_joint) {
+      std::set<std::string> seen{link};
+      for (auto up = parent_joint.find(joints_.at(joint)->FirstChildElement("parent")->Attribute("link"));
+           up != parent_joint.end();
+           up = parent_joint.find(joints_.at(up->second)->FirstChildElement("parent")->Attribute("link")))
+        if (!seen.insert(up->first).second) {
+          error(*joints_.at(joint), "joint '" + joint + "' closes a loop of links through '" + link + "'");
+          return;
+        }
+    }
   }
 
   template <class F>

@@ -482,6 +482,24 @@ TEST_F(InlineModel, ADocumentWithoutElementsIsRefused) {
   EXPECT_EQ(error.message, "expected a <robot> element, found none");
 }
 
+// Found by fuzzing (tests/fuzz/corpus/robot_model/joint_loop.urdf): urdfdom
+// leaks the links of a loop, so the loader refuses one before urdfdom sees it.
+TEST_F(InlineModel, JointsMustJoinTheLinksIntoATree) {
+  const std::string links = R"(<link name="a"/><link name="b"/><link name="c"/>)";
+  const auto joint = [](const char* name, const char* parent, const char* child) {
+    return std::string("<joint name=\"") + name + "\" type=\"fixed\"><parent link=\"" + parent +
+           "\"/><child link=\"" + child + "\"/></joint>\n";
+  };
+  const auto loop = onlyError(load("<robot name=\"r\">" + links + "\n" + joint("ab", "a", "b") +
+                                   joint("bc", "b", "c") + joint("ca", "c", "a") + "</robot>"));
+  EXPECT_EQ(loop.where.line, 4);
+  EXPECT_EQ(loop.message, "joint 'ca' closes a loop of links through 'a'");
+  const auto two = onlyError(load("<robot name=\"r\">" + links + "\n" + joint("ab", "a", "b") +
+                                  joint("cb", "c", "b") + "</robot>"));
+  EXPECT_EQ(two.where.line, 3);
+  EXPECT_EQ(two.message, "link 'b' is the child of joints 'ab' and 'cb'");
+}
+
 TEST_F(InlineModel, MissingMeshNamesTheFileTheElementAndThePathTried) {
   const auto error = onlyError(load(R"(<robot name="r">
   <link name="base">
