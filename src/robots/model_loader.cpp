@@ -48,7 +48,9 @@ Result<fs::path> resolveMeshUri(const std::string& uri, const fs::path& urdf_dir
     const std::string package = rest.substr(0, rest.find('/'));
     const std::string inside = rest.size() > package.size() ? rest.substr(package.size() + 1) : "";
     for (fs::path dir = urdf_dir;; dir = dir.parent_path()) {
-      if (fs::is_directory(dir / package)) return (dir / package / inside).lexically_normal();
+      // error_code: a path the system refuses (too long) is just not there.
+      if (std::error_code ignored; fs::is_directory(dir / package, ignored))
+        return (dir / package / inside).lexically_normal();
       if (dir == dir.parent_path()) break;
     }
     return located(where, "mesh '" + uri + "': no directory '" + package + "' in " +
@@ -408,7 +410,7 @@ class Loader {
     if (mesh_files_.contains(uri)) return;
     auto path = resolveMeshUri(uri, dir_, at(mesh));
     if (!path) return error(path.errors().front().where, path.errors().front().message);
-    if (!fs::is_regular_file(*path))
+    if (std::error_code ignored; !fs::is_regular_file(*path, ignored))
       return error(mesh, "mesh file '" + uri + "' not found (tried " + path->string() + ")");
     mesh_files_.emplace(uri, MeshFile{*path, at(mesh)});
   }
