@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "common/utf8.h"
+
 namespace swarmsim::rendering {
 
 namespace {
@@ -21,34 +23,6 @@ struct FaceDone {
 std::string freetypeError(FT_Error error) {
   if (error == FT_Err_Unknown_File_Format) return "not a font file FreeType can read";
   return "FreeType error " + std::to_string(error);
-}
-
-// The next code point; a malformed byte reads as U+FFFD on its own.
-char32_t nextCodePoint(std::string_view text, std::size_t& i) {
-  const auto lead = static_cast<unsigned char>(text[i]);
-  if (lead < 0x80) {
-    ++i;
-    return lead;
-  }
-  const std::size_t length = (lead & 0xE0) == 0xC0   ? 2
-                             : (lead & 0xF0) == 0xE0 ? 3
-                             : (lead & 0xF8) == 0xF0 ? 4
-                                                     : 0;
-  if (length == 0 || i + length > text.size()) {
-    ++i;
-    return 0xFFFD;
-  }
-  char32_t code_point = lead & (0x7F >> length);
-  for (std::size_t k = 1; k < length; ++k) {
-    const auto next = static_cast<unsigned char>(text[i + k]);
-    if ((next & 0xC0) != 0x80) {
-      ++i;
-      return 0xFFFD;
-    }
-    code_point = (code_point << 6) | (next & 0x3F);
-  }
-  i += length;
-  return code_point;
 }
 
 // The colour over the pixel at coverage/255 of its opacity.

@@ -14,6 +14,7 @@
 #include <assimp/Importer.hpp>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -25,6 +26,8 @@
 #include <sstream>
 #include <tuple>
 #include <type_traits>
+
+#include "common/utf8.h"
 
 namespace swarmsim::robots {
 namespace {
@@ -259,7 +262,7 @@ class Loader {
 
   Result<RobotModel> load(std::string text) {
     text_ = std::move(text);
-    if (!readXml()) return errors_;
+    if (!checkText() || !readXml()) return errors_;
     const TiXmlElement& robot = *doc_.RootElement();
     indexNamed(robot, "link", links_);
     indexNamed(robot, "joint", joints_);
@@ -291,6 +294,22 @@ class Loader {
       return std::tie(a.where.line, a.where.column) < std::tie(b.where.line, b.where.column);
     });
     return std::move(errors_);
+  }
+
+  // TinyXML trusts a UTF-8 lead byte: a sequence the text's end cuts short
+  // sends it reading past the end (found by the robot_model fuzzer).
+  bool checkText() {
+    const std::size_t bad = std::min(text_.find('\0'), firstMalformedUtf8(text_));
+    if (bad == std::string::npos) return true;
+    const std::size_t line_start = text_.rfind('\n', bad) + 1;  // npos + 1 is 0
+    int column = 1;
+    for (std::size_t i = line_start; i < bad; ++column) nextCodePoint(text_, i);
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text_[bad]));
+    error(location(1 + static_cast<int>(std::count(text_.begin(), text_.begin() + bad, '\n')), column),
+          text_[bad] == '\0' ? std::string("a NUL byte: a robot model is XML text")
+                             : std::string("byte ") + byte + " is not UTF-8, which robot models are written in");
+    return false;
   }
 
   bool readXml() {

@@ -482,6 +482,29 @@ TEST_F(InlineModel, ADocumentWithoutElementsIsRefused) {
   EXPECT_EQ(error.message, "expected a <robot> element, found none");
 }
 
+// Found by fuzzing (tests/fuzz/corpus/robot_model/utf8_cut_short.urdf): a
+// UTF-8 sequence that the end of the text cuts short sent TinyXML reading
+// past the end, so the loader refuses any text that is not UTF-8 first.
+TEST_F(InlineModel, TextThatIsNotUtf8IsRefusedWhereItStopsBeingUtf8) {
+  const std::string robot = "<robot name=\"r\">\n  <link name=\"b\u00e4se\"/>";
+  const auto cut = onlyError(load(robot + "\xd4"));
+  EXPECT_EQ(cut.where.file, path());
+  EXPECT_EQ(cut.where.line, 2);
+  EXPECT_EQ(cut.where.column, 22);  // characters, so the two bytes of the a-umlaut are one
+  EXPECT_EQ(cut.message, "byte 0xD4 is not UTF-8, which robot models are written in");
+  EXPECT_EQ(onlyError(load(robot + "\x80</robot>")).message,
+            "byte 0x80 is not UTF-8, which robot models are written in");  // a stray continuation
+  EXPECT_EQ(onlyError(load(robot + "\xff</robot>")).where.column, 22);
+  EXPECT_EQ(onlyError(load(robot + "\xe2\x82</robot>")).where.column, 22);
+  const auto nul = onlyError(load(robot + std::string("\n\0</robot>", 10)));
+  EXPECT_EQ(nul.where.line, 3);
+  EXPECT_EQ(nul.where.column, 1);
+  EXPECT_EQ(nul.message, "a NUL byte: a robot model is XML text");
+  const auto model = load(robot + "<!-- \xf0\x9f\xa4\x96 --></robot>");
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  EXPECT_EQ(model->links[0].name, "b\u00e4se");
+}
+
 // Found by fuzzing (tests/fuzz/corpus/robot_model/joint_loop.urdf): urdfdom
 // leaks the links of a loop, so the loader refuses one before urdfdom sees it.
 TEST_F(InlineModel, JointsMustJoinTheLinksIntoATree) {
