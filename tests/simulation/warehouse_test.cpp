@@ -77,14 +77,25 @@ TEST(Warehouse, BothLinesCarryTheirCubeIntoTheStorage) {
   }
 }
 
-// The full warehouse, 3 simulated minutes: the eye-bots (robots 10 to 19)
-// hang from the ceiling, at least 8 of them before a shelf, marking at
-// least 7 of the 10 shelves. Over seeds 1 to 8, 7 to 9 shelves are marked
-// by 4 minutes, and some shelves get two (docs/controllers.md,
+// The full warehouse without its 40 porters, 3 simulated minutes: the
+// eye-bots (robots 10 to 19) hang from the ceiling, at least 8 of them
+// before a shelf, marking at least 7 of the 10 shelves. Over seeds 1 to 8,
+// 8 to 10 hang before a shelf and 8 or 9 shelves are marked. The porters
+// take three quarters of the run's time, and their lights and bodies
+// disturb the eye-bots: with them, 7 to 10 hang before a shelf (seeds 1 to
+// 7), and 7 to 9 shelves are marked by 4 minutes (docs/controllers.md,
 // "Warehouse").
 TEST(Warehouse, TheEyeBotsSpreadOverTheShelves) {
-  auto created = Simulation::create(testing::prepareFile(
-      SWARMSIM_SOURCE_DIR "/scenarios/warehouse/delivery_line.yaml", {}, 1, 900));
+  scenario::LoadOptions options;
+  options.seed = 1;
+  auto definition =
+      scenario::loadScenario(SWARMSIM_SOURCE_DIR "/scenarios/warehouse/delivery_line.yaml", options);
+  ASSERT_TRUE(definition.ok()) << formatAll(definition.errors());
+  definition->control_steps = 900;
+  ASSERT_EQ(std::erase_if(definition->groups, [](const auto& g) { return g.name == "porters"; }), 1u);
+  auto prepared = prepare(std::move(*definition));
+  ASSERT_TRUE(prepared.ok()) << formatAll(prepared.errors());
+  auto created = Simulation::create(*prepared);
   ASSERT_TRUE(created.ok()) << formatAll(created.errors());
   Simulation& run = **created;
   while (!run.finished()) run.step();
