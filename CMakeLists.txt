@@ -42,6 +42,23 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
+# Precompiled headers in clang builds (the sanitized one): each library's
+# files parse the standard library, and the heavy headers the library may
+# use, once instead of each (a quarter off the build). A target gets only the
+# headers it may include, so a stray Bullet include in a controller still
+# fails. GCC 12 forgets that a precompiled standard header is a system
+# header and warns inside it (-Warray-bounds, -Wstringop-overflow), so GCC
+# builds go without.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(SWARMSIM_PCH ON)
+endif()
+set(swarmsim_pch_std <algorithm> <cmath> <functional> <map> <memory> <optional> <span> <string> <vector>)
+function(swarmsim_precompile target)
+  if(SWARMSIM_PCH)
+    target_precompile_headers(${target} PRIVATE ${swarmsim_pch_std} ${ARGN})
+  endif()
+endfunction()
+
 configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/swarmsim/version.h)
 
 # Library targets mirror the data flow: behaviours link only the control API,

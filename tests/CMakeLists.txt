@@ -8,6 +8,14 @@ function(swarmsim_test dir)
     SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SWARMSIM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   gtest_discover_tests(${dir}_tests DISCOVERY_TIMEOUT 60)
+  # One precompiled GoogleTest for all test programs: each has few files.
+  get_property(pch_owner GLOBAL PROPERTY swarmsim_test_pch)
+  if(pch_owner)
+    target_precompile_headers(${dir}_tests REUSE_FROM ${pch_owner})
+  elseif(SWARMSIM_PCH)
+    swarmsim_precompile(${dir}_tests <gtest/gtest.h>)
+    set_property(GLOBAL PROPERTY swarmsim_test_pch ${dir}_tests)
+  endif()
 endfunction()
 
 swarmsim_test(control swarmsim_control)

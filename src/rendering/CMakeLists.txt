@@ -6,3 +6,4 @@ target_include_directories(swarmsim_rendering PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swarmsim_rendering
   PUBLIC swarmsim_recording
   PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG)
+swarmsim_precompile(swarmsim_rendering <Eigen/Geometry>)

@@ -5,3 +5,4 @@ target_include_directories(swarmsim_robots PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swarmsim_robots
   PUBLIC swarmsim_world swarmsim_control swarmsim_common
   PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML PkgConfig::ASSIMP)
+swarmsim_precompile(swarmsim_robots <Eigen/Geometry>)

@@ -779,12 +779,12 @@ class Loader {
     const Joint* right_hand = armJoint(arms, "right_hand_joint",
                                        {Kind::revolute, Kind::continuous}, "revolute or continuous");
     if (!nose || !left_arm || !right_arm || !left_hand || !right_hand) return;
-    // Non-short-circuit: every joint out of place is reported.
-    const bool chained = hangsFrom(*left_arm, *nose, "the nose's") &
-                         hangsFrom(*right_arm, *nose, "the nose's") &
-                         hangsFrom(*left_hand, *left_arm, "its arm's") &
-                         hangsFrom(*right_hand, *right_arm, "its arm's");
-    if (!chained) return;
+    // All four are checked, so that every joint out of place is reported.
+    const bool hung[] = {hangsFrom(*left_arm, *nose, "the nose's"),
+                         hangsFrom(*right_arm, *nose, "the nose's"),
+                         hangsFrom(*left_hand, *left_arm, "its arm's"),
+                         hangsFrom(*right_hand, *right_arm, "its arm's")};
+    if (!std::ranges::all_of(hung, [](bool h) { return h; })) return;
     if (!(nose->upper > 0) || nose->lower != -nose->upper)
       return error(*joints_.at(nose->name),
                    "arms: the nose joint '" + nose->name +

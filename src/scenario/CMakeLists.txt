@@ -7,3 +7,4 @@ target_link_libraries(swarmsim_scenario
   PRIVATE swarmsim_robots swarmsim_behaviours PkgConfig::YAMLCPP PkgConfig::LIBPNG)
 target_compile_definitions(swarmsim_scenario PRIVATE
   SWARMSIM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/urdf")
+swarmsim_precompile(swarmsim_scenario <Eigen/Geometry> <yaml-cpp/yaml.h>)
