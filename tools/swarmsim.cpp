@@ -88,7 +88,7 @@ Runs SCENARIO to its end and writes into DIR (default results/NAME-seedN):
   --record FILE       keep a recording of every step, for swarmsim render
   --snapshot T:FILE   write a PNG still at simulated time T s (repeatable)
   --time-limit S      stop the run after S s of wall-clock time (exit status 1,
-                      no results)
+                      no results); a step that hangs is stopped 5 s later
   --memory-limit MB   stop the run once it holds more than MB megabytes
   --quiet             no progress display
 )") + kVideoOptions;
@@ -508,12 +508,10 @@ int run(const Arguments& a) {
   options.limits = a.limits;
   options.progress = std::ref(progress);
   if (media->capture) options.observers.push_back(media->capture.get());
+  options.discard_on_failure = media->files;
   const auto result = simulation::runToEnd(*simulation, options);
   if (!result) {
     std::cerr << formatAll(result.errors());
-    // Media of a failed run must not stand in for a finished one.
-    std::error_code ignored;
-    for (const auto& path : media->files) std::filesystem::remove(path, ignored);
     return kRunFailed;
   }
   for (const auto& fault : simulation->metrics().physicsFaults())

@@ -3,9 +3,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 #include "simulation/outputs.h"
 
@@ -35,9 +40,40 @@ std::optional<std::string> overLimit(const ResourceLimits& limits, double elapse
   return std::nullopt;
 }
 
-}  // namespace
+// Ends the process once `seconds` have passed, unless destroyed first.
+class HungRunWatchdog {
+ public:
+  HungRunWatchdog(double seconds, std::string message, std::vector<std::string> discard)
+      : message_(std::move(message)), discard_(std::move(discard)) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    thread_ = std::thread([this, deadline] {
+      std::unique_lock lock(mutex_);
+      if (woken_.wait_until(lock, deadline, [this] { return done_; })) return;
+      // write(2), not stdio: the stuck thread may hold stderr's lock.
+      [[maybe_unused]] const auto written = ::write(STDERR_FILENO, message_.data(), message_.size());
+      for (const auto& path : discard_) std::remove(path.c_str());
+      std::_Exit(1);
+    });
+  }
+  ~HungRunWatchdog() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    woken_.notify_one();
+    thread_.join();
+  }
 
-Result<bool> runToEnd(SwarmRun& run, const RunOptions& options) {
+ private:
+  std::string message_;
+  std::vector<std::string> discard_;
+  std::mutex mutex_;
+  std::condition_variable woken_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
+Result<bool> stepToEnd(SwarmRun& run, const RunOptions& options) {
   if (auto ready = prepareOutputDirectory(options.output_directory); !ready) return ready;
   const long total = run.scenario().definition.control_steps;
   const auto observe = [&]() -> Result<bool> {
@@ -65,6 +101,28 @@ Result<bool> runToEnd(SwarmRun& run, const RunOptions& options) {
   for (auto* observer : options.observers)
     if (auto finished = observer->finish(); !finished) return finished;
   return writeRunOutputs(run, options.output_directory);
+}
+
+}  // namespace
+
+Result<bool> runToEnd(SwarmRun& run, const RunOptions& options) {
+  std::optional<HungRunWatchdog> watchdog;
+  if (const double limit = options.limits.wall_seconds; limit > 0) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "run stopped: the wall-time limit of %g s passed %g s ago inside one control step "
+                  "or observer that has not returned; no results written",
+                  limit, options.hung_grace);
+    watchdog.emplace(limit + options.hung_grace,
+                     formatAll({fileError(run.scenario().definition.file, text)}),
+                     options.discard_on_failure);
+  }
+  auto result = stepToEnd(run, options);
+  if (!result) {
+    std::error_code ignored;
+    for (const auto& path : options.discard_on_failure) std::filesystem::remove(path, ignored);
+  }
+  return result;
 }
 
 }  // namespace swarmsim::simulation

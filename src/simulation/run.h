@@ -29,6 +29,12 @@ struct ResourceLimits {
 struct RunOptions {
   std::string output_directory;
   ResourceLimits limits;
+  // A step or an observer that never returns escapes the check between
+  // steps: this long after the wall-time limit the process prints why and
+  // exits with status 1, as a sweep would kill it.
+  double hung_grace = 5;  // s
+  // Files a failed run must not leave to pass for a finished run's (videos).
+  std::vector<std::string> discard_on_failure;
   std::vector<RunObserver*> observers;
   // Called every `progress_every` steps with (steps done, total steps).
   std::function<void(long, long)> progress;
