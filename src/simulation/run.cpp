@@ -6,7 +6,6 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <optional>
@@ -40,18 +39,24 @@ std::optional<std::string> overLimit(const ResourceLimits& limits, double elapse
   return std::nullopt;
 }
 
+// Removes what a failed run wrote that could pass for a finished run's; no
+// allocation, so that the watchdog's thread may call it too.
+void discard(const std::vector<std::string>& paths) {
+  for (const auto& path : paths) std::remove(path.c_str());
+}
+
 // Ends the process once `seconds` have passed, unless destroyed first.
 class HungRunWatchdog {
  public:
-  HungRunWatchdog(double seconds, std::string message, std::vector<std::string> discard)
-      : message_(std::move(message)), discard_(std::move(discard)) {
+  HungRunWatchdog(double seconds, std::string message, std::vector<std::string> files)
+      : message_(std::move(message)), discard_(std::move(files)) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     thread_ = std::thread([this, deadline] {
       std::unique_lock lock(mutex_);
       if (woken_.wait_until(lock, deadline, [this] { return done_; })) return;
       // write(2), not stdio: the stuck thread may hold stderr's lock.
       [[maybe_unused]] const auto written = ::write(STDERR_FILENO, message_.data(), message_.size());
-      for (const auto& path : discard_) std::remove(path.c_str());
+      discard(discard_);
       std::_Exit(1);
     });
   }
@@ -118,10 +123,7 @@ Result<bool> runToEnd(SwarmRun& run, const RunOptions& options) {
                      options.discard_on_failure);
   }
   auto result = stepToEnd(run, options);
-  if (!result) {
-    std::error_code ignored;
-    for (const auto& path : options.discard_on_failure) std::filesystem::remove(path, ignored);
-  }
+  if (!result) discard(options.discard_on_failure);
   return result;
 }
 
