@@ -1,5 +1,8 @@
 #pragma once
 #include <cstdint>
+#include <tuple>
+
+#include "fields.h"
 
 namespace swarmsim {
 
@@ -8,6 +11,9 @@ struct Colour {
   std::uint8_t r = 0, g = 0, b = 0;
   constexpr bool isOff() const { return r == 0 && g == 0 && b == 0; }
   friend constexpr bool operator==(Colour, Colour) = default;
+  static constexpr auto fields() {
+    return std::tuple{field("r", &Colour::r), field("g", &Colour::g), field("b", &Colour::b)};
+  }
 };
 
 namespace colours {

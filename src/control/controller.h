@@ -6,9 +6,10 @@
 #include <cstdint>
 #include <memory>
 #include <string_view>
+#include <tuple>
 
-#include "control/random.h"
-#include "control/readings.h"
+#include "random.h"
+#include "readings.h"
 
 namespace swarmsim {
 
@@ -23,6 +24,13 @@ struct ControllerStatus {
   // prey delivered, an object put down), usually `subtask`; empty: none.
   // Subtasks' throughputs and task graphs' ratios count these.
   std::string_view finished = {};
+  static constexpr auto fields() {
+    using S = ControllerStatus;
+    return std::tuple{field("subtask", &S::subtask),
+        field("perceives_obstacle", &S::perceives_obstacle),
+        field("in_partition_manoeuvre", &S::in_partition_manoeuvre),
+        field("switching_over", &S::switching_over), field("finished", &S::finished)};
+  }
 };
 
 // Given to a controller when it is created.
@@ -30,6 +38,11 @@ struct ControllerContext {
   std::uint32_t robot_id;  // the robot's id in the run (0-based)
   double control_step;     // s between two step() calls
   RandomStream* random;    // the robot's own seeded stream, outlives the controller
+  static constexpr auto fields() {
+    using C = ControllerContext;
+    return std::tuple{field("robot_id", &C::robot_id), field("control_step", &C::control_step),
+        field("random", &C::random)};
+  }
 };
 
 class Controller {

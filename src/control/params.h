@@ -72,4 +72,4 @@ std::string joinNames(const std::vector<std::string>& names, std::string_view se
 
 }  // namespace swarmsim
 
-#include "control/params_impl.h"
+#include "params_impl.h"

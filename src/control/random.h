@@ -11,6 +11,21 @@ constexpr std::uint64_t mixSeed(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+// The seed of stream `index` (a robot's id) of `purpose` in a run seeded
+// with `run_seed`.
+constexpr std::uint64_t runStreamSeed(std::uint64_t run_seed, std::uint64_t purpose,
+                                      std::uint64_t index) {
+  return mixSeed(mixSeed(run_seed ^ mixSeed(purpose)) + index);
+}
+
+// The seed of the random stream a robot's controller gets
+// (ControllerContext::random) in a run seeded with `run_seed`: a controller
+// run off the simulator (swarmsim host) draws the same numbers.
+inline constexpr std::uint64_t kControllerStreams = 3;
+constexpr std::uint64_t controllerStreamSeed(std::uint64_t run_seed, std::uint64_t robot_id) {
+  return runStreamSeed(run_seed, kControllerStreams, robot_id);
+}
+
 // A per-robot random stream (xoshiro256**). Identical sequences on every
 // platform, unlike std:: distributions, which is what bit-for-bit
 // reproducibility needs.

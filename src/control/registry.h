@@ -3,14 +3,15 @@
 // actuator type registers by name with its parameter schema and a one-line
 // description. Names are resolved while a world is built (unknown names are
 // errors that list the valid ones); `swarmsim list` prints every registry.
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "control/params.h"
-#include "control/surroundings.h"
+#include "params.h"
+#include "surroundings.h"
 
 namespace swarmsim {
 
@@ -28,6 +29,10 @@ class Registry {
     // ControllerStatus::subtask): the roles a scenario's task graph can
     // name.
     std::vector<std::string> subtasks;
+    // Devices: several of this type may be declared on one robot, one per
+    // value of this parameter (T::kOnePer, e.g. a camera's mount); empty:
+    // at most one per robot.
+    std::string one_per;
     // Parameters that do not fit where the robots will work (a
     // controller's static T::misfits(const P&, const Surroundings&)),
     // checked when a scenario is prepared; empty when T has none.
@@ -40,6 +45,9 @@ class Registry {
     // Gives an instance made by create() new entries that passed check();
     // empty when T cannot change its parameters once built.
     std::function<void(Base&, const std::vector<ParamEntry>&)> reconfigure;
+    // Where it comes from: empty for swarmsim's own, else the plugin
+    // library's path (set when a plugin's types join a catalogue).
+    std::string origin;
   };
 
   // T must be constructible as T(const P&, Args...); it can be reconfigured
@@ -59,6 +67,8 @@ class Registry {
     if constexpr (requires { T::kDevices; }) devices.assign(T::kDevices.begin(), T::kDevices.end());
     std::vector<std::string> subtasks;
     if constexpr (requires { T::kSubtasks; }) subtasks.assign(T::kSubtasks.begin(), T::kSubtasks.end());
+    std::string one_per;
+    if constexpr (requires { T::kOnePer; }) one_per = T::kOnePer;
     std::function<std::vector<MisfitParam>(const std::vector<ParamEntry>&, const Surroundings&)> misfits;
     if constexpr (requires(const P& p, const Surroundings& s) { T::misfits(p, s); })
       misfits = [shared](const std::vector<ParamEntry>& entries, const Surroundings& around) {
@@ -68,7 +78,7 @@ class Registry {
       };
     types_.push_back(Type{
         std::move(name), std::move(description), shared->info(), std::move(devices),
-        std::move(subtasks), std::move(misfits),
+        std::move(subtasks), std::move(one_per), std::move(misfits),
         [shared](const std::vector<ParamEntry>& entries) {
           P p{};
           return shared->apply(entries, p);
@@ -78,7 +88,13 @@ class Registry {
           shared->apply(entries, p);
           return std::make_unique<T>(p, args...);
         },
-        std::move(reconfigure)});
+        std::move(reconfigure), {}});
+    return *this;
+  }
+
+  // A type taken from another registry (a plugin's, into a catalogue).
+  Registry& insert(Type type) {
+    types_.push_back(std::move(type));
     return *this;
   }
 
@@ -87,7 +103,8 @@ class Registry {
       if (t.name == name) return &t;
     return nullptr;
   }
-  const std::vector<Type>& types() const { return types_; }
+  // In the order they were added; a Type never moves once added.
+  const std::deque<Type>& types() const { return types_; }
   std::vector<std::string> names() const {
     std::vector<std::string> out;
     for (const auto& t : types_) out.push_back(t.name);
@@ -95,7 +112,7 @@ class Registry {
   }
 
  private:
-  std::vector<Type> types_;
+  std::deque<Type> types_;
 };
 
 class Controller;

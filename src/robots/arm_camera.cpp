@@ -23,6 +23,7 @@ struct ArmCameraParams {
 
 class ArmCamera : public Sensor {
  public:
+  static constexpr const char* kOnePer = "mount";  // each mount's image is a reading of its own
   explicit ArmCamera(const ArmCameraParams& p)
       : p_(p),
         mount_(p.mount == "left_hand"    ? Mount::left_hand

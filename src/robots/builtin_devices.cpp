@@ -2,13 +2,6 @@
 
 namespace swarmsim::robots {
 
-Readings ReadingBuffers::view(const Signals& own) const {
-  return Readings{proximity, light, ground, camera, range_and_bearing, ground_proximity, gripper,
-                  forces, gripped_by, own.carrying_prey, own.prey_type, altimeter, optical_flow, battery, attached,
-                  rope, arms, downward_camera, camera_pan_tilt, upward_camera, distance_scanner,
-                  nose_camera, {hand_cameras[0], hand_cameras[1]}};
-}
-
 DeviceRegistries builtinDevices() {
   static const auto registries = [] {
     auto both = std::make_pair(SensorRegistry{}, ActuatorRegistry{});

@@ -31,33 +31,11 @@ struct Signals {
   double camera_pan = 0, camera_tilt = 0;  // rad, the downward camera's head now
 };
 
-// Storage behind a Readings view; reused every step (no allocation once warm).
-struct ReadingBuffers {
-  std::vector<ProximityReading> proximity;
-  std::vector<LightReading> light;
-  std::vector<GroundReading> ground;
-  std::vector<CameraBlob> camera;
-  std::vector<RangeAndBearingPacket> range_and_bearing;
-  std::vector<ProximityReading> ground_proximity;
-  std::optional<GripperReading> gripper;
-  std::optional<ForceReading> forces;
-  std::optional<int> gripped_by;
-  std::optional<AltimeterReading> altimeter;
-  std::optional<OpticalFlowReading> optical_flow;
-  std::optional<double> battery;
-  std::optional<bool> attached;
-  std::optional<RopeReading> rope;
-  std::optional<ArmsReading> arms;
-  std::vector<ImageBlob> downward_camera;
-  std::optional<PanTiltReading> camera_pan_tilt;
-  std::vector<OverheadBlob> upward_camera;
-  std::vector<ViewBlob> nose_camera;
-  std::array<std::vector<ViewBlob>, 2> hand_cameras;
-  std::vector<ScanReading> distance_scanner;
+// What sensors write into each step, reused (no allocation once warm): the
+// readings, and scratch space for the sensing queries.
+struct ReadingBuffers : ReadingStore {
   std::vector<world::BodyId> nearby;  // see SensingContext::nearby
   std::vector<double> scratch_distances;
-  // `own`: the robot's signals, for what the prey holder tells it.
-  Readings view(const Signals& own) const;
 };
 
 struct SensingContext {

@@ -504,6 +504,42 @@ class Loader {
     for (const auto& problem : type->check(device.params))
       error(attribute(device, device.params[problem.entry].key),
             device.type + ": " + problem.message);
+    refuseTwin(e.ValueStr(), *type, out);
+  }
+
+  // The value a declaration gives `param`, or the type's default.
+  template <class Type>
+  static std::string valueOf(const DeviceDeclaration& device, const Type& type,
+                             const std::string& param) {
+    for (const ParamEntry& entry : device.params)
+      if (entry.key == param) return entry.text;
+    for (const ParamInfo& info : type.params)
+      if (info.name == param) return info.default_text;
+    return {};
+  }
+
+  // Two devices of one type would write the same readings or commands, the
+  // second silently overwriting the first: refused, unless the type allows
+  // several that differ in one parameter (the hand-bot's cameras, by mount).
+  template <class Type>
+  void refuseTwin(const std::string& element, const Type& type,
+                  const std::vector<DeviceDeclaration>& declared) {
+    const DeviceDeclaration& device = declared.back();
+    for (std::size_t k = 0; k + 1 < declared.size(); ++k) {
+      const DeviceDeclaration& earlier = declared[k];
+      if (earlier.type != device.type) continue;
+      const std::string first = " (the first is at line " + std::to_string(earlier.where.line) + ")";
+      if (type.one_per.empty())
+        return error(attribute(device, "type"),
+                     "a second <" + element + " type=\"" + device.type + "\">" + first +
+                         "; a robot has at most one, as the second would overwrite the first's " +
+                         (element == "sensor" ? "readings" : "commands"));
+      const std::string value = valueOf(device, type, type.one_per);
+      if (valueOf(earlier, type, type.one_per) == value)
+        return error(attribute(device, type.one_per),
+                     "a second <" + element + " type=\"" + device.type + "\"> with " + type.one_per +
+                         " \"" + value + "\"" + first + "; each must have its own " + type.one_per);
+    }
   }
 
   // A sensor's own noise: a share in [0, 1]; NaN when malformed (reported).

@@ -11,47 +11,54 @@ namespace {
 constexpr std::size_t kMarker = 1009;
 
 template <class T>
+struct IsList : std::false_type {};
+template <class T>
+struct IsList<std::vector<T>> : std::true_type {};
+template <class T, std::size_t N>
+struct IsList<std::array<std::vector<T>, N>> : std::true_type {};
+
+template <class T>
 void mark(std::vector<T>& list) {
   list.assign(kMarker, T{});
 }
-
-// A ring of `own` readings that all say nothing.
-template <class Reading>
-void zeroed(const std::vector<Reading>& own, std::vector<Reading>& readings) {
-  if (own.size() == kMarker) return;
-  readings = own;
-  for (Reading& r : readings) r.value = 0;
+template <class T, std::size_t N>
+void mark(std::array<std::vector<T>, N>& lists) {
+  for (auto& list : lists) mark(list);
 }
 
-template <class Blob>
-void emptied(const std::vector<Blob>& own, std::vector<Blob>& blobs) {
-  if (own.size() != kMarker) blobs.clear();
+// What a silent sensor's list of `own` readings becomes in `readings`: a
+// ring whose values say nothing (0 for IR, light and ground sensors; no hit
+// for the scanner), or no blobs or packets at all.
+template <class T>
+void silenced(const std::vector<T>& own, std::vector<T>& readings) {
+  if (own.size() == kMarker) return;  // not this sensor's
+  if constexpr (requires(T r) { r.value = 0.0; }) {
+    readings = own;
+    for (T& r : readings) r.value = 0;
+  } else if constexpr (std::is_same_v<T, ScanReading>) {
+    readings = own;
+    for (T& r : readings) r.distance = std::numeric_limits<double>::infinity();
+  } else {
+    readings.clear();
+  }
+}
+template <class T, std::size_t N>
+void silenced(const std::array<std::vector<T>, N>& own, std::array<std::vector<T>, N>& readings) {
+  for (std::size_t k = 0; k < N; ++k) silenced(own[k], readings[k]);
 }
 
 }  // namespace
 
 void silence(const Sensor& sensor, const SensingContext& context, ReadingBuffers& buffers) {
   ReadingBuffers own;
-  mark(own.proximity), mark(own.light), mark(own.ground), mark(own.ground_proximity);
-  mark(own.camera), mark(own.range_and_bearing), mark(own.downward_camera);
-  mark(own.upward_camera), mark(own.nose_camera), mark(own.distance_scanner);
-  for (auto& hand : own.hand_cameras) mark(hand);
+  forEachField<ReadingStore>([&](const auto& f) {
+    if constexpr (IsList<typename std::decay_t<decltype(f)>::Member>::value) mark(own.*f.member);
+  });
   sensor.read(context, own);
-  zeroed(own.proximity, buffers.proximity);
-  zeroed(own.light, buffers.light);
-  zeroed(own.ground, buffers.ground);
-  zeroed(own.ground_proximity, buffers.ground_proximity);
-  emptied(own.camera, buffers.camera);
-  emptied(own.range_and_bearing, buffers.range_and_bearing);
-  emptied(own.downward_camera, buffers.downward_camera);
-  emptied(own.upward_camera, buffers.upward_camera);
-  emptied(own.nose_camera, buffers.nose_camera);
-  for (std::size_t k = 0; k < buffers.hand_cameras.size(); ++k)
-    emptied(own.hand_cameras[k], buffers.hand_cameras[k]);
-  if (own.distance_scanner.size() != kMarker) {
-    buffers.distance_scanner = own.distance_scanner;
-    for (ScanReading& r : buffers.distance_scanner) r.distance = std::numeric_limits<double>::infinity();
-  }
+  forEachField<ReadingStore>([&](const auto& f) {
+    if constexpr (IsList<typename std::decay_t<decltype(f)>::Member>::value)
+      silenced(own.*f.member, buffers.*f.member);
+  });
 }
 
 }  // namespace swarmsim::robots

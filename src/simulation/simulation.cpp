@@ -176,13 +176,16 @@ void Simulation::sense() {
         fault->silenced = true;
       }  // else stuck, or silenced already: its readings stay as they are
     }
+    const robots::Signals& own = signals_[robot.body];  // the prey holder's own sensor
+    robot.buffers.carrying_prey = own.carrying_prey;
+    robot.buffers.prey_type = own.prey_type;
   }
 }
 
 void Simulation::decide() {
   for (Robot& robot : robots_) {
     if (robot.presence != Presence::working) continue;
-    robot.controller->step(robot.buffers.view(signals_[robot.body]), robot.commands);
+    robot.controller->step(view(robot.buffers), robot.commands);
     robot.status = robot.controller->status();
   }
 }

@@ -14,10 +14,15 @@
 
 namespace swarmsim::simulation {
 
-enum class Stream : std::uint64_t { placement = 1, sensor_noise = 2, controller = 3, events = 4 };
+enum class Stream : std::uint64_t {
+  placement = 1,
+  sensor_noise = 2,
+  controller = kControllerStreams,
+  events = 4
+};
 
 inline std::uint64_t streamSeed(std::uint64_t run_seed, Stream purpose, std::uint64_t robot) {
-  return mixSeed(mixSeed(run_seed ^ mixSeed(static_cast<std::uint64_t>(purpose))) + robot);
+  return runStreamSeed(run_seed, static_cast<std::uint64_t>(purpose), robot);
 }
 
 // `count` of `candidates` (or all of them, if fewer), by a partial

@@ -28,6 +28,9 @@ struct DriveParams {
   double max_speed = 0.1;
 };
 struct NoParams {};
+struct MountParams {
+  std::string mount = "nose";
+};
 
 class NullSensor : public Sensor {
  public:
@@ -35,6 +38,13 @@ class NullSensor : public Sensor {
   explicit NullSensor(const P&) {}
   void read(const SensingContext&, ReadingBuffers&) const override {}
   double bodyReach() const override { return 0; }
+};
+
+// Several may be declared on one robot, one per mount.
+class MountedSensor : public NullSensor {
+ public:
+  static constexpr const char* kOnePer = "mount";
+  using NullSensor::NullSensor;
 };
 
 class NullActuator : public Actuator {
@@ -52,6 +62,9 @@ DeviceRegistries testDevices() {
                                       .integer("count", &RingParams::count, "sensors", 1, 64)
                                       .number("range", &RingParams::range, "m", 0.001, 5));
     r.add<NullSensor, NoParams>("ground_sensors", "test ground", ParamSchema<NoParams>());
+    r.add<MountedSensor, MountParams>(
+        "camera", "test camera, one per mount",
+        ParamSchema<MountParams>().text("mount", &MountParams::mount, "where it sits"));
     return r;
   }();
   static ActuatorRegistry actuators = [] {
@@ -646,7 +659,59 @@ TEST_F(InlineModel, UnknownDeviceTypeListsTheValidOnes) {
 </robot>)"));
   EXPECT_EQ(error.where.line, 4);
   EXPECT_EQ(error.where.key_path, "swarmsim/sensor[0].type");
-  EXPECT_EQ(error.message, "<sensor> unknown type 'sonar'; valid: proximity_ring, ground_sensors");
+  EXPECT_EQ(error.message,
+            "<sensor> unknown type 'sonar'; valid: proximity_ring, ground_sensors, camera");
+}
+
+TEST_F(InlineModel, TwoSensorsOfATypeThatAllowsOneAreRefused) {
+  const auto error = onlyError(load(R"(<robot name="r">
+  <link name="base"/>
+  <swarmsim>
+    <sensor type="proximity_ring" count="8"/>
+    <sensor type="ground_sensors"/>
+    <sensor type="proximity_ring" count="16" range="0.2"/>
+  </swarmsim>
+</robot>)"));
+  EXPECT_EQ(error.where.line, 6);
+  EXPECT_EQ(error.where.key_path, "swarmsim/sensor[2].type");
+  EXPECT_EQ(error.message,
+            "a second <sensor type=\"proximity_ring\"> (the first is at line 4); a robot has at "
+            "most one, as the second would overwrite the first's readings");
+}
+
+TEST_F(InlineModel, TwoActuatorsOfOneTypeAreRefused) {
+  const auto error = onlyError(load(wheeledRobot(R"(  <swarmsim>
+    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+  </swarmsim>
+)")));
+  EXPECT_EQ(error.where.line, 9);
+  EXPECT_EQ(error.where.key_path, "swarmsim/actuator[1].type");
+  EXPECT_NE(error.message.find("overwrite the first's commands"), std::string::npos) << error.message;
+}
+
+TEST_F(InlineModel, SensorsOfATypeThatAllowsOnePerMountMustDifferInMount) {
+  const std::string two_mounts = R"(<robot name="r">
+  <link name="base"/>
+  <swarmsim>
+    <sensor type="camera"/>
+    <sensor type="camera" mount="left_hand"/>
+    SECOND
+  </swarmsim>
+</robot>)";
+  std::string fine = two_mounts;
+  replaceAll(fine, "SECOND", R"(<sensor type="camera" mount="right_hand"/>)");
+  const auto model = load(fine);
+  ASSERT_TRUE(model.ok()) << formatAll(model.errors());
+  EXPECT_EQ(model->sensors.size(), 3u);
+  std::string twin = two_mounts;
+  replaceAll(twin, "SECOND", R"(<sensor type="camera" mount="nose"/>)");  // the first's by default
+  const auto error = onlyError(load(twin));
+  EXPECT_EQ(error.where.line, 6);
+  EXPECT_EQ(error.where.key_path, "swarmsim/sensor[2].mount");
+  EXPECT_EQ(error.message,
+            "a second <sensor type=\"camera\"> with mount \"nose\" (the first is at line 4); each "
+            "must have its own mount");
 }
 
 TEST_F(InlineModel, ASensorMayHaveItsOwnNoiseInPlaceOfTheScenarios) {
