@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(swarmsim VERSION 0.1.0 LANGUAGES CXX)
+project(swarmsim VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -59,7 +59,12 @@ function(swarmsim_precompile target)
   endif()
 endfunction()
 
+include(GNUInstallDirs)
+set(SWARMSIM_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/swarmsim)
+set(SWARMSIM_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/swarmsim/plugins)
 configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/swarmsim/version.h)
+# Plugins include <swarmsim/control/...>: in the build tree as installed.
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/control ${CMAKE_BINARY_DIR}/generated/swarmsim/control SYMBOLIC)
 
 # Library targets mirror the data flow: behaviours link only the control API,
 # so a stray Bullet include in a controller fails the build.
@@ -68,6 +73,7 @@ add_subdirectory(src/control)
 add_subdirectory(src/world)
 add_subdirectory(src/robots)
 add_subdirectory(src/behaviours)
+add_subdirectory(src/plugins)
 add_subdirectory(src/tasks)
 add_subdirectory(src/scenario)
 add_subdirectory(src/model)

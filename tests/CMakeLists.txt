@@ -29,10 +29,35 @@ swarmsim_test(experiment swarmsim_experiment)
 swarmsim_test(recording swarmsim_recording)
 swarmsim_test(rendering swarmsim_rendering)
 
+# Plugin libraries as users build them (tests/plugins/libraries), good and
+# bad; the plugin tests load them by the paths given as TEST_PLUGIN_... .
+swarmsim_test(plugins swarmsim_simulation)
+function(swarmsim_test_plugin name source)
+  add_library(${name} MODULE plugins/libraries/${source})
+  target_link_libraries(${name} PRIVATE swarmsim_control)
+  set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  string(TOUPPER ${name} macro)
+  target_compile_definitions(plugins_tests PRIVATE ${macro}="$<TARGET_FILE:${name}>")
+  add_dependencies(plugins_tests ${name})
+endfunction()
+swarmsim_test_plugin(test_plugin_good good.cpp)
+swarmsim_test_plugin(test_plugin_faulty faulty.cpp)
+swarmsim_test_plugin(test_plugin_bad_registration bad_registration.cpp)
+swarmsim_test_plugin(test_plugin_no_entry_point no_entry_point.cpp)
+swarmsim_test_plugin(test_plugin_other_version other_version.cpp)
+swarmsim_test_plugin(test_plugin_clash_builtin clash_builtin.cpp CONTROLLER_NAME="harvester_storer")
+swarmsim_test_plugin(test_plugin_clash_plugin clash_builtin.cpp CONTROLLER_NAME="test_wanderer")
+swarmsim_test_plugin(test_plugin_undefined_symbol undefined_symbol.cpp)
+swarmsim_test_plugin(test_plugin_old_string_abi empty.cpp _GLIBCXX_USE_CXX11_ABI=0)
+swarmsim_test_plugin(test_plugin_checked_containers empty.cpp _GLIBCXX_DEBUG)
+
 # The command-line program, run as a user would.
 swarmsim_test(tools swarmsim_common)
-target_compile_definitions(tools_tests PRIVATE SWARMSIM_CLI="$<TARGET_FILE:swarmsim>")
-add_dependencies(tools_tests swarmsim)
+target_compile_definitions(tools_tests PRIVATE SWARMSIM_CLI="$<TARGET_FILE:swarmsim>"
+  TEST_PLUGIN_GOOD="$<TARGET_FILE:test_plugin_good>" TEST_PLUGIN_FAULTY="$<TARGET_FILE:test_plugin_faulty>"
+  TEST_PLUGIN_OTHER_VERSION="$<TARGET_FILE:test_plugin_other_version>")
+add_dependencies(tools_tests swarmsim test_plugin_good test_plugin_faulty test_plugin_other_version)
 
 # The benchmark still runs (its numbers are read by people, never asserted).
 add_test(NAME bench_smoke COMMAND swarmsim_bench --runs 1 --quick)

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "behaviours/builtin_controllers.h"
+#include "plugins/catalogue.h"
 #include "behaviours/flight.h"
 #include "behaviours/harvester_storer.h"
 #include "bench_options.h"
@@ -160,7 +161,7 @@ std::string pairController(bool grip, bool still) {
 }
 
 // The built-in controllers and the bench's; outlives every run.
-const ControllerRegistry& controllers() {
+plugins::Catalogue& catalogue() {
   static const ControllerRegistry registry = [] {
     using behaviours::HarvesterStorerParams;
     ControllerRegistry r = behaviours::builtinControllers();
@@ -182,13 +183,14 @@ const ControllerRegistry& controllers() {
                                             ParamSchema<BenchPatrol::Params>());
     return r;
   }();
-  return registry;
+  static plugins::Catalogue catalogue(registry);
+  return catalogue;
 }
 
 // --- Scenarios -------------------------------------------------------------
 
 Prepared prepareOrExit(scenario::ScenarioDefinition definition) {
-  return bench::orExit(simulation::prepare(std::move(definition), controllers()));
+  return bench::orExit(simulation::prepare(std::move(definition), catalogue()));
 }
 
 // E1 narrow_nest (or --scenario), its arena scaled by `factor`.
@@ -319,7 +321,7 @@ outputs:
 Prepared benchScenario(const char* text, const char* file, std::uint64_t seed, long steps) {
   scenario::LoadOptions options;
   options.seed = seed;
-  options.controllers = &controllers();
+  options.catalogue = &catalogue();
   auto definition = bench::orExit(scenario::loadScenarioText(text, file, options));
   definition.control_steps = steps;
   return prepareOrExit(std::move(definition));
@@ -338,7 +340,7 @@ scenario::ScenarioDefinition load5x2(const std::string& terrain, long robots,
   scenario::LoadOptions options;
   options.parameters = {{"robots", std::to_string(robots)}};
   options.seed = seed;
-  options.controllers = &controllers();
+  options.catalogue = &catalogue();
   auto definition = bench::orExit(scenario::loadScenarioText(
       std::string(k5x2) + terrain, SWARMSIM_SOURCE_DIR "/tools/bench_5x2.yaml", options));
   definition.control_steps = steps;

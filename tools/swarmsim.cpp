@@ -14,7 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "behaviours/builtin_controllers.h"
+#include "common/install_paths.h"
+#include "plugins/catalogue.h"
 #include "robots/device.h"
 #include "scenario/scenario_loader.h"
 #include "experiment/distributed.h"
@@ -49,10 +50,17 @@ commands:
   model SCENARIO     the flow-balance prediction of a sequential-task scenario
   validate SCENARIO  check a scenario (and its models) without running it
   graph SCENARIO     a scenario's task graph: its rank, and Graphviz DOT
-  list               robot models, sensors, actuators and controllers
+  list               robot models, sensors, actuators, controllers and observers
   help [COMMAND]     this text, or a command's
 
-swarmsim COMMAND --help gives a command's options.
+swarmsim COMMAND --help gives a command's options. Every command that reads
+scenarios takes --plugin LIBRARY (repeatable) to load a plugin's controllers
+and observers; SWARMSIM_PLUGIN_PATH (colon-separated libraries or folders)
+loads more for every command (docs/sdk.md).
+)";
+
+const char* kPluginOption = R"(
+  --plugin LIBRARY    load a plugin's controllers and observers (repeatable)
 )";
 
 const char* kVideoOptions = R"(
@@ -91,7 +99,7 @@ Runs SCENARIO to its end and writes into DIR (default results/NAME-seedN):
                       no results); a step that hangs is stopped 5 s later
   --memory-limit MB   stop the run once it holds more than MB megabytes
   --quiet             no progress display
-)") + kVideoOptions;
+)") + kPluginOption + kVideoOptions;
 
 const std::string kRenderUsage = std::string(R"(usage: swarmsim render RECORDING [--video FILE] [--snapshot TIME:FILE]...
                        [VIDEO OPTIONS] [--quiet]
@@ -99,7 +107,7 @@ const std::string kRenderUsage = std::string(R"(usage: swarmsim render RECORDING
 Renders a recording made with `swarmsim run --record` again, with any
 camera, size, speed or time window, without simulating.
 )") + kVideoOptions;
-const std::string kSweepUsage = R"(usage: swarmsim sweep SWEEP [--jobs N] [--out DIR] [--extend] [--retry-failed] [--quiet]
+const std::string kSweepUsage = std::string(R"(usage: swarmsim sweep SWEEP [--jobs N] [--out DIR] [--extend] [--retry-failed] [--quiet]
        swarmsim sweep SWEEP [--out DIR] --emit-jobs FILE | --emit-slurm JOBDIR
 
 Runs every run of SWEEP (scenarios x parameter grid x repetitions), N at a
@@ -120,7 +128,7 @@ DIR/index.csv lists every run with its seed, status and key metrics.
                        JOBDIR/sweep.slurm for `sbatch`
 
 Exit status: 0 all runs done, 1 some failed, 2 bad input, 130 interrupted.
-)";
+)") + kPluginOption;
 
 const std::string kReportUsage = R"(usage: swarmsim report DIR [--map PARAMETER=VALUE] [--timeseries N] [--no-figures]
 
@@ -149,7 +157,7 @@ reports the runs that are missing, duplicated or conflicting.
 Exit status: 0 complete, 1 runs missing or conflicting, 2 bad input.
 )";
 
-const std::string kModelUsage = R"(usage: swarmsim model SCENARIO [--param NAME=VALUE]... [--json] [--timeseries FILE]
+const std::string kModelUsage = std::string(R"(usage: swarmsim model SCENARIO [--param NAME=VALUE]... [--json] [--timeseries FILE]
 
 Prints tier 1 of the sequential-task experiments (docs/model.md): the flow
 balance of harvesters and storers along the arena, with the best
@@ -160,29 +168,30 @@ Runs no simulation; answers in milliseconds.
 
   --json             print the numbers as one JSON object instead
   --timeseries FILE  write the dynamics, a row per sample, as CSV
-)";
+)") + kPluginOption;
 
-const std::string kValidateUsage = R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
+const std::string kValidateUsage = std::string(R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
 
 Loads SCENARIO, its robot models and controllers, and places its robots;
 reports every error with file, line, column and key, and exits 2 if there is
 any; runs nothing.
-)";
+)") + kPluginOption;
 
-const std::string kGraphUsage = R"(usage: swarmsim graph SCENARIO [--param NAME=VALUE]...
+const std::string kGraphUsage = std::string(R"(usage: swarmsim graph SCENARIO [--param NAME=VALUE]...
 
 Prints the scenario's task dependency graph (its `tasks`, docs/tasks.md) as
 Graphviz DOT, led by comments giving the mission in the spec's notation, each
 composite task's definition, rank and constraints, and the graph's rank:
   swarmsim graph SCENARIO | dot -Tpng -o tasks.png
 Exits 2 if the scenario has errors or declares no task graph.
-)";
+)") + kPluginOption;
 
-const std::string kListUsage = R"(usage: swarmsim list
+const std::string kListUsage = std::string(R"(usage: swarmsim list [--plugin LIBRARY]...
 
-Lists robot models found in the model path, and every sensor, actuator and
-controller type with its parameters and a one-line description.
-)";
+Lists robot models found in the model path, and every sensor, actuator,
+controller and observer type with its parameters and a one-line
+description; a plugin's types under the library they come from.
+)") + kPluginOption;
 
 struct Arguments {
   std::string command;
@@ -198,6 +207,7 @@ struct Arguments {
   long timeseries_limit = experiment::ReportOptions{}.timeseries_limit;
   std::optional<std::string> emit_jobs, emit_slurm;
   std::vector<std::string> sources;  // collect
+  std::vector<std::string> plugins;  // --plugin
   bool figures = true;
   bool json = false;                      // model
   std::optional<std::string> timeseries;  // model
@@ -300,6 +310,8 @@ Arguments parseArguments(int argc, char** argv) {
       if (equals == std::string::npos || equals == 0)
         badUsage("--param expects NAME=VALUE, got '" + pair + "'", usage);
       a.parameters[pair.substr(0, equals)] = pair.substr(equals + 1);
+    } else if ((takes_scenario || a.command == "sweep" || a.command == "list") && arg == "--plugin") {
+      a.plugins.push_back(value());
     } else if (takes_scenario && arg == "--seed") {
       const std::string text = value();
       const auto seed = parseInteger(text);
@@ -607,8 +619,9 @@ int sweep(const Arguments& a) {
                                                                   : "results/" + definition->name;
   if (a.emit_jobs || a.emit_slurm) {
     const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-    auto emitted = a.emit_jobs ? experiment::emitJobs(*definition, options.out, *a.emit_jobs, self)
-                               : experiment::emitSlurm(*definition, options.out, *a.emit_slurm, self);
+    auto emitted = a.emit_jobs
+                       ? experiment::emitJobs(*definition, options.out, *a.emit_jobs, self, a.plugins)
+                       : experiment::emitSlurm(*definition, options.out, *a.emit_slurm, self, a.plugins);
     if (!emitted) {
       std::cerr << formatAll(emitted.errors());
       return kBadInput;
@@ -750,13 +763,19 @@ int validate(const Arguments& a) {
   return kOk;
 }
 
+// Each type of `registry` from `origin` (empty: swarmsim's own), under
+// `heading`, `indent` further in.
 template <class R>
-void listTypes(const char* heading, const R& registry) {
-  std::cout << heading << ":\n";
+void listTypes(const std::string& heading, const R& registry, const std::string& origin = {},
+               const std::string& indent = {}) {
+  bool any = false;
   for (const auto& type : registry.types()) {
-    std::cout << "  " << type.name << ": " << type.description << "\n";
+    if (type.origin != origin) continue;
+    if (!any) std::cout << indent << heading << ":\n";
+    any = true;
+    std::cout << indent << "  " << type.name << ": " << type.description << "\n";
     for (const auto& p : type.params)
-      std::cout << "      " << p.name << " (" << p.type << ", " << p.range_text
+      std::cout << indent << "      " << p.name << " (" << p.type << ", " << p.range_text
                 << ", default " << (p.default_text.empty() ? "none" : p.default_text)
                 << "): " << p.description << "\n";
   }
@@ -765,7 +784,7 @@ void listTypes(const char* heading, const R& registry) {
 int list() {
   std::cout << "robot models:\n";
   auto dirs = scenario::modelPathFromEnvironment();
-  dirs.push_back(SWARMSIM_MODEL_DIR);
+  dirs.push_back((dataDirectory() / "models" / "urdf").string());
   for (const auto& dir : dirs) {
     std::error_code error;
     std::vector<std::string> names;
@@ -777,8 +796,30 @@ int list() {
   const auto devices = robots::builtinDevices();
   listTypes("sensors", devices.sensors);
   listTypes("actuators", devices.actuators);
-  listTypes("controllers", behaviours::builtinControllers());
+  const plugins::Catalogue& catalogue = plugins::processCatalogue();
+  listTypes("controllers", catalogue.controllers());
+  listTypes("observers", catalogue.observers());
+  for (const plugins::LoadedPlugin& plugin : catalogue.plugins()) {
+    std::cout << "plugin " << plugins::describe(plugin) << ":\n";
+    if (plugin.controllers.empty() && plugin.observers.empty()) std::cout << "  (registers nothing)\n";
+    listTypes("controllers", catalogue.controllers(), plugin.path, "  ");
+    listTypes("observers", catalogue.observers(), plugin.path, "  ");
+  }
   return kOk;
+}
+
+// SWARMSIM_PLUGIN_PATH's plugins, then the command line's; false (errors
+// printed) when one cannot be loaded.
+bool loadPlugins(const Arguments& a) {
+  plugins::Catalogue& catalogue = plugins::processCatalogue();
+  Diagnostics errors;
+  if (auto loaded = catalogue.loadFromEnvironment(); !loaded) errors = loaded.errors();
+  for (const auto& path : a.plugins)
+    if (auto loaded = catalogue.load(path, {"command line", 0, 0, "--plugin"}); !loaded)
+      errors.insert(errors.end(), loaded.errors().begin(), loaded.errors().end());
+  if (errors.empty()) return true;
+  std::cerr << formatAll(errors);
+  return false;
 }
 
 }  // namespace
@@ -793,6 +834,7 @@ int main(int argc, char** argv) {
     std::cout << usageOf(a.command);
     return kOk;
   }
+  if (a.command != "render" && a.command != "report" && !loadPlugins(a)) return kBadInput;
   if (a.command == "run") return run(a);
   if (a.command == "render") return render(a);
   if (a.command == "sweep") return sweep(a);

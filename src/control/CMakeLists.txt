@@ -1,4 +1,6 @@
-# The public controller API: readings, commands, parameters, registry.
-# Depends on nothing but the standard library.
+# The public controller API: readings, commands, parameters, registries,
+# observers and the plugin entry point. Depends on nothing but the standard
+# library; installed for plugins (position-independent, as they link it).
 add_library(swarmsim_control params.cpp)
-target_include_directories(swarmsim_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(swarmsim_control PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+set_target_properties(swarmsim_control PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -118,5 +118,8 @@ class Registry {
 class Controller;
 struct ControllerContext;
 using ControllerRegistry = Registry<Controller, const ControllerContext&>;
+class Observer;
+struct ObserverContext;
+using ObserverRegistry = Registry<Observer, const ObserverContext&>;
 
 }  // namespace swarmsim

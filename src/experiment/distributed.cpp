@@ -28,13 +28,14 @@ std::string absolute(const std::string& path) {
 
 
 Result<std::string> jobLines(const SweepDefinition& sweep, const std::string& sweep_folder,
-                             const std::string& swarmsim, long& count) {
+                             const std::string& swarmsim, const std::vector<std::string>& plugins,
+                             long& count) {
   if (auto claimed = claimSweepFolder(sweep, sweep_folder, false); !claimed) return claimed.errors();
   std::string lines;
   count = 0;
   for (const auto& run : sweep.runs()) {
     if (readRun(run, runFolder(sweep_folder, run)).status == RunRecord::Status::done) continue;
-    lines += runCommand(swarmsim, sweep, run, sweep_folder) + "\n";
+    lines += runCommand(swarmsim, sweep, run, sweep_folder, plugins) + "\n";
     ++count;
   }
   return lines;
@@ -43,8 +44,9 @@ Result<std::string> jobLines(const SweepDefinition& sweep, const std::string& sw
 }  // namespace
 
 std::string runCommand(const std::string& swarmsim, const SweepDefinition& sweep, const RunSpec& run,
-                       const std::string& sweep_folder) {
+                       const std::string& sweep_folder, const std::vector<std::string>& plugins) {
   std::string command = shellQuoted(absolute(swarmsim)) + " run " + shellQuoted(run.scenario->file);
+  for (const auto& plugin : plugins) command += " --plugin " + shellQuoted(absolute(plugin));
   for (const auto& [name, value] : run.parameters) command += " --param " + shellQuoted(name + "=" + value);
   command += " --seed " + std::to_string(run.seed) + " --out " +
              shellQuoted(absolute(runFolder(sweep_folder, run))) + " --no-video --quiet";
@@ -54,18 +56,20 @@ std::string runCommand(const std::string& swarmsim, const SweepDefinition& sweep
 }
 
 Result<long> emitJobs(const SweepDefinition& sweep, const std::string& sweep_folder,
-                      const std::string& file, const std::string& swarmsim) {
+                      const std::string& file, const std::string& swarmsim,
+                      const std::vector<std::string>& plugins) {
   long count = 0;
-  auto lines = jobLines(sweep, sweep_folder, swarmsim, count);
+  auto lines = jobLines(sweep, sweep_folder, swarmsim, plugins, count);
   if (!lines) return lines.errors();
   if (auto written = simulation::writeAtomically(file, lines.value()); !written) return written.errors();
   return count;
 }
 
 Result<long> emitSlurm(const SweepDefinition& sweep, const std::string& sweep_folder,
-                       const std::string& dir, const std::string& swarmsim) {
+                       const std::string& dir, const std::string& swarmsim,
+                       const std::vector<std::string>& plugins) {
   long count = 0;
-  auto lines = jobLines(sweep, sweep_folder, swarmsim, count);
+  auto lines = jobLines(sweep, sweep_folder, swarmsim, plugins, count);
   if (!lines) return lines.errors();
   std::error_code error;
   fs::create_directories(fs::path(dir) / "logs", error);

@@ -108,7 +108,8 @@ const std::vector<std::string>& divisionOfLabourMetrics() {
 }
 
 bool isScenarioMetric(std::string_view name) {
-  return name.starts_with("task_") || name.starts_with("objects_stored") || name == "first_store_time" ||
+  return name.find('.') != std::string_view::npos  // an observer's
+         || name.starts_with("task_") || name.starts_with("objects_stored") || name == "first_store_time" ||
          name.starts_with("energy_") || name == "physics_faults";
 }
 

@@ -9,7 +9,7 @@
 
 #include "common/diagnostic.h"
 #include "common/result.h"
-#include "control/registry.h"
+#include "plugins/catalogue.h"
 
 namespace swarmsim::experiment {
 
@@ -60,12 +60,12 @@ std::uint64_t runSeed(std::uint64_t base, const std::string& scenario,
 
 // Strict like scenarios; also loads each scenario to check that every grid
 // parameter is declared and every value is accepted.
-// `controllers`: where scenario controllers are looked up (nullptr = the
-// built-in ones).
+// `catalogue`: where scenarios load their plugins and look up names
+// (nullptr = plugins::processCatalogue()).
 Result<SweepDefinition> loadSweep(const std::string& file,
-                                  const ControllerRegistry* controllers = nullptr);
+                                  plugins::Catalogue* catalogue = nullptr);
 // The same from text; `file` names it in errors and anchors its scenario paths.
 Result<SweepDefinition> loadSweepText(std::string text, const std::string& file,
-                                      const ControllerRegistry* controllers = nullptr);
+                                      plugins::Catalogue* catalogue = nullptr);
 
 }  // namespace swarmsim::experiment

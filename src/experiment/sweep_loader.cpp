@@ -68,7 +68,7 @@ void checkParameter(Reader& r, const Field& key, const std::string& name,
                     const std::vector<std::pair<std::string, Field>>& values,
                     const std::vector<SweepScenario>& scenarios,
                     const std::map<std::string, scenario::ScenarioDefinition>& defaults,
-                    const ControllerRegistry* controllers) {
+                    plugins::Catalogue* catalogue) {
   for (const auto& s : scenarios) {
     const auto& declared = defaults.at(s.file).parameters;
     if (!declared.contains(name)) {
@@ -81,7 +81,7 @@ void checkParameter(Reader& r, const Field& key, const std::string& name,
       scenario::LoadOptions options;
       options.parameters = {{name, value}};
       options.model_path = scenario::modelPathFromEnvironment();
-      options.controllers = controllers;
+      options.catalogue = catalogue;
       auto loaded = scenario::loadScenario(s.file, options);
       if (!loaded) {
         r.error(where, name + "=" + value + " is refused by " + s.file + ": " +
@@ -94,16 +94,16 @@ void checkParameter(Reader& r, const Field& key, const std::string& name,
 
 }  // namespace
 
-Result<SweepDefinition> loadSweep(const std::string& file, const ControllerRegistry* controllers) {
+Result<SweepDefinition> loadSweep(const std::string& file, plugins::Catalogue* catalogue) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return fileError(file, "cannot read the sweep file");
   std::stringstream text;
   text << in.rdbuf();
-  return loadSweepText(text.str(), file, controllers);
+  return loadSweepText(text.str(), file, catalogue);
 }
 
 Result<SweepDefinition> loadSweepText(std::string text, const std::string& file,
-                                      const ControllerRegistry* controllers) {
+                                      plugins::Catalogue* catalogue) {
   SweepDefinition sweep;
   sweep.text = std::move(text);
   std::error_code ignored;
@@ -136,7 +136,7 @@ Result<SweepDefinition> loadSweepText(std::string text, const std::string& file,
         const auto absolute = (fs::path(sweep.file).parent_path() / path).lexically_normal().string();
         scenario::LoadOptions options;
         options.model_path = scenario::modelPathFromEnvironment();
-        options.controllers = controllers;
+        options.catalogue = catalogue;
         auto loaded = scenario::loadScenario(absolute, options);
         if (!loaded) {
           r.error(item, "scenario " + absolute + " does not load: " + loaded.errors().front().format());
@@ -160,7 +160,7 @@ Result<SweepDefinition> loadSweepText(std::string text, const std::string& file,
         if (!v) continue;
         sweep.parameters[key.node.Scalar()] = *v;
         checkParameter(r, key, key.node.Scalar(), {{*v, value}}, sweep.scenarios, defaults,
-                       controllers);
+                       catalogue);
       }
     if (r.map(doc["grid"])) {
       if (doc["grid"].entries().empty()) r.error(doc["grid"], "the grid is empty");
@@ -174,7 +174,7 @@ Result<SweepDefinition> loadSweepText(std::string text, const std::string& file,
         std::vector<std::pair<std::string, Field>> checks;
         for (std::size_t i = 0; i < axis.values.size(); ++i) checks.emplace_back(axis.values[i], places[i]);
         if (!axis.values.empty())
-          checkParameter(r, key, axis.parameter, checks, sweep.scenarios, defaults, controllers);
+          checkParameter(r, key, axis.parameter, checks, sweep.scenarios, defaults, catalogue);
         sweep.grid.push_back(std::move(axis));
       }
     }

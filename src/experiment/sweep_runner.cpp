@@ -102,7 +102,7 @@ struct Child {
 
 // In the child: never returns.
 [[noreturn]] void childMain(const RunSpec& run, const std::string& folder,
-                            const ControllerRegistry* controllers,
+                            plugins::Catalogue* catalogue,
                             const simulation::ResourceLimits& limits, pid_t sweep) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // an orphan must not race a resumed sweep
   if (getppid() != sweep) std::_Exit(4);  // the sweep died before prctl took effect
@@ -119,7 +119,7 @@ struct Child {
   }
   int code = 0;
   try {
-    const auto done = runOne(run, folder, controllers, limits);
+    const auto done = runOne(run, folder, catalogue, limits);
     if (!done) {
       std::cerr << formatAll(done.errors());
       code = 1;
@@ -135,9 +135,9 @@ struct Child {
 }  // namespace
 
 Result<bool> runOne(const RunSpec& run, const std::string& folder,
-                    const ControllerRegistry* controllers, const simulation::ResourceLimits& limits) {
+                    plugins::Catalogue* catalogue, const simulation::ResourceLimits& limits) {
   scenario::LoadOptions options;
-  options.controllers = controllers;
+  options.catalogue = catalogue;
   options.parameters = run.parameters;
   options.seed = run.seed;
   options.model_path = scenario::modelPathFromEnvironment();
@@ -200,7 +200,7 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
       const pid_t sweep_pid = getpid();
       const pid_t pid = fork();
       if (pid == 0)
-        childMain(runs[i], folder, options.controllers, {sweep.time_limit, sweep.memory_limit}, sweep_pid);
+        childMain(runs[i], folder, options.catalogue, {sweep.time_limit, sweep.memory_limit}, sweep_pid);
       if (pid < 0) return fileError(options.out, std::string("cannot start a run: ") + std::strerror(errno));
       children.push_back({pid, i, Clock::now()});
     }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/result.h"
-#include "control/registry.h"
+#include "plugins/catalogue.h"
 #include "experiment/run_index.h"
 #include "experiment/sweep.h"
 #include "simulation/run.h"
@@ -26,8 +26,9 @@ struct SweepOptions {
   int jobs = 0;        // parallel runs; 0 = one per core
   bool extend = false;  // accept a sweep file that differs from the folder's
   bool retry_failed = false;
-  // Where the runs' controllers come from; nullptr = every built-in one.
-  const ControllerRegistry* controllers = nullptr;
+  // Where the runs' plugins are loaded and their controllers and observers
+  // looked up; nullptr = plugins::processCatalogue().
+  plugins::Catalogue* catalogue = nullptr;
   std::function<void(const SweepProgress&)> progress;  // a few times a second
 };
 
@@ -48,7 +49,7 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
 // One run in this process, into `folder` (created; emptied first). What a
 // sweep's child process does, and what `swarmsim run` does for an emitted job.
 Result<bool> runOne(const RunSpec& run, const std::string& folder,
-                    const ControllerRegistry* controllers = nullptr,
+                    plugins::Catalogue* catalogue = nullptr,
                     const simulation::ResourceLimits& limits = {});
 
 }  // namespace swarmsim::experiment

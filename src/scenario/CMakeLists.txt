@@ -3,8 +3,6 @@ file(GLOB sources CONFIGURE_DEPENDS *.cpp)
 add_library(swarmsim_scenario ${sources})
 target_include_directories(swarmsim_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swarmsim_scenario
-  PUBLIC swarmsim_world swarmsim_common swarmsim_control swarmsim_tasks
+  PUBLIC swarmsim_world swarmsim_common swarmsim_control swarmsim_tasks swarmsim_plugins
   PRIVATE swarmsim_robots swarmsim_behaviours PkgConfig::YAMLCPP PkgConfig::LIBPNG)
-target_compile_definitions(swarmsim_scenario PRIVATE
-  SWARMSIM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/urdf")
 swarmsim_precompile(swarmsim_scenario <Eigen/Geometry> <yaml-cpp/yaml.h>)

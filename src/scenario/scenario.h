@@ -150,6 +150,21 @@ enum class OnPhysicsFault {
   disable,  // the robot leaves the world, and the run goes on
 };
 
+// A plugin library the scenario loads (its `plugins` list).
+struct PluginUse {
+  std::string path;  // absolute
+  SourceLocation where;
+};
+
+// An observer of the run (its `observers` list, docs/scenario.md).
+struct ObserverDefinition {
+  std::string type;  // a registered observer type
+  std::string name;  // what its columns and metrics are prefixed with; the type by default
+  std::vector<ParamEntry> params;
+  std::vector<SourceLocation> params_where;  // one per entry
+  SourceLocation where;  // of the `type` key
+};
+
 struct ScenarioDefinition {
   std::string name;
   std::string description;
@@ -164,6 +179,8 @@ struct ScenarioDefinition {
   world::WorldDefinition world;
   std::vector<RobotGroupDefinition> groups;
   std::vector<EventDefinition> events;  // in the order they fire
+  std::vector<PluginUse> plugins;
+  std::vector<ObserverDefinition> observers;
   tasks::TaskGraph tasks;  // empty when the scenario declares none
   OutputsDefinition outputs;
   std::vector<CameraDefinition> cameras;  // named in the file; built-in ones are not listed

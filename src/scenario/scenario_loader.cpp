@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "behaviours/builtin_controllers.h"
 #include "common/fnv1a.h"
+#include "common/install_paths.h"
 #include "scenario/cameras.h"
 #include "scenario/ceiling_reader.h"
 #include "scenario/parameters.h"
@@ -151,7 +151,7 @@ std::vector<fs::path> modelCandidates(const std::string& model, const GroupConte
   if (fs::path(model).extension() == ".urdf") return {context.scenario_dir / model};
   std::vector<fs::path> out;
   for (const auto& dir : context.model_path) out.push_back(fs::path(dir) / (model + ".urdf"));
-  out.push_back(fs::path(SWARMSIM_MODEL_DIR) / (model + ".urdf"));
+  out.push_back(dataDirectory() / "models" / "urdf" / (model + ".urdf"));
   return out;
 }
 
@@ -642,6 +642,65 @@ void checkTierForWheelTorque(Reader& r, const Field& doc, const ScenarioDefiniti
       r.error(item["wheel_torque"], "wheel_torque needs tier: physics (the abstract tier has no bodies)");
 }
 
+// Plugin libraries, relative to the scenario's folder, loaded into the
+// catalogue before any controller or observer name is looked up.
+void readPlugins(Reader& r, const Field& f, const fs::path& scenario_dir,
+                 plugins::Catalogue& catalogue, std::vector<PluginUse>& out) {
+  if (!r.list(f)) return;
+  for (const auto& item : f.items()) {
+    std::string path;
+    if (!r.read(item, path)) continue;
+    if (path.empty()) {
+      r.error(item, "expected the path of a plugin library (a .so file)");
+      continue;
+    }
+    const std::string absolute = absolutePath(scenario_dir / path).string();
+    const auto loaded = catalogue.load(absolute, r.where(item));
+    for (const auto& e : loaded.errors()) r.report(e);
+    if (loaded) out.push_back({(*loaded)->path, r.where(item)});
+  }
+}
+
+void readObservers(Reader& r, const Field& f, const ObserverRegistry& registry,
+                   std::vector<ObserverDefinition>& out) {
+  if (!r.list(f)) return;
+  TakenNames taken;
+  for (const auto& item : f.items()) {
+    if (!r.map(item, {"type", "name", "params"}, {"type"})) continue;
+    ObserverDefinition observer;
+    if (!r.read(item["type"], observer.type)) continue;
+    observer.where = r.where(item["type"]);
+    const auto* type = registry.find(observer.type);
+    if (!type) {
+      const auto names = registry.names();
+      r.error(item["type"], "unknown observer '" + observer.type + "'; valid: " +
+                                (names.empty() ? "(none: observers come from plugins)" : joinNames(names, ", ")));
+      continue;
+    }
+    if (item["name"].present()) {
+      readName(r, item["name"], observer.name, taken);
+      if (!observer.name.empty() && observer.name.find_first_of(".,\"\n") != std::string::npos)
+        r.error(item["name"], "an observer's name prefixes its metrics and columns: no '.', ',', "
+                              "quote or line break");
+    } else {
+      observer.name = observer.type;
+      if (const auto [first, fresh] = taken.emplace(observer.name, item.path); !fresh)
+        r.error(item, "its default name '" + observer.name + "' is already taken by " + first->second +
+                          "; give it a name");
+    }
+    if (r.map(item["params"]))
+      for (const auto& [key, value] : item["params"].entries()) {
+        const auto text = r.scalar(value, "a number, string or boolean");
+        if (!key.node.IsScalar() || !text) continue;
+        observer.params.push_back({key.node.Scalar(), *text});
+        observer.params_where.push_back(r.where(key));
+      }
+    for (const auto& e : type->check(observer.params))
+      r.report({observer.params_where[e.entry], e.message});
+    out.push_back(std::move(observer));
+  }
+}
+
 void readScenario(Reader& r, const Field& doc, const LoadOptions& options, ScenarioDefinition& s) {
   r.read(doc["name"], s.name);
   r.read(doc["description"], s.description);
@@ -657,9 +716,10 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
   readArena(r, doc["arena"], s.world.arena);
   readZones(r, doc["zones"], s.world.arena.outline, s.world.zones);
   readLights(r, doc["lights"], s.world.lights);
-  const GroupContext context{
-      s.world.arena.outline, fs::path(s.file).parent_path(), options.model_path,
-      options.controllers ? *options.controllers : behaviours::builtinControllers()};
+  plugins::Catalogue& catalogue = options.catalogue ? *options.catalogue : plugins::processCatalogue();
+  readPlugins(r, doc["plugins"], fs::path(s.file).parent_path(), catalogue, s.plugins);
+  const GroupContext context{s.world.arena.outline, fs::path(s.file).parent_path(),
+                             options.model_path, catalogue.controllers()};
   readTerrain(r, doc["terrain"], s.world.arena.outline, context.scenario_dir, s.world.terrain);
   readCeiling(r, doc["ceiling"], s.world.arena, s.world.terrain, s.world.ceiling);
   TakenNames obstacle_names;  // shelves' and their parts' too
@@ -684,6 +744,9 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
         r.report({event.where, std::string("a '") +
                                    (event.action == EventDefinition::Action::push ? "push" : "fault") +
                                    "' event needs tier: physics (the abstract tier has no bodies)"});
+  readObservers(r, doc["observers"], catalogue.observers(), s.observers);
+  if (s.tier == Tier::abstract && !s.observers.empty())
+    r.error(doc["observers"], "observers need tier: physics (the abstract tier has no bodies to observe)");
   readCameras(r, doc["cameras"], s.world.arena.outline, s.robotCount(), s.cameras);
   readOverlay(r, doc["overlay"], s.overlay);
   readOutputs(r, doc["outputs"], s);
@@ -693,6 +756,12 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
 // so that loading it again gives the same definition.
 std::string resolvedYaml(YAML::Node document, const ScenarioDefinition& s) {
   for (const auto& [name, value] : s.parameters) document["parameters"][name] = value;
+  // Absolute, so that the file runs again from the run's folder.
+  if (!s.plugins.empty()) {
+    YAML::Node plugins(YAML::NodeType::Sequence);
+    for (const auto& plugin : s.plugins) plugins.push_back(plugin.path);
+    document["plugins"] = plugins;
+  }
   document["seed"] = std::to_string(s.seed);
   YAML::Emitter out;
   out << document;
@@ -716,8 +785,8 @@ Result<ScenarioDefinition> load(const std::string& text, const std::string& file
   if (r.failed()) return r.diagnostics();
   r.map(doc,
         {"name", "description", "parameters", "seed", "control_steps", "sensor_noise", "physics",
-         "prey", "tier", "arena", "zones", "lights", "terrain", "shelves", "obstacles", "ceiling", "tasks",
-         "robots", "events", "cameras", "overlay", "outputs"},
+         "prey", "tier", "plugins", "arena", "zones", "lights", "terrain", "shelves", "obstacles",
+         "ceiling", "tasks", "robots", "events", "observers", "cameras", "overlay", "outputs"},
         {"name", "arena", "robots"});
   readScenario(r, doc, options, s);
   if (r.failed()) return r.diagnostics();

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/result.h"
-#include "control/registry.h"
+#include "plugins/catalogue.h"
 #include "scenario/scenario.h"
 
 namespace swarmsim::scenario {
@@ -16,8 +16,9 @@ struct LoadOptions {
   std::optional<std::uint64_t> seed;              // --seed
   // Directories searched for a `model: NAME` that is not a path.
   std::vector<std::string> model_path;
-  // Where controller names are looked up; nullptr = every built-in one.
-  const ControllerRegistry* controllers = nullptr;
+  // Where the scenario's plugins are loaded and its controller and
+  // observer names looked up; nullptr = plugins::processCatalogue().
+  plugins::Catalogue* catalogue = nullptr;
 };
 
 // The directories in SWARMSIM_MODEL_PATH (colon-separated), in order.

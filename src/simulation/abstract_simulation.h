@@ -30,8 +30,11 @@ class AbstractSimulation final : public SwarmRun {
   const PreparedScenario& scenario() const override { return *scenario_; }
   long workingRobots() const override { return working_; }
   const std::optional<Diagnostic>& failure() const override { return failure_; }
+  // Observers need bodies: a scenario with any is refused at this tier.
+  const std::optional<EarlyEnd>& endedEarly() const override { return never_; }
 
  private:
+  static inline const std::optional<EarlyEnd> never_;
   enum class State { fetching, bringing, offering, seeking, delivering, returning };
   struct Agent {
     std::size_t group;

@@ -82,10 +82,15 @@ void Metrics::endStep(long step, bool finished) {
       if (o.stored)
         ++stored[static_cast<std::size_t>(
             std::find(object_types_.begin(), object_types_.end(), o.type) - object_types_.begin())];
-    rows_.push_back({step, std::move(stored), current_, finished_, carrying_, delivered_});
+    rows_.push_back({step, std::move(stored), current_, finished_, carrying_, delivered_, observed_});
   }
   std::fill(current_.begin(), current_.end(), 0);
   carrying_ = 0;
+}
+
+void Metrics::observeColumns(std::vector<std::string> names) {
+  observed_.assign(names.size(), 0);
+  observed_columns_ = std::move(names);
 }
 
 void Metrics::populationChanged(double time) {

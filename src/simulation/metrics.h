@@ -4,6 +4,7 @@
 // definition.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,13 @@ struct TimeseriesRow {
   std::vector<long> finished_per_subtask;  // units finished so far, likewise
   long carrying = 0;
   long delivered = 0;
+  std::vector<double> observed;  // the observers' columns (Metrics::observedColumns())
+};
+
+// What an observer measured over the run: a metrics.json entry.
+struct ObservedMetric {
+  std::string name;  // "OBSERVER.metric"
+  double value = 0;
 };
 
 // Obstacle perceptions binned over the arena's bounding box.
@@ -71,6 +79,15 @@ class Metrics {
   void energySpent(double joules) { energy_ = joules; }
   std::optional<double> energy() const { return energy_; }
   void endStep(long step, bool finished);
+  // The observers' timeseries columns ("OBSERVER.column"), declared before
+  // the first step; observedRow() is where they write this step's values,
+  // kept in each timeseries row.
+  void observeColumns(std::vector<std::string> names);
+  std::span<double> observedRow() { return observed_; }
+  const std::vector<std::string>& observedColumns() const { return observed_columns_; }
+  // What the observers measured, told at the end of the run.
+  void observed(std::vector<ObservedMetric> metrics) { observed_metrics_ = std::move(metrics); }
+  const std::vector<ObservedMetric>& observedMetrics() const { return observed_metrics_; }
   // Robots left, broke down or joined at `time` (s): convergence is measured
   // again from there.
   void populationChanged(double time);
@@ -122,6 +139,9 @@ class Metrics {
   InterferenceMap map_;
   RobotLedger ledger_;
   std::vector<PhysicsFault> faults_;
+  std::vector<std::string> observed_columns_;
+  std::vector<double> observed_;
+  std::vector<ObservedMetric> observed_metrics_;
 };
 
 }  // namespace swarmsim::simulation

@@ -351,6 +351,22 @@ std::string metricsJson(const SwarmRun& run) {
     out << "],\n";
   }
   if (definition.outputs.division_of_labour) out << divisionOfLabourJson(run);
+  if (const auto& plugins = run.scenario().plugins; !plugins.empty()) {
+    out << "  \"plugins\": [";
+    for (std::size_t k = 0; k < plugins.size(); ++k)
+      out << (k ? "," : "") << "\n    {\"path\": " << jsonQuoted(plugins[k].path) << ", \"hash\": \""
+          << hexHash(plugins[k].hash) << "\", \"built_against\": " << jsonQuoted(plugins[k].built_against)
+          << "}";
+    out << "\n  ],\n";
+  }
+  if (const auto& early = run.endedEarly())
+    out << "  \"ended_early\": {\"observer\": " << jsonQuoted(early->observer)
+        << ", \"reason\": " << jsonQuoted(early->reason) << ", \"time\": "
+        << jsonNumber(static_cast<double>(early->step) * run.scenario().definition.world.physics.control_step)
+        << "},\n";
+  for (const ObservedMetric& metric : m.observedMetrics())
+    out << "  " << jsonQuoted(metric.name) << ": "
+        << (std::isfinite(metric.value) ? jsonNumber(metric.value) : std::string("null")) << ",\n";
   out << "  \"energy_used\": " << numberOrNull(m.energy()) << ",\n";
   out << "  \"physics_faults\": " << m.physicsFaults().size() << ",\n";
   out << taskGraphJson(run);
@@ -399,6 +415,7 @@ std::string timeseriesCsv(const SwarmRun& run) {
     out << ",ratio_error_" << graph.tasks[c.task].name;
   }
   for (const std::string& type : m.objectTypes()) out << ',' << csvText(storedKey("stored", type));
+  for (const std::string& column : m.observedColumns()) out << ',' << csvText(column);
   out << '\n';
   const auto& rows = m.timeseries();
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -419,6 +436,7 @@ std::string timeseriesCsv(const SwarmRun& run) {
       out << ',' << numberOrEmpty(reading.error);
     }
     for (long stored : row.stored_per_type) out << ',' << stored;
+    for (double value : row.observed) out << ',' << (std::isfinite(value) ? jsonNumber(value) : "");
     out << '\n';
   }
   return out.str();

@@ -176,8 +176,16 @@ void reportFaultMisfits(const PreparedScenario& p, Diagnostics& errors) {
 }  // namespace
 
 Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefinition definition,
-                                                        const ControllerRegistry& controllers) {
+                                                        const plugins::Catalogue& catalogue) {
+  const ControllerRegistry& controllers = catalogue.controllers();
   auto prepared = std::make_shared<PreparedScenario>();
+  const auto uses = [&](const std::string& origin) {
+    const plugins::LoadedPlugin* plugin = catalogue.plugin(origin);
+    if (!plugin) return;
+    const auto& used = prepared->plugins;
+    if (std::none_of(used.begin(), used.end(), [&](const auto& p) { return p.path == plugin->path; }))
+      prepared->plugins.push_back(*plugin);
+  };
   prepared->definition = std::move(definition);
   Diagnostics errors;
   std::map<std::string, std::shared_ptr<const RobotHardware>> by_file;
@@ -225,6 +233,17 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
                   errors);
     if (errors.size() > before) continue;
     prepared->groups.push_back({&group, hardware, controller, body});
+    uses(controller->origin);
+  }
+  for (const auto& observer : prepared->definition.observers) {
+    const auto* type = catalogue.observers().find(observer.type);
+    if (!type) {
+      errors.push_back({observer.where, "unknown observer '" + observer.type + "'; valid: " +
+                                            joinNames(catalogue.observers().names(), ", ")});
+      continue;
+    }
+    prepared->observers.push_back({&observer, type});
+    uses(type->origin);
   }
   if (auto problem = mapProblem(prepared->definition)) errors.push_back(*problem);
   if (errors.empty()) reportFaultMisfits(*prepared, errors);  // groups line up with the definition's

@@ -5,10 +5,11 @@
 #include <memory>
 #include <vector>
 
-#include "behaviours/builtin_controllers.h"
 #include "common/result.h"
 #include "control/controller.h"
+#include "control/observer.h"
 #include "control/registry.h"
+#include "plugins/catalogue.h"
 #include "robots/device.h"
 #include "robots/robot_model.h"
 #include "scenario/scenario.h"
@@ -31,6 +32,11 @@ struct PreparedGroup {
   world::BodySpec body;  // the model's body at the group's level of detail
 };
 
+struct PreparedObserver {
+  const scenario::ObserverDefinition* definition;
+  const ObserverRegistry::Type* type;
+};
+
 struct PreparedScenario {
   PreparedScenario() = default;
   PreparedScenario(const PreparedScenario&) = delete;  // groups point into definition
@@ -38,12 +44,17 @@ struct PreparedScenario {
 
   scenario::ScenarioDefinition definition;
   std::vector<PreparedGroup> groups;
+  std::vector<PreparedObserver> observers;
+  // The plugins whose controllers or observers the run uses, as they were
+  // when loaded (metrics.json records them), in the order first used.
+  std::vector<plugins::LoadedPlugin> plugins;
 };
 
-// Loads every group's model and resolves its controller in `controllers`;
-// errors point at the scenario keys that named them.
+// Loads every group's model and resolves its controller, and each observer,
+// in `catalogue` (the one the scenario was loaded with); errors point at the
+// scenario keys that named them.
 Result<std::shared_ptr<const PreparedScenario>> prepare(
     scenario::ScenarioDefinition definition,
-    const ControllerRegistry& controllers = behaviours::builtinControllers());
+    const plugins::Catalogue& catalogue = plugins::processCatalogue());
 
 }  // namespace swarmsim::simulation

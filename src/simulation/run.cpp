@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include "simulation/crash_guard.h"
 #include "simulation/outputs.h"
 
 namespace swarmsim::simulation {
@@ -122,6 +123,7 @@ Result<bool> runToEnd(SwarmRun& run, const RunOptions& options) {
                      formatAll({fileError(run.scenario().definition.file, text)}),
                      options.discard_on_failure);
   }
+  const CrashGuard crash_guard(options.discard_on_failure);
   auto result = stepToEnd(run, options);
   if (!result) discard(options.discard_on_failure);
   return result;

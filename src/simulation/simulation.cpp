@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "simulation/crash_guard.h"
 #include "simulation/prey_handling.h"
 #include "simulation/streams.h"
 #include "simulation/watchdog.h"
@@ -46,6 +47,43 @@ Result<std::unique_ptr<Simulation>> Simulation::create(
           !added)
         return added.errors();
   }
+  Simulation& s = *simulation;
+  std::vector<std::string> columns;
+  for (const PreparedObserver& observer : s.scenario_->observers) {
+    ObserverSlot& slot = s.observers_.emplace_back();
+    slot.prepared = &observer;
+    slot.label = "the observer '" + observer.definition->name + "' (" + observer.type->name +
+                 (observer.type->origin.empty() ? "" : " of plugin " + observer.type->origin) + ")";
+    const ObserverContext context{definition.world.physics.control_step, definition.control_steps,
+                                  definition.seed};
+    try {
+      slot.instance = observer.type->create(observer.definition->params, context);
+      slot.first_column = columns.size();
+      for (const auto& column : slot.instance->columns())
+        columns.push_back(observer.definition->name + "." + column);
+      slot.columns = columns.size() - slot.first_column;
+    } catch (const std::exception& e) {
+      return Diagnostic{observer.definition->where, slot.label + " could not be made: " + e.what()};
+    }
+  }
+  s.metrics_.observeColumns(std::move(columns));
+  if (!s.observers_.empty()) {
+    for (const auto& zone : definition.world.zones) {
+      auto& outline = s.zone_outlines_.emplace_back();
+      for (const auto& p : zone.area.points) outline.push_back({p.x(), p.y()});
+    }
+    for (std::size_t k = 0; k < definition.world.zones.size(); ++k) {
+      const auto& zone = definition.world.zones[k];
+      static constexpr std::array<std::string_view, 4> kRoles{"plain", "source", "exchange", "nest"};
+      s.zone_views_.push_back({zone.name, kRoles[static_cast<std::size_t>(zone.role)], zone.ground,
+                               s.zone_outlines_[k]});
+    }
+    for (std::size_t k = 0; k < s.objects_.size(); ++k)
+      s.object_views_.push_back({obstacles[s.objects_[k]].name, obstacles[s.objects_[k]].type});
+    s.observeObjects();
+    s.runObservers();  // step 0: the run as placed
+    if (s.failure_) return *s.failure_;
+  }
   return simulation;
 }
 
@@ -69,12 +107,18 @@ Result<bool> Simulation::addRobot(const PreparedGroup& group, const world::Polyg
       Robot{body, &group, Presence::working,
             RandomStream(streamSeed(scenario_->definition.seed, Stream::sensor_noise, index)),
             RandomStream(streamSeed(scenario_->definition.seed, Stream::controller, index)),
-            nullptr, {}, {}, {}, {}, {}});
+            nullptr, {}, {}, {}, {}, {}, {}});
   const auto group_index = static_cast<std::size_t>(&group - scenario_->groups.data());
   metrics_.addRobot(group_index, true);  // its id: robots_ and the ledger grow together
   const ControllerContext context{body, scenario_->definition.world.physics.control_step,
                                   &robot.controller_random};
-  robot.controller = group.controller->create(group_params_[group_index], context);
+  robot.label = "the controller '" + group.controller->name + "' of robot " +
+                std::to_string(index) + " (group '" + group.definition->name + "')";
+  try {
+    robot.controller = group.controller->create(group_params_[group_index], context);
+  } catch (const std::exception& e) {
+    return Diagnostic{group.definition->controller.where, robot.label + " could not be made: " + e.what()};
+  }
   signals_.emplace_back();
   return true;
 }
@@ -97,8 +141,13 @@ void Simulation::fire(const scenario::EventDefinition& event) {
   if (event.action == Action::set) {
     group_params_[event.group] = event.params;
     for (Robot& robot : robots_)
-      if (robot.group == &group && robot.presence != Presence::removed)
-        group.controller->reconfigure(*robot.controller, event.params);
+      if (robot.group == &group && robot.presence != Presence::removed) try {
+          const InUserCode in(robot.label.c_str(), steps_,
+                              scenario_->definition.world.physics.control_step);
+          group.controller->reconfigure(*robot.controller, event.params);
+        } catch (const std::exception& e) {
+          return fail(robot.label + " (given new parameters)", e.what());
+        }
     return;
   }
   // Robots pushed or broken still work: the population is the same.
@@ -183,11 +232,27 @@ void Simulation::sense() {
 }
 
 void Simulation::decide() {
+  const double dt = scenario_->definition.world.physics.control_step;
   for (Robot& robot : robots_) {
     if (robot.presence != Presence::working) continue;
-    robot.controller->step(view(robot.buffers), robot.commands);
-    robot.status = robot.controller->status();
+    try {
+      const InUserCode in(robot.label.c_str(), steps_, dt);
+      robot.controller->step(view(robot.buffers), robot.commands);
+      robot.status = robot.controller->status();
+    } catch (const std::exception& e) {
+      return fail(robot.label, e.what());
+    } catch (...) {
+      return fail(robot.label, "a non-standard exception");
+    }
   }
+}
+
+void Simulation::fail(const std::string& label, const char* what) {
+  char when[96];
+  std::snprintf(when, sizeof when, " at %.1f s simulated (control step %ld)",
+                scenario_->definition.world.physics.control_step * static_cast<double>(steps_), steps_ + 1);
+  failure_ = fileError(scenario_->definition.file, "run failed: " + label + " threw" + when + ": " + what +
+                                                       "; no results written");
 }
 
 void Simulation::act() {
@@ -240,6 +305,8 @@ void Simulation::observe() {
     metrics_.countRobotStep(static_cast<long>(id), steps_ - 1, status.subtask,
                             status.switching_over, grips ? sampleGrip(world_, robot.body) : GripSample{});
   }
+  if (!observers_.empty()) runObservers();
+  if (failure_) return;
   if (finished()) {  // the world keeps each robot's count: summed once, at the end
     double energy = 0;
     for (const Robot& robot : robots_) energy += world_.energyUsed(robot.body);
@@ -248,11 +315,84 @@ void Simulation::observe() {
   metrics_.endStep(steps_, finished());
 }
 
+void Simulation::updateView() {
+  if (robot_views_.size() < robots_.size()) robot_views_.resize(robots_.size());
+  for (std::size_t id = 0; id < robots_.size(); ++id) {
+    const Robot& robot = robots_[id];
+    RobotView& v = robot_views_[id];
+    if (v.model.empty()) {
+      const PreparedGroup& group = *robot.group;
+      v.id = static_cast<std::uint32_t>(id);
+      v.group = group.definition->name;
+      v.model = group.hardware->model->name;
+      v.controller = group.controller->name;
+    }
+    v.presence = robot.presence == Presence::working    ? RobotPresence::working
+                 : robot.presence == Presence::disabled ? RobotPresence::disabled
+                                                        : RobotPresence::removed;
+    if (robot.presence == Presence::removed) continue;  // keeps where it left
+    const world::Vec3 at = world_.position(robot.body);
+    v.x = at.x(), v.y = at.y(), v.z = at.z();
+    v.yaw = world_.pose(robot.body).yaw;
+    const robots::Signals& signals = signals_[robot.body];
+    v.leds = signals.leds;
+    v.subtask = robot.status.subtask;
+    v.carrying_prey = signals.carrying_prey;
+    v.prey_type = signals.prey_type;
+    v.held_object = -1;
+    if (const auto held = world_.heldObstacle(robot.body))
+      for (std::size_t k = 0; k < objects_.size(); ++k)
+        if (objects_[k] == *held) v.held_object = static_cast<std::int32_t>(k);
+    const auto gripped = robot.group->body.gripper.present ? world_.grippedBody(robot.body) : std::nullopt;
+    v.gripped_robot = gripped ? static_cast<std::int32_t>(*gripped) : -1;
+  }
+  const auto& tracks = metrics_.objects();
+  for (std::size_t k = 0; k < object_views_.size(); ++k) {
+    ObjectView& v = object_views_[k];
+    v.x = tracks[k].now.x(), v.y = tracks[k].now.y(), v.z = tracks[k].now.z();
+    v.stored = tracks[k].stored;
+  }
+}
+
+void Simulation::runObservers() {
+  updateView();
+  const double dt = scenario_->definition.world.physics.control_step;
+  const RunView view{steps_, world_.time(), robot_views_, object_views_, zone_views_,
+                     metrics_.preyDelivered()};
+  const std::span<double> row = metrics_.observedRow();
+  for (ObserverSlot& slot : observers_) {
+    try {
+      const InUserCode in(slot.label.c_str(), steps_, dt);
+      slot.instance->observe(view, row.subspan(slot.first_column, slot.columns));
+      if (!ended_early_)
+        if (auto reason = slot.instance->stopReason())
+          ended_early_ = EarlyEnd{slot.prepared->definition->name, std::move(*reason), steps_};
+    } catch (const std::exception& e) {
+      return fail(slot.label, e.what());
+    } catch (...) {
+      return fail(slot.label, "a non-standard exception");
+    }
+  }
+  if (!finished()) return;
+  std::vector<ObservedMetric> measured;
+  for (ObserverSlot& slot : observers_) {
+    try {
+      const InUserCode in(slot.label.c_str(), steps_, dt);
+      for (auto& m : slot.instance->metrics())
+        measured.push_back({slot.prepared->definition->name + "." + m.name, m.value});
+    } catch (const std::exception& e) {
+      return fail(slot.label + " (asked for its metrics)", e.what());
+    }
+  }
+  metrics_.observed(std::move(measured));
+}
+
 void Simulation::step() {
   fireEvents();
   if (failure_) return;
   sense();
   decide();
+  if (failure_) return;
   act();
   const PreyEvents prey = handlePrey(world_, signals_, scenario_->definition.handover_distance);
   metrics_.countPreyEvents(prey.delivered, prey.passed);

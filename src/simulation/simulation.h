@@ -17,6 +17,7 @@
 
 #include "common/result.h"
 #include "control/controller.h"
+#include "control/observer.h"
 #include "robots/device.h"
 #include "simulation/metrics.h"
 #include "simulation/prepared_scenario.h"
@@ -58,6 +59,15 @@ struct Robot {
   Commands commands;
   ControllerStatus status;
   RobotFaults faults;
+  std::string label;  // "the controller 'x' of robot 3 (group 'g')", for errors
+};
+
+// An observer of the run and where its columns go in the timeseries.
+struct ObserverSlot {
+  const PreparedObserver* prepared;
+  std::unique_ptr<Observer> instance;
+  std::size_t first_column = 0, columns = 0;
+  std::string label;  // "the observer 'clusters' (type ...)", for errors
 };
 
 class Simulation final : public SwarmRun {
@@ -72,6 +82,7 @@ class Simulation final : public SwarmRun {
   const PreparedScenario& scenario() const override { return *scenario_; }
   long workingRobots() const override;
   const std::optional<Diagnostic>& failure() const override { return failure_; }
+  const std::optional<EarlyEnd>& endedEarly() const override { return ended_early_; }
 
   const world::World& world() const { return world_; }
   // Indexed by robot id == BodyId, removed ones included.
@@ -99,6 +110,12 @@ class Simulation final : public SwarmRun {
   void breakPart(Robot& robot, const scenario::FaultDefinition& fault);
   void observe();
   void observeObjects();
+  // The observers' part of observe(): the run's view, each observer, an
+  // early end; at the end, their metrics.
+  void runObservers();
+  void updateView();
+  // A controller or observer that threw: the run fails, naming it.
+  void fail(const std::string& label, const char* what);
 
   std::shared_ptr<const PreparedScenario> scenario_;
   world::World world_;
@@ -111,6 +128,13 @@ class Simulation final : public SwarmRun {
   std::vector<std::size_t> objects_;  // the loose objects' indices in the world's obstacles
   long steps_ = 0;
   std::optional<Diagnostic> failure_;
+  std::vector<ObserverSlot> observers_;
+  // What observers see, rebuilt in place each step (only with observers).
+  std::vector<RobotView> robot_views_;
+  std::vector<ObjectView> object_views_;
+  std::vector<std::vector<Point2>> zone_outlines_;
+  std::vector<ZoneView> zone_views_;
+  std::optional<EarlyEnd> ended_early_;
 };
 
 }  // namespace swarmsim::simulation

@@ -25,9 +25,8 @@ Result<std::unique_ptr<SwarmRun>> buildRun(const std::string& file,
                                            const scenario::LoadOptions& options) {
   auto definition = scenario::loadScenario(file, options);
   if (!definition) return definition.errors();
-  auto prepared = options.controllers
-                      ? prepare(std::move(definition.value()), *options.controllers)
-                      : prepare(std::move(definition.value()));
+  auto prepared = prepare(std::move(definition.value()),
+                          options.catalogue ? *options.catalogue : plugins::processCatalogue());
   if (!prepared) return prepared.errors();
   return buildRun(prepared.value());
 }

@@ -14,6 +14,13 @@
 
 namespace swarmsim::simulation {
 
+// An observer ended the run before its last control step.
+struct EarlyEnd {
+  std::string observer;  // its name in the scenario
+  std::string reason;
+  long step = 0;  // control steps done
+};
+
 class SwarmRun {
  public:
   virtual ~SwarmRun() = default;
@@ -25,10 +32,13 @@ class SwarmRun {
   virtual long workingRobots() const = 0;
   // Why the run cannot go on (an event's robots did not fit), once it cannot.
   virtual const std::optional<Diagnostic>& failure() const = 0;
+  // Why an observer ended the run, once one has.
+  virtual const std::optional<EarlyEnd>& endedEarly() const = 0;
 
-  // At the end, or unable to go on.
+  // At the end, ended early, or unable to go on.
   bool finished() const {
-    return stepsDone() >= scenario().definition.control_steps || failure().has_value();
+    return stepsDone() >= scenario().definition.control_steps || failure().has_value() ||
+           endedEarly().has_value();
   }
   double time() const { return stepsDone() * scenario().definition.world.physics.control_step; }
 };
@@ -36,7 +46,7 @@ class SwarmRun {
 // The scenario's run at its tier.
 Result<std::unique_ptr<SwarmRun>> buildRun(std::shared_ptr<const PreparedScenario> scenario);
 // Loads, checks and prepares `file`, then builds its run: everything that
-// can fail because of the input. `controllers`: nullptr = the built-in ones.
+// can fail because of the input.
 Result<std::unique_ptr<SwarmRun>> buildRun(const std::string& file,
                                            const scenario::LoadOptions& options);
 

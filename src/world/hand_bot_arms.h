@@ -37,6 +37,10 @@ class HandBotArms {
   ArmsState state() const;
   const btRigidBody& nose() const { return *nose_; }
   const btRigidBody& hand(int k) const { return *hands_[k].body; }
+  // What hand k's claw holds; nullptr: nothing.
+  const btRigidBody* held(int k) const {
+    return hands_[k].hold ? &hands_[k].hold->getRigidBodyB() : nullptr;
+  }
 
  private:
   struct Hand {

@@ -1261,6 +1261,16 @@ ArmsState World::arms(BodyId id) const {
   return b.climbing && b.climbing->arms() ? b.climbing->arms()->state() : ArmsState{};
 }
 
+std::optional<std::size_t> World::heldObstacle(BodyId id) const {
+  const Body& b = impl_->bodies.at(id);
+  if (!b.climbing || !b.climbing->arms()) return std::nullopt;
+  for (int k = 0; k < 2; ++k)
+    if (const btRigidBody* held = b.climbing->arms()->held(k))
+      for (std::size_t index = 0; index < impl_->obstacles.size(); ++index)
+        if (impl_->obstacles[index].get() == held) return index;
+  return std::nullopt;
+}
+
 Vec3 World::handPosition(BodyId id, int k) const {
   const Body& b = impl_->bodies.at(id);
   if (!b.climbing || !b.climbing->arms()) return position(id);

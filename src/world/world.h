@@ -297,6 +297,9 @@ class World {
   // Climbing bodies with arms; others ignore it and read as no arms.
   void setArms(BodyId body, const ArmsCommand& command);
   ArmsState arms(BodyId body) const;
+  // The obstacle (an object, a shelf part) a claw of `body` holds, the left
+  // hand's first; nothing when neither holds one.
+  std::optional<std::size_t> heldObstacle(BodyId body) const;
   // Where hand `k` is ([0] left): its centre and orientation; the body's
   // pose for bodies without arms.
   Vec3 handPosition(BodyId body, int k) const;

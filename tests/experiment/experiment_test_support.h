@@ -80,7 +80,7 @@ class Crasher : public Controller {
 };
 
 // Every built-in controller and "crasher".
-inline const ControllerRegistry& testControllers() {
+inline plugins::Catalogue& testCatalogue() {
   static const ControllerRegistry registry = [] {
     ControllerRegistry r = behaviours::builtinControllers();
     r.add<Crasher, CrasherParams>(
@@ -88,12 +88,13 @@ inline const ControllerRegistry& testControllers() {
         ParamSchema<CrasherParams>().boolean("crash", &CrasherParams::crash, "abort at step 20"));
     return r;
   }();
-  return registry;
+  static plugins::Catalogue catalogue(registry);
+  return catalogue;
 }
 
 // Loads a sweep file of tests/data/experiment that must be valid.
 inline SweepDefinition loadValid(const std::string& name) {
-  auto sweep = loadSweep(dataFile(name), &testControllers());
+  auto sweep = loadSweep(dataFile(name), &testCatalogue());
   if (!sweep) {
     ADD_FAILURE() << formatAll(sweep.errors());
     return {};

@@ -13,7 +13,7 @@ namespace {
 
 using testing::dataFile;
 using testing::loadValid;
-using testing::testControllers;
+using testing::testCatalogue;
 
 // What a run is, whatever order the grid lists its axes in.
 using RunKey = std::tuple<std::string, std::map<std::string, std::string>, long>;
@@ -115,7 +115,7 @@ TEST(SweepSeeds, RunSeedMixesEveryPart) {
 ::testing::AssertionResult hasError(const std::string& file, int line, int column,
                                     const std::string& key_path,
                                     std::initializer_list<std::string> texts) {
-  const auto result = loadSweep(dataFile(file), &testControllers());
+  const auto result = loadSweep(dataFile(file), &testCatalogue());
   if (result) return ::testing::AssertionFailure() << file << " loaded";
   for (const auto& d : result.errors()) {
     if (d.where.file != dataFile(file) || d.where.line != line || d.where.column != column ||
@@ -202,7 +202,7 @@ TEST(SweepErrors, AMissingSweepFileIsAFileError) {
 }
 
 TEST(SweepErrors, AControllerOnlyTheGivenRegistryHasIsFoundThere) {
-  EXPECT_TRUE(loadSweep(dataFile("crash.yaml"), &testControllers()));
+  EXPECT_TRUE(loadSweep(dataFile("crash.yaml"), &testCatalogue()));
   EXPECT_FALSE(loadSweep(dataFile("crash.yaml")));  // "crasher" is not built in
 }
 

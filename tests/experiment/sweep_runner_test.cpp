@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 using testing::loadValid;
 using testing::slurp;
 using testing::TempFolder;
-using testing::testControllers;
+using testing::testCatalogue;
 
 // One CSV line into fields (quoted fields may hold commas and quotes).
 std::vector<std::string> csvFields(const std::string& line) {
@@ -60,7 +60,7 @@ SweepOptions optionsFor(const TempFolder& folder) {
   SweepOptions options;
   options.out = folder.str();
   options.jobs = 2;
-  options.controllers = &testControllers();
+  options.catalogue = &testCatalogue();
   return options;
 }
 
@@ -76,7 +76,7 @@ TEST(SweepRunner, RunsEveryRunAndIndexesEachWithItsSeedStatusAndMetrics) {
   const auto sweep = loadValid("small.yaml");
   const TempFolder out("index");
   auto options = optionsFor(out);
-  options.controllers = nullptr;  // the built-in ones
+  options.catalogue = nullptr;  // the built-in ones
   const auto summary = runSweep(sweep, options);
   ASSERT_TRUE(summary) << formatAll(summary.errors());
   EXPECT_EQ(summary->total, 4);
@@ -173,11 +173,16 @@ TEST(SweepRunner, ACrashingRunFailsAloneAndStaysFailedUnlessRetried) {
     EXPECT_EQ(rows[i].at("param_crash"), runs[i].parameters.at("crash"));
     if (crashes) {
       EXPECT_EQ(rows[i].at("status"), "failed") << runs[i].id;
-      EXPECT_EQ(rows[i].at("message").rfind("crashed: signal 6", 0), 0u) << rows[i].at("message");
+      // The run's own crash guard names the controller; the sweep its exit.
+      EXPECT_EQ(rows[i].at("message").rfind("exit status 1: run failed: the controller 'crasher' of "
+                                            "robot 0 (group 'bots') crashed (SIGABRT, it aborted) at ",
+                                            0),
+                0u)
+          << rows[i].at("message");
       EXPECT_EQ(rows[i].at("prey_delivered"), "");
       EXPECT_FALSE(fs::exists(folder / "metrics.json"));
       failures[runs[i].id] = slurp(folder / "failure.json");
-      EXPECT_NE(failures[runs[i].id].find("crashed: signal 6"), std::string::npos);
+      EXPECT_NE(failures[runs[i].id].find("crashed (SIGABRT"), std::string::npos);
       EXPECT_EQ(readRun(runs[i], folder).status, RunRecord::Status::failed);
     } else {
       EXPECT_EQ(rows[i].at("status"), "done") << rows[i].at("message");

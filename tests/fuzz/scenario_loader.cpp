@@ -9,7 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const swarmsim::scenario::LoadOptions options{
       .parameters = {}, .seed = {}, .model_path = {SWARMSIM_SOURCE_DIR "/models/urdf"},
-      .controllers = nullptr};
+      .catalogue = nullptr};
   // Placed among the scenarios, so that the inputs' relative paths resolve.
   (void)swarmsim::scenario::loadScenarioText(std::string(reinterpret_cast<const char*>(data), size),
                                              SWARMSIM_SOURCE_DIR "/scenarios/fuzz.yaml", options);

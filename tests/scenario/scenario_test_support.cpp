@@ -27,7 +27,7 @@ class Walker : public Controller {
 
 }  // namespace
 
-const ControllerRegistry& testControllers() {
+plugins::Catalogue& testCatalogue() {
   static const ControllerRegistry registry = [] {
     ControllerRegistry r;
     r.add<Walker, WalkerParams>(
@@ -38,12 +38,13 @@ const ControllerRegistry& testControllers() {
                     "task partitioning"));
     return r;
   }();
-  return registry;
+  static plugins::Catalogue catalogue(registry);
+  return catalogue;
 }
 
 LoadOptions testOptions() {
   LoadOptions options;
-  options.controllers = &testControllers();
+  options.catalogue = &testCatalogue();
   return options;
 }
 

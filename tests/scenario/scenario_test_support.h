@@ -28,7 +28,7 @@ robots:
 // it reports the subtasks of the spec's task graphs (harvest, store, blue,
 // red, collect_blue, transport_blue, collect_red, transport_red, explore,
 // locate, clear, transport).
-const ControllerRegistry& testControllers();
+plugins::Catalogue& testCatalogue();
 LoadOptions testOptions();
 
 Result<ScenarioDefinition> load(const std::string& text, const LoadOptions& options = testOptions());

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "behaviours/builtin_controllers.h"
 #include "common/json.h"
 #include "simulation/outputs.h"
 #include "simulation/swarm_run.h"
@@ -44,7 +45,7 @@ class Scripted : public Controller {
   bool storing_ = false, over_ = false;
 };
 
-const ControllerRegistry& controllers() {
+plugins::Catalogue& catalogue() {
   static const ControllerRegistry registry = [] {
     ControllerRegistry r = behaviours::builtinControllers();
     r.add<Scripted, Scripted::Params>(
@@ -54,16 +55,17 @@ const ControllerRegistry& controllers() {
             .integer("delay", &Scripted::Params::delay, "steps", 0, 100000));
     return r;
   }();
-  return registry;
+  static plugins::Catalogue catalogue(registry);
+  return catalogue;
 }
 
 Result<std::shared_ptr<const PreparedScenario>> prepared(const std::string& text) {
   scenario::LoadOptions options;
-  options.controllers = &controllers();
+  options.catalogue = &catalogue();
   auto definition =
       scenario::loadScenarioText(text, SWARMSIM_TEST_DATA "/simulation/inline.yaml", options);
   if (!definition) return definition.errors();
-  return prepare(std::move(*definition), controllers());
+  return prepare(std::move(*definition), catalogue());
 }
 
 std::unique_ptr<SwarmRun> run(std::shared_ptr<const PreparedScenario> scenario) {

@@ -370,12 +370,12 @@ TEST(Events, AnEventAtTimeZeroFiresBeforeTheFirstStep) {
 TEST(Events, AnEventTheLoaderAcceptsTakesEffect) {
   for (const char* at : {"39.9", "39.95", "40"}) {
     scenario::LoadOptions options;
-    options.controllers = &testing::testControllers();
+    options.catalogue = &testing::testCatalogue();
     auto definition = scenario::loadScenarioText(
         withEvents(kArena, std::string("  - {at: ") + at + ", remove: 3}\n"),
         SWARMSIM_TEST_DATA "/simulation/inline.yaml", options);
     if (!definition) continue;  // refused: fine too
-    auto prepared = prepare(std::move(*definition), testing::testControllers());
+    auto prepared = prepare(std::move(*definition), testing::testCatalogue());
     ASSERT_TRUE(prepared.ok()) << formatAll(prepared.errors());
     const auto run = runToEnd(*prepared);
     ASSERT_TRUE(run);

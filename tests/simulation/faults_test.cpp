@@ -185,12 +185,12 @@ TEST(Faults, AnEmptyBatteryBringsAnEyeBotDown) {
 // error is at the event (line 16 of withFault's text).
 Diagnostics misfits(const std::string& fault) {
   scenario::LoadOptions options;
-  options.controllers = &testing::testControllers();
+  options.catalogue = &testing::testCatalogue();
   auto definition = scenario::loadScenarioText(withFault(fault, "kinematic", "{}"),
                                                SWARMSIM_TEST_DATA "/simulation/inline.yaml", options);
   EXPECT_TRUE(definition.ok()) << formatAll(definition.errors());
   if (!definition) return {};
-  auto prepared = prepare(std::move(*definition), testing::testControllers());
+  auto prepared = prepare(std::move(*definition), testing::testCatalogue());
   return prepared ? Diagnostics{} : prepared.errors();
 }
 

@@ -30,7 +30,7 @@ class Climber : public Controller {
   bool attached_ = false;
 };
 
-const ControllerRegistry& controllers() {
+plugins::Catalogue& catalogue() {
   static const ControllerRegistry registry = [] {
     ControllerRegistry r = behaviours::builtinControllers();
     r.add<Climber, Climber::Params>(
@@ -38,7 +38,8 @@ const ControllerRegistry& controllers() {
         ParamSchema<Climber::Params>().number("length", &Climber::Params::length, "m", 0, 5));
     return r;
   }();
-  return registry;
+  static plugins::Catalogue catalogue(registry);
+  return catalogue;
 }
 
 // One hand-bot in a 3 m hall under a 2.5 m ferromagnetic ceiling, for 12 s.
@@ -54,11 +55,11 @@ std::string hall(const std::string& group_keys) {
 
 Result<std::shared_ptr<const PreparedScenario>> prepareHall(const std::string& group_keys) {
   scenario::LoadOptions options;
-  options.controllers = &controllers();
+  options.catalogue = &catalogue();
   auto definition = scenario::loadScenarioText(hall(group_keys), "hall.yaml", options);
   EXPECT_TRUE(definition.ok()) << formatAll(definition.errors());
   if (!definition) return definition.errors();
-  return prepare(std::move(*definition), controllers());
+  return prepare(std::move(*definition), catalogue());
 }
 
 TEST(Handbot, AClimbingModelNeedsTheDynamicLevelOfDetail) {

@@ -49,10 +49,10 @@ TEST(Prepare, DynamicRobotsRefuseLongPhysicsSubsteps) {
   coarse.replace(coarse.find("arena:"), 6, "physics: {control_step: 0.2, substeps: 1}\narena:");
   coarse.replace(coarse.find("controller:"), 11, "level_of_detail: dynamic\n    controller:");
   scenario::LoadOptions options;
-  options.controllers = &testing::testControllers();
+  options.catalogue = &testing::testCatalogue();
   auto definition = scenario::loadScenarioText(coarse, "coarse.yaml", options);
   ASSERT_TRUE(definition.ok()) << formatAll(definition.errors());
-  const auto prepared = prepare(std::move(*definition), testing::testControllers());
+  const auto prepared = prepare(std::move(*definition), testing::testCatalogue());
   ASSERT_FALSE(prepared.ok());
   EXPECT_NE(prepared.errors()[0].message.find("sub-steps of 0.2 s are too long"), std::string::npos)
       << formatAll(prepared.errors());

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "behaviours/builtin_controllers.h"
 #include "control/controller.h"
 #include "scenario/scenario_loader.h"
 #include "simulation/prepared_scenario.h"
@@ -65,7 +66,7 @@ class Reacher : public Controller {
   Params p_;
 };
 
-inline const ControllerRegistry& testControllers() {
+inline plugins::Catalogue& testCatalogue() {
   static const ControllerRegistry registry = [] {
     ControllerRegistry r = behaviours::builtinControllers();
     r.add<Homing, Homing::Params>(
@@ -83,19 +84,20 @@ inline const ControllerRegistry& testControllers() {
                           .number("right_hand", &R::right_hand, "rad", -4, 4));
     return r;
   }();
-  return registry;
+  static plugins::Catalogue catalogue(registry);
+  return catalogue;
 }
 
 inline std::shared_ptr<const PreparedScenario> prepareText(
     const std::string& text, const std::map<std::string, std::string>& parameters = {}) {
   scenario::LoadOptions options;
-  options.controllers = &testControllers();
+  options.catalogue = &testCatalogue();
   options.parameters = parameters;
   auto definition =
       scenario::loadScenarioText(text, SWARMSIM_TEST_DATA "/simulation/inline.yaml", options);
   EXPECT_TRUE(definition.ok()) << formatAll(definition.errors());
   if (!definition) return nullptr;
-  auto prepared = prepare(std::move(*definition), testControllers());
+  auto prepared = prepare(std::move(*definition), testCatalogue());
   EXPECT_TRUE(prepared.ok()) << formatAll(prepared.errors());
   return prepared ? *prepared : nullptr;
 }

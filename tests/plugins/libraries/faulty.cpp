@@ -1,0 +1,56 @@
+// Controllers that fail during a run: one throws, one crashes.
+#include <swarmsim/control/plugin.h>
+
+#include <stdexcept>
+
+namespace {
+
+using namespace swarmsim;
+
+struct FaultParams {
+  long at_step = 5;  // the step it fails in (1 = the first)
+  static ParamSchema<FaultParams> schema() {
+    return ParamSchema<FaultParams>().integer("at_step", &FaultParams::at_step, "fails then", 1, 100000);
+  }
+};
+
+template <bool kCrash>
+class Faulty : public Controller {
+ public:
+  Faulty(const FaultParams& p, const ControllerContext&) : p_(p) {}
+  void step(const Readings&, Commands&) override {
+    if (++steps_ < p_.at_step) return;
+    if constexpr (kCrash) {
+      volatile int* nowhere = nullptr;
+      *nowhere = 1;
+    } else {
+      throw std::runtime_error("the test controller gives up");
+    }
+  }
+  ControllerStatus status() const override { return {}; }
+
+ private:
+  FaultParams p_;
+  long steps_ = 0;
+};
+
+class ThrowingObserver : public Observer {
+ public:
+  ThrowingObserver(const FaultParams& p, const ObserverContext&) : p_(p) {}
+  void observe(const RunView& run, std::span<double>) override {
+    if (run.step >= p_.at_step) throw std::runtime_error("the test observer gives up");
+  }
+  std::vector<ObserverMetric> metrics() const override { return {}; }
+
+ private:
+  FaultParams p_;
+};
+
+}  // namespace
+
+SWARMSIM_PLUGIN(registry) {
+  registry.add<Faulty<false>, FaultParams>("test_thrower", "throws (test plugin)", FaultParams::schema());
+  registry.add<Faulty<true>, FaultParams>("test_crasher", "crashes (test plugin)", FaultParams::schema());
+  registry.add<ThrowingObserver, FaultParams>("test_throwing_observer", "throws (test plugin)",
+                                              FaultParams::schema());
+}

@@ -1,0 +1,217 @@
+// Runs with plugin controllers and observers: named in the scenario, their
+// results in the run's files, and their failures ending the run, named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/json.h"
+#include "plugins/plugin_test_support.h"
+#include "scenario/scenario_loader.h"
+#include "simulation/run.h"
+
+namespace swarmsim::plugins {
+namespace {
+
+using testing::footbots;
+using testing::TempFolder;
+namespace fs = std::filesystem;
+
+// The plugin copied next to the scenario, which names it relative to itself.
+std::string besideScenario(const TempFolder& folder, const char* plugin) {
+  fs::create_directories(folder.path() / "lib");
+  fs::copy_file(plugin, folder.path() / "lib" / fs::path(plugin).filename(),
+                fs::copy_options::overwrite_existing);
+  return "lib/" + fs::path(plugin).filename().string();
+}
+
+Result<std::unique_ptr<simulation::SwarmRun>> build(Catalogue& catalogue, const std::string& file) {
+  scenario::LoadOptions options;
+  options.catalogue = &catalogue;
+  return simulation::buildRun(file, options);
+}
+
+const std::string kSpread = "observers:\n  - {type: test_spread, name: spread, params: {x: 1, y: 1}}\n";
+
+TEST(PluginRuns, AScenarioLoadsItsPluginRelativeToItselfAndRecordsIt) {
+  const TempFolder folder("relative");
+  const std::string plugin = besideScenario(folder, TEST_PLUGIN_GOOD);
+  const std::string file = folder.write(
+      "scenario/run.yaml", footbots("../" + plugin, "{name: test_wanderer, params: {speed: 0.1}}", kSpread));
+  Catalogue catalogue;
+  auto run = build(catalogue, file);
+  ASSERT_TRUE(run.ok()) << formatAll(run.errors());
+  ASSERT_EQ(catalogue.plugins().size(), 1u);
+  const LoadedPlugin& loaded = catalogue.plugins().front();
+  EXPECT_EQ(loaded.path, fs::canonical(folder.path() / plugin).string());
+  simulation::RunOptions options;
+  options.output_directory = (folder.path() / "out").string();
+  ASSERT_TRUE(simulation::runToEnd(**run, options).ok());
+
+  const auto metrics = parseJson(*readFile((folder.path() / "out/metrics.json").string()));
+  ASSERT_TRUE(metrics.value) << metrics.error;
+  const Json* plugins = metrics.value->find("plugins");
+  ASSERT_NE(plugins, nullptr);
+  ASSERT_EQ(plugins->items.size(), 1u);
+  EXPECT_EQ(plugins->items[0].find("path")->text, loaded.path);
+  EXPECT_EQ(plugins->items[0].find("hash")->text, hexHash(loaded.hash));
+  EXPECT_EQ(plugins->items[0].find("built_against")->text, loaded.built_against);
+  // The resolved scenario names the plugin absolutely: it runs again from
+  // the run's folder.
+  const auto resolved = *readFile((folder.path() / "out/scenario.resolved.yaml").string());
+  EXPECT_NE(resolved.find(loaded.path), std::string::npos) << resolved;
+  Catalogue again;
+  EXPECT_TRUE(build(again, (folder.path() / "out/scenario.resolved.yaml").string()).ok());
+}
+
+TEST(PluginRuns, AnObserversColumnsAndMetricsAreItsOwnUnderItsName) {
+  const TempFolder folder("observer");
+  const std::string file =
+      folder.write("run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", kSpread, 50));
+  Catalogue catalogue;
+  auto run = build(catalogue, file);
+  ASSERT_TRUE(run.ok()) << formatAll(run.errors());
+  simulation::RunOptions options;
+  options.output_directory = (folder.path() / "out").string();
+  ASSERT_TRUE(simulation::runToEnd(**run, options).ok());
+  const auto metrics = parseJson(*readFile((folder.path() / "out/metrics.json").string()));
+  ASSERT_TRUE(metrics.value) << metrics.error;
+  const Json* mean = metrics.value->find("spread.mean_distance");
+  const Json* last = metrics.value->find("spread.final_distance");
+  ASSERT_NE(mean, nullptr);
+  ASSERT_NE(last, nullptr);
+  // Three robots placed inside [0.3, 1.7]^2: each within 1 m of the centre.
+  EXPECT_GT(mean->number, 0.05);
+  EXPECT_LT(mean->number, 1.0);
+  EXPECT_EQ(metrics.value->find("ended_early"), nullptr);
+
+  const auto csv = *readFile((folder.path() / "out/timeseries.csv").string());
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",spread.mean_distance,spread.working"), std::string::npos) << header;
+  // The last row's columns: the final distance, and the three working robots.
+  const std::string last_row = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  EXPECT_EQ(last_row.rfind("50,", 0), 0u) << last_row;
+  EXPECT_NE(last_row.find("," + jsonNumber(last->number) + ",3\n"), std::string::npos) << last_row;
+}
+
+TEST(PluginRuns, AnObserverMayEndTheRunEarlyWithAReason) {
+  const TempFolder folder("early");
+  const std::string file = folder.write(
+      "run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer, params: {speed: 0.2}}",
+                           "observers:\n  - {type: test_spread, params: {x: 1, y: 1, stop_change: 0.02}}\n",
+                           1000));
+  Catalogue catalogue;
+  auto run = build(catalogue, file);
+  ASSERT_TRUE(run.ok()) << formatAll(run.errors());
+  simulation::RunOptions options;
+  options.output_directory = (folder.path() / "out").string();
+  ASSERT_TRUE(simulation::runToEnd(**run, options).ok());
+  ASSERT_TRUE((*run)->endedEarly());
+  const long steps = (*run)->stepsDone();
+  EXPECT_GT(steps, 0);
+  EXPECT_LT(steps, 1000);
+  const auto metrics = parseJson(*readFile((folder.path() / "out/metrics.json").string()));
+  ASSERT_TRUE(metrics.value);
+  EXPECT_EQ(metrics.value->find("control_steps")->number, static_cast<double>(steps));
+  const Json* early = metrics.value->find("ended_early");
+  ASSERT_NE(early, nullptr);
+  EXPECT_EQ(early->find("observer")->text, "test_spread");  // its default name: the type
+  EXPECT_EQ(early->find("reason")->text, "the robots moved");
+  EXPECT_NEAR(early->find("time")->number, 0.1 * static_cast<double>(steps), 1e-9);
+}
+
+TEST(PluginRuns, RunsWithPluginsRepeatBitForBit) {
+  const TempFolder folder("repeat");
+  const std::string file =
+      folder.write("run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", kSpread, 200));
+  std::string first;
+  for (int k = 0; k < 2; ++k) {
+    Catalogue catalogue;
+    auto run = build(catalogue, file);
+    ASSERT_TRUE(run.ok());
+    simulation::RunOptions options;
+    options.output_directory = (folder.path() / ("out" + std::to_string(k))).string();
+    ASSERT_TRUE(simulation::runToEnd(**run, options).ok());
+    const std::string both = *readFile(options.output_directory + "/metrics.json") +
+                             *readFile(options.output_directory + "/timeseries.csv");
+    if (k == 0) first = both;
+    else EXPECT_EQ(both, first);
+  }
+}
+
+TEST(PluginRuns, ABadPluginInAScenarioIsLocatedAtItsEntry) {
+  const TempFolder folder("bad");
+  const std::string file = folder.write("run.yaml", footbots("lib/missing.so", "{name: test_wanderer}"));
+  Catalogue catalogue;
+  const auto run = build(catalogue, file);
+  ASSERT_FALSE(run.ok());
+  EXPECT_EQ(run.errors().front().format(),
+            file + ":5:11: plugins[0]: plugin '" + (folder.path() / "lib/missing.so").string() +
+                "' not found (looked for " + (folder.path() / "lib/missing.so").string() + ")");
+}
+
+TEST(PluginRuns, AnUnknownObserverListsTheValidOnes) {
+  const TempFolder folder("unknown-observer");
+  const std::string file = folder.write(
+      "run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", "observers:\n  - {type: spreed}\n"));
+  Catalogue catalogue;
+  const auto run = build(catalogue, file);
+  ASSERT_FALSE(run.ok());
+  EXPECT_EQ(run.errors().front().format(),
+            file + ":14:12: observers[0].type: unknown observer 'spreed'; valid: test_spread");
+}
+
+// A run whose controller or observer throws fails, naming which, the robot,
+// its group and the time, and leaves no metrics.json.
+void expectFailure(const std::string& controller, const std::string& more, const std::string& message) {
+  const TempFolder folder("throws");
+  const std::string file = folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, controller, more));
+  Catalogue catalogue;
+  auto run = build(catalogue, file);
+  ASSERT_TRUE(run.ok()) << formatAll(run.errors());
+  simulation::RunOptions options;
+  options.output_directory = (folder.path() / "out").string();
+  const auto result = simulation::runToEnd(**run, options);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.errors().front().format(), file + ": " + message);
+  EXPECT_FALSE(fs::exists(folder.path() / "out/metrics.json"));
+}
+
+TEST(PluginRuns, AControllerThatThrowsEndsTheRunNamingIt) {
+  expectFailure("{name: test_thrower, params: {at_step: 5}}", "",
+                "run failed: the controller 'test_thrower' of robot 0 (group 'walkers') threw at 0.4 s "
+                "simulated (control step 5): the test controller gives up; no results written");
+}
+
+TEST(PluginRuns, AnObserverThatThrowsEndsTheRunNamingIt) {
+  expectFailure("{name: idle}", "observers:\n  - {type: test_throwing_observer, name: fussy, params: {at_step: 3}}\n",
+                "run failed: the observer 'fussy' (test_throwing_observer of plugin " +
+                    fs::canonical(TEST_PLUGIN_FAULTY).string() +
+                    ") threw at 0.3 s simulated (control step 4): the test observer gives up; no results "
+                    "written");
+}
+
+TEST(PluginRunsDeathTest, AControllerThatCrashesEndsTheRunWithStatusOneNamingIt) {
+  const TempFolder folder("crash");
+  const std::string file =
+      folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, "{name: test_crasher, params: {at_step: 5}}"));
+  const std::string video = folder.write("out/video.mp4", "frames");
+  EXPECT_EXIT(
+      {
+        Catalogue catalogue;
+        auto run = build(catalogue, file);
+        if (!run) std::_Exit(3);
+        simulation::RunOptions options;
+        options.output_directory = (folder.path() / "out").string();
+        options.discard_on_failure = {video};
+        (void)simulation::runToEnd(**run, options);
+        std::_Exit(4);
+      },
+      ::testing::ExitedWithCode(1),
+      "run failed: the controller 'test_crasher' of robot 0 \\(group 'walkers'\\) crashed \\(SIGSEGV, a "
+      "segmentation fault\\) at 0.4 s simulated \\(control step 5\\); no results written");
+  EXPECT_FALSE(fs::exists(video));
+  EXPECT_FALSE(fs::exists(folder.path() / "out/metrics.json"));
+}
+
+}  // namespace
+}  // namespace swarmsim::plugins
