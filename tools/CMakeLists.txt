@@ -1,6 +1,10 @@
 add_executable(swarmsim swarmsim.cpp)
-target_link_libraries(swarmsim PRIVATE swarmsim_rendering swarmsim_experiment)
-target_compile_definitions(swarmsim PRIVATE SWARMSIM_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/urdf")
+target_link_libraries(swarmsim PRIVATE swarmsim_rendering swarmsim_experiment swarmsim_trace)
+
+# The host alone, for a robot's computer: the control API, plugins and the
+# JSON lines, none of the simulator's libraries.
+add_executable(swarmsim-host swarmsim_host.cpp)
+target_link_libraries(swarmsim-host PRIVATE swarmsim_trace)
 
 add_executable(swarmsim_bench bench.cpp)
 target_link_libraries(swarmsim_bench PRIVATE swarmsim_simulation)

@@ -26,11 +26,13 @@
 #include "recording/recording.h"
 #include "rendering/frame_outputs.h"
 #include "rendering/media_request.h"
+#include "simulation/decision_trace.h"
 #include "simulation/outputs.h"
 #include "simulation/prepared_scenario.h"
 #include "simulation/run.h"
 #include "simulation/watchdog.h"
 #include "swarmsim/version.h"
+#include "trace/host.h"
 
 namespace {
 
@@ -51,6 +53,8 @@ commands:
   validate SCENARIO  check a scenario (and its models) without running it
   graph SCENARIO     a scenario's task graph: its rank, and Graphviz DOT
   list               robot models, sensors, actuators, controllers and observers
+  host               run one controller with no world, readings in and commands
+                     out as JSON lines (a robot's driver, a trace replayed)
   help [COMMAND]     this text, or a command's
 
 swarmsim COMMAND --help gives a command's options. Every command that reads
@@ -76,7 +80,8 @@ else, and for `render`, the ones shown):
 
 const std::string kRunUsage = std::string(R"(usage: swarmsim run SCENARIO [--param NAME=VALUE]... [--seed N] [--out DIR]
                     [--video FILE | --no-video] [--record FILE] [--snapshot TIME:FILE]...
-                    [--time-limit S] [--memory-limit MB] [VIDEO OPTIONS] [--quiet]
+                    [--time-limit S] [--memory-limit MB] [--trace IDS FILE] [--plugin LIBRARY]...
+                    [VIDEO OPTIONS] [--quiet]
 
 Runs SCENARIO to its end and writes into DIR (default results/NAME-seedN):
   metrics.json            P, P/N, T_int, T_part, C, seed, scenario hash, version
@@ -98,6 +103,9 @@ Runs SCENARIO to its end and writes into DIR (default results/NAME-seedN):
   --time-limit S      stop the run after S s of wall-clock time (exit status 1,
                       no results); a step that hangs is stopped 5 s later
   --memory-limit MB   stop the run once it holds more than MB megabytes
+  --trace IDS FILE    write robots IDS' readings and commands of every control
+                      step to FILE as JSON lines (IDS: 0,3,... or all), for
+                      swarmsim host (docs/sdk.md)
   --quiet             no progress display
 )") + kPluginOption + kVideoOptions;
 
@@ -200,6 +208,7 @@ struct Arguments {
   std::optional<std::uint64_t> seed;
   std::string out;
   std::optional<std::string> record;
+  std::optional<std::pair<std::string, std::string>> trace;  // --trace IDS FILE
   rendering::MediaChoices media;
   int jobs = 0;
   bool extend = false, retry_failed = false;
@@ -231,6 +240,10 @@ const std::string& usageOf(const std::string& command) {
   if (command == "validate") return kValidateUsage;
   if (command == "list") return kListUsage;
   if (command == "graph") return kGraphUsage;
+  if (command == "host") {
+    static const std::string usage = trace::kHostUsage;
+    return usage;
+  }
   return kUsage;
 }
 
@@ -287,7 +300,7 @@ Arguments parseArguments(int argc, char** argv) {
     a.command = argc > 2 ? argv[2] : "";
     return a;
   }
-  if (a.command == "--version") return a;
+  if (a.command == "--version" || a.command == "host") return a;
   if (a.command != "run" && a.command != "render" && a.command != "sweep" &&
       a.command != "report" && a.command != "collect" && a.command != "model" &&
       a.command != "validate" && a.command != "list" && a.command != "graph")
@@ -353,6 +366,9 @@ Arguments parseArguments(int argc, char** argv) {
       a.timeseries = value();
     } else if (a.command == "run" && arg == "--record") {
       a.record = value();
+    } else if (a.command == "run" && arg == "--trace") {
+      const std::string ids = value();
+      a.trace = {ids, value()};
     } else if (a.command == "run" && arg == "--no-video") {
       a.media.no_video = true;
     } else if (a.command == "run" && arg == "--time-limit") {
@@ -514,12 +530,31 @@ int run(const Arguments& a) {
                                         : a.out;
   auto media = mediaOf(a, *simulation, out);
   if (!media) return kBadInput;
+  std::unique_ptr<simulation::DecisionTrace> trace;
+  if (a.trace) {
+    if (definition.tier != scenario::Tier::physics) {
+      std::cerr << formatAll({Diagnostic{{"command line", 0, 0, "--trace"},
+                                         "the abstract tier has no controllers to trace"}});
+      return kBadInput;
+    }
+    auto& physics = static_cast<simulation::Simulation&>(*simulation);
+    auto ids = simulation::tracedRobots(a.trace->first, definition.robotCount());
+    auto made = ids ? simulation::DecisionTrace::create(physics, a.trace->second, *ids)
+                    : Result<std::unique_ptr<simulation::DecisionTrace>>(ids.errors());
+    if (!made) {
+      std::cerr << formatAll(made.errors());
+      return kBadInput;
+    }
+    trace = std::move(made.value());
+    media->files.push_back(a.trace->second);
+  }
   Progress progress(!a.quiet && isatty(STDERR_FILENO));
   simulation::RunOptions options;
   options.output_directory = out;
   options.limits = a.limits;
   options.progress = std::ref(progress);
   if (media->capture) options.observers.push_back(media->capture.get());
+  if (trace) options.observers.push_back(trace.get());
   options.discard_on_failure = media->files;
   const auto result = simulation::runToEnd(*simulation, options);
   if (!result) {
@@ -825,6 +860,8 @@ bool loadPlugins(const Arguments& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "host")
+    return trace::hostMain(std::vector<std::string>(argv + 2, argv + argc), std::cin, std::cout, std::cerr);
   const Arguments a = parseArguments(argc, argv);
   if (a.command == "--version") {
     std::cout << "swarmsim " << kVersion << "\n";

@@ -145,6 +145,9 @@ void Simulation::fire(const scenario::EventDefinition& event) {
           const InUserCode in(robot.label.c_str(), steps_,
                               scenario_->definition.world.physics.control_step);
           group.controller->reconfigure(*robot.controller, event.params);
+          const auto id = static_cast<std::size_t>(&robot - robots_.data());
+          if (recorder_ && id < recorded_.size() && recorded_[id])
+            recorder_->reconfigured(static_cast<long>(id), steps_, event.params);
         } catch (const std::exception& e) {
           return fail(robot.label + " (given new parameters)", e.what());
         }
@@ -233,18 +236,29 @@ void Simulation::sense() {
 
 void Simulation::decide() {
   const double dt = scenario_->definition.world.physics.control_step;
-  for (Robot& robot : robots_) {
+  for (std::size_t id = 0; id < robots_.size(); ++id) {
+    Robot& robot = robots_[id];
     if (robot.presence != Presence::working) continue;
+    const Readings readings = view(robot.buffers);
     try {
       const InUserCode in(robot.label.c_str(), steps_, dt);
-      robot.controller->step(view(robot.buffers), robot.commands);
+      robot.controller->step(readings, robot.commands);
       robot.status = robot.controller->status();
     } catch (const std::exception& e) {
       return fail(robot.label, e.what());
     } catch (...) {
       return fail(robot.label, "a non-standard exception");
     }
+    if (recorder_ && id < recorded_.size() && recorded_[id])
+      recorder_->decided(static_cast<long>(id), steps_, readings, robot.commands, robot.status);
   }
+}
+
+void Simulation::recordDecisions(DecisionRecorder* recorder, const std::vector<long>& robots) {
+  recorder_ = recorder;
+  recorded_.assign(robots_.capacity(), false);
+  for (long id : robots)
+    if (id >= 0 && static_cast<std::size_t>(id) < recorded_.size()) recorded_[static_cast<std::size_t>(id)] = true;
 }
 
 void Simulation::fail(const std::string& label, const char* what) {

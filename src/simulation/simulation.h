@@ -70,6 +70,17 @@ struct ObserverSlot {
   std::string label;  // "the observer 'clusters' (type ...)", for errors
 };
 
+// Sees every decision of the robots it is given (swarmsim run --trace):
+// what each controller read and what it commanded.
+class DecisionRecorder {
+ public:
+  virtual ~DecisionRecorder() = default;
+  virtual void decided(long robot, long step, const Readings& in, const Commands& out,
+                       const ControllerStatus& status) = 0;
+  // An event gave the robot's controller new parameters before `step`.
+  virtual void reconfigured(long robot, long step, const std::vector<ParamEntry>& params) = 0;
+};
+
 class Simulation final : public SwarmRun {
  public:
   // Builds the world and places every robot; fails when a group's robots do
@@ -88,6 +99,8 @@ class Simulation final : public SwarmRun {
   // Indexed by robot id == BodyId, removed ones included.
   const std::vector<Robot>& robots() const { return robots_; }
   const std::vector<robots::Signals>& signals() const { return signals_; }
+  // From now on `recorder` sees the decisions of the robots in `robots`.
+  void recordDecisions(DecisionRecorder* recorder, const std::vector<long>& robots);
 
  private:
   explicit Simulation(std::shared_ptr<const PreparedScenario> scenario);
@@ -135,6 +148,8 @@ class Simulation final : public SwarmRun {
   std::vector<std::vector<Point2>> zone_outlines_;
   std::vector<ZoneView> zone_views_;
   std::optional<EarlyEnd> ended_early_;
+  DecisionRecorder* recorder_ = nullptr;
+  std::vector<bool> recorded_;  // by robot id
 };
 
 }  // namespace swarmsim::simulation

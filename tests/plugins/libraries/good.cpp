@@ -33,6 +33,7 @@ class Wanderer : public Controller {
     out.leds = obstacle > 0 ? colours::red : colours::green;
   }
   ControllerStatus status() const override { return {"wander"}; }
+  void reconfigure(const WandererParams& p) { p_ = p; }
   static constexpr std::array<std::string_view, 1> kSubtasks{"wander"};
 
  private:
