@@ -83,6 +83,7 @@ add_subdirectory(src/experiment)
 add_subdirectory(src/recording)
 add_subdirectory(src/rendering)
 add_subdirectory(tools)
+include(tools/package/install.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

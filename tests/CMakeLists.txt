@@ -105,3 +105,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME reliability_soaks_quick
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/reliability --quick --no-report
                  --work ${CMAKE_BINARY_DIR}/reliability-quick --swarmsim $<TARGET_FILE:swarmsim>)
+
+# The SDK as a newcomer uses it: install, the example built against the
+# installed package and run, a trace replayed on the installed host, the
+# Debian package (tools/sdk_check).
+add_test(NAME sdk_install COMMAND ${PROJECT_SOURCE_DIR}/tools/sdk_check ${CMAKE_BINARY_DIR})
+set_tests_properties(sdk_install PROPERTIES LABELS install)
