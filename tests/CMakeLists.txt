@@ -31,7 +31,7 @@ swarmsim_test(rendering swarmsim_rendering)
 
 # Plugin libraries as users build them (tests/plugins/libraries), good and
 # bad; the plugin tests load them by the paths given as TEST_PLUGIN_... .
-swarmsim_test(plugins swarmsim_simulation)
+swarmsim_test(plugins swarmsim_experiment)
 swarmsim_test(trace swarmsim_simulation swarmsim_trace)
 function(swarmsim_test_plugin name source)
   add_library(${name} MODULE plugins/libraries/${source})
@@ -45,6 +45,7 @@ function(swarmsim_test_plugin name source)
   endforeach()
 endfunction()
 swarmsim_test_plugin(test_plugin_good good.cpp)
+swarmsim_test_plugin(test_plugin_good_rebuilt good.cpp REBUILT)  # the same plugin, another build
 swarmsim_test_plugin(test_plugin_faulty faulty.cpp)
 swarmsim_test_plugin(test_plugin_bad_registration bad_registration.cpp)
 swarmsim_test_plugin(test_plugin_no_entry_point no_entry_point.cpp)

@@ -115,7 +115,7 @@ const std::string kRenderUsage = std::string(R"(usage: swarmsim render RECORDING
 Renders a recording made with `swarmsim run --record` again, with any
 camera, size, speed or time window, without simulating.
 )") + kVideoOptions;
-const std::string kSweepUsage = std::string(R"(usage: swarmsim sweep SWEEP [--jobs N] [--out DIR] [--extend] [--retry-failed] [--quiet]
+const std::string kSweepUsage = std::string(R"(usage: swarmsim sweep SWEEP [--jobs N] [--out DIR] [--extend] [--retry-failed] [--redo-changed] [--quiet]
        swarmsim sweep SWEEP [--out DIR] --emit-jobs FILE | --emit-slurm JOBDIR
 
 Runs every run of SWEEP (scenarios x parameter grid x repetitions), N at a
@@ -128,6 +128,8 @@ DIR/index.csv lists every run with its seed, status and key metrics.
   --out DIR       the sweep folder
   --extend        take over a folder made by a different sweep file, keeping the runs both share
   --retry-failed  run failed runs again (by default they stay failed)
+  --redo-changed  run again the finished runs made with a plugin that has
+                  changed since (by default the sweep refuses to mix them)
   --quiet         no progress display
   --emit-jobs FILE     run nothing; write one `swarmsim run` command per
                        unfinished run to FILE, for `parallel < FILE` (GNU
@@ -211,7 +213,7 @@ struct Arguments {
   std::optional<std::pair<std::string, std::string>> trace;  // --trace IDS FILE
   rendering::MediaChoices media;
   int jobs = 0;
-  bool extend = false, retry_failed = false;
+  bool extend = false, retry_failed = false, redo_changed = false;
   std::string map_parameter = "robots", map_value = "18";
   long timeseries_limit = experiment::ReportOptions{}.timeseries_limit;
   std::optional<std::string> emit_jobs, emit_slurm;
@@ -357,6 +359,8 @@ Arguments parseArguments(int argc, char** argv) {
       a.extend = true;
     } else if (a.command == "sweep" && arg == "--retry-failed") {
       a.retry_failed = true;
+    } else if (a.command == "sweep" && arg == "--redo-changed") {
+      a.redo_changed = true;
     } else if ((a.command == "run" || a.command == "sweep" || a.command == "collect") &&
                arg == "--out") {
       a.out = value();
@@ -671,6 +675,7 @@ int sweep(const Arguments& a) {
   options.jobs = a.jobs;
   options.extend = a.extend;
   options.retry_failed = a.retry_failed;
+  options.redo_changed_plugins = a.redo_changed;
   const bool show = !a.quiet && isatty(STDERR_FILENO);
   options.progress = [&](const experiment::SweepProgress& p) {
     if (!show) return;

@@ -211,7 +211,7 @@ Result<ReportOutcome> writeReport(const ReportOptions& options) {
   for (const auto& name : header) {
     if (name.starts_with("param_")) parameters.push_back(name);
     if (name == "message") after_status = false;
-    if (after_status) metrics.push_back(name);
+    if (after_status && name != "plugins") metrics.push_back(name);
     if (name == "status") after_status = true;
   }
 

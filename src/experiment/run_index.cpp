@@ -139,6 +139,12 @@ RunRecord readRun(const RunSpec& run, const std::string& folder) {
         if (value.type == Json::Type::number) record.metrics[name] = value.number;
         if (value.type == Json::Type::null) record.metrics[name] = std::nullopt;
       }
+      if (const Json* plugins = parsed.value->find("plugins"))
+        for (const Json& plugin : plugins->items) {
+          const Json* path = plugin.find("path");
+          const Json* hash = plugin.find("hash");
+          record.plugins.emplace_back(path ? path->text : "", hash ? hash->text : "");
+        }
     }
     return record;
   }
@@ -168,9 +174,11 @@ Result<bool> writeIndex(const SweepDefinition& sweep, const std::vector<RunSpec>
   std::ostringstream csv;
   csv << "run,scenario";
   for (const auto& axis : sweep.grid) csv << "," << csvField("param_" + axis.parameter);
+  const bool plugins = std::any_of(records.begin(), records.end(),
+                                   [](const RunRecord& r) { return !r.plugins.empty(); });
   csv << ",repetition,seed,status";
   for (const auto& m : metrics) csv << "," << m;
-  csv << ",message\n";
+  csv << (plugins ? ",plugins" : "") << ",message\n";
   csv.precision(17);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& run = runs[i];
@@ -182,6 +190,11 @@ Result<bool> writeIndex(const SweepDefinition& sweep, const std::vector<RunSpec>
       csv << ",";
       if (const auto found = record.metrics.find(m); found != record.metrics.end() && found->second)
         csv << *found->second;
+    }
+    if (plugins) {
+      std::string used;
+      for (const auto& [path, hash] : record.plugins) used += (used.empty() ? "" : ";") + path + "@" + hash;
+      csv << "," << csvField(used);
     }
     csv << "," << csvField(record.message) << "\n";
   }

@@ -20,6 +20,8 @@ struct RunRecord {
   // The numbers of metrics.json; nullopt for a null, such as the
   // convergence_time of a run whose allocation never settled.
   std::map<std::string, std::optional<double>> metrics;
+  // The plugins it used (metrics.json's plugins): path and content hash.
+  std::vector<std::pair<std::string, std::string>> plugins;
 };
 
 const char* statusName(RunRecord::Status status);
@@ -38,7 +40,8 @@ std::string runFolder(const std::string& sweep_folder, const RunSpec& run);
 
 // index.csv: one row per run, in sweep order, written atomically. Grid
 // parameters are the columns param_NAME; metrics keep metrics.json's names;
-// a null is an empty field.
+// a null is an empty field; `plugins` (when a run used any) lists each
+// plugin as PATH@HASH, separated by ';'.
 Result<bool> writeIndex(const SweepDefinition& sweep, const std::vector<RunSpec>& runs,
                         const std::vector<RunRecord>& records, const std::string& sweep_folder);
 
@@ -54,8 +57,8 @@ const std::vector<std::string>& divisionOfLabourMetrics();
 // The metrics named after what a scenario declares: its task graph's
 // (task_rank, task_finished_SUBTASK, ...) and its loose objects'
 // (objects_stored, objects_stored_TYPE, first_store_time, and the energy
-// keys; docs/outputs.md), and the watchdog's physics_faults, indexed when
-// some run has them.
+// keys; docs/outputs.md), the watchdog's physics_faults, and observers'
+// metrics (OBSERVER.metric), indexed when some run has them.
 bool isScenarioMetric(std::string_view name);
 
 }  // namespace swarmsim::experiment

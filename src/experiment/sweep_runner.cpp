@@ -100,6 +100,18 @@ struct Child {
   bool timed_out = false;
 };
 
+// How the plugins a finished run used differ from those loaded now, or
+// nothing when they are the same files.
+std::optional<std::string> pluginChange(const RunRecord& record, const plugins::Catalogue& catalogue) {
+  for (const auto& [path, hash] : record.plugins) {
+    const plugins::LoadedPlugin* now = catalogue.plugin(path);
+    if (!now) return "it used plugin " + path + ", which this sweep does not load";
+    if (hexHash(now->hash) != hash)
+      return "it used plugin " + path + " with hash " + hash + ", which is now " + hexHash(now->hash);
+  }
+  return std::nullopt;
+}
+
 // In the child: never returns.
 [[noreturn]] void childMain(const RunSpec& run, const std::string& folder,
                             plugins::Catalogue* catalogue,
@@ -157,8 +169,18 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
   std::vector<std::size_t> pending;
   SweepSummary summary;
   summary.total = static_cast<long>(runs.size());
+  const plugins::Catalogue& catalogue = options.catalogue ? *options.catalogue : plugins::processCatalogue();
+  std::vector<std::string> changed;  // runs made with plugins that changed since
   for (std::size_t i = 0; i < runs.size(); ++i) {
     records[i] = readRun(runs[i], runFolder(options.out, runs[i]));
+    if (records[i].status == RunRecord::Status::done)
+      if (auto change = pluginChange(records[i], catalogue)) {
+        changed.push_back(runs[i].id + ": " + *change);
+        if (options.redo_changed_plugins) {
+          records[i].status = RunRecord::Status::corrupt;
+          records[i].message = *change;
+        }
+      }
     const auto status = records[i].status;
     if (status == RunRecord::Status::done || (status == RunRecord::Status::failed && !options.retry_failed)) {
       ++summary.skipped;
@@ -167,6 +189,15 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
       if (status == RunRecord::Status::corrupt) summary.redone.push_back(runs[i].id + ": " + records[i].message);
       pending.push_back(i);
     }
+  }
+  if (!changed.empty() && !options.redo_changed_plugins) {
+    std::string list;
+    for (std::size_t k = 0; k < changed.size() && k < 5; ++k) list += "\n  " + changed[k];
+    if (changed.size() > 5) list += "\n  ... and " + std::to_string(changed.size() - 5) + " more";
+    return fileError(options.out, std::to_string(changed.size()) +
+                                      " finished runs were made with a plugin that has changed since, and "
+                                      "would be mixed with runs of the plugin as it is now:" + list +
+                                      "\nrun them again with --redo-changed, or give another --out");
   }
   const int jobs = options.jobs > 0 ? options.jobs
                                     : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

@@ -26,6 +26,9 @@ struct SweepOptions {
   int jobs = 0;        // parallel runs; 0 = one per core
   bool extend = false;  // accept a sweep file that differs from the folder's
   bool retry_failed = false;
+  // Finished runs made with a plugin that has changed since (another hash,
+  // or no longer loaded) are refused; with this, they are run again.
+  bool redo_changed_plugins = false;
   // Where the runs' plugins are loaded and their controllers and observers
   // looked up; nullptr = plugins::processCatalogue().
   plugins::Catalogue* catalogue = nullptr;
@@ -34,8 +37,8 @@ struct SweepOptions {
 
 struct SweepSummary {
   long total = 0, done = 0, failed = 0, skipped = 0;
-  // Runs found with broken results (truncated or foreign metrics.json) and
-  // run again: "id: what was wrong".
+  // Runs found with broken results (truncated or foreign metrics.json), or
+  // made with a plugin that changed, and run again: "id: what was wrong".
   std::vector<std::string> redone;
   bool interrupted = false;  // by SIGINT or SIGTERM; the index holds what finished
 };

@@ -94,8 +94,12 @@ class Spread : public Observer {
 }  // namespace
 
 SWARMSIM_PLUGIN(registry) {
-  registry.add<Wanderer, WandererParams>("test_wanderer", "wanders at random (test plugin)",
-                                         WandererParams::schema());
+#ifdef REBUILT
+  const char* description = "wanders at random (test plugin, rebuilt)";
+#else
+  const char* description = "wanders at random (test plugin)";
+#endif
+  registry.add<Wanderer, WandererParams>("test_wanderer", description, WandererParams::schema());
   registry.add<Spread, SpreadParams>("test_spread", "mean distance of the robots from a point",
                                      SpreadParams::schema());
 }
