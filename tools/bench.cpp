@@ -184,6 +184,9 @@ plugins::Catalogue& catalogue() {
     return r;
   }();
   static plugins::Catalogue catalogue(registry);
+  // The bench's plugin (tools/bench_plugin.cpp): harvester_storer and an observer.
+  [[maybe_unused]] static const bool loaded =
+      (bench::orExit(catalogue.load(SWARMSIM_BENCH_PLUGIN, {"swarmsim_bench", 0, 0, "plugin"})), true);
   return catalogue;
 }
 
@@ -203,6 +206,23 @@ Prepared e1(const std::string& file, const char* level_of_detail, long robots, d
   definition.control_steps = steps;
   scaleArena(definition, factor);
   return prepareOrExit(std::move(definition));
+}
+
+// E1 narrow_nest with N kinematic robots, their harvester_storer built in or
+// the plugin's, and the run observed by the plugin's pose reader or not.
+std::function<Prepared(std::uint64_t, long)> e1Plugin(const std::string& file, long robots,
+                                                      bool plugin, bool observed) {
+  return [file, robots, plugin, observed](std::uint64_t seed, long steps) {
+    scenario::LoadOptions options;
+    options.parameters = {{"robots", std::to_string(robots)}, {"level_of_detail", "kinematic"}};
+    options.seed = seed;
+    options.catalogue = &catalogue();
+    auto definition = bench::orExit(scenario::loadScenario(file, options));
+    definition.control_steps = steps;
+    if (plugin) definition.groups[0].controller.name = "plugin_harvester_storer";
+    if (observed) definition.observers.push_back({"bench_pose_reader", "poses", {}, {}, {}});
+    return prepareOrExit(std::move(definition));
+  };
 }
 
 // E6 as shipped, all dynamic: `file` in scenarios/warehouse/, the full one
@@ -489,6 +509,10 @@ int main(int argc, char** argv) {
   };
   const double to500 = std::sqrt(500.0 / 40);
   const std::vector<Case> cases = {
+      // Taking turns: the same controller built in and as a plugin, and observed.
+      {"E1 built-in", "kinematic", 40, 18000 / k, 0, e1Plugin(file, 40, false, false), 0, -1, 2},
+      {"E1 plugin", "kinematic", 40, 18000 / k, 0, e1Plugin(file, 40, true, false), 0, -1, 2},
+      {"E1 observed", "kinematic", 40, 18000 / k, 0, e1Plugin(file, 40, false, true), 0, -1, 2},
       {"E1", "kinematic", 10, 18000 / k, 0, onE1("kinematic", 10, 1)},
       {"E1", "kinematic", 40, 18000 / k, 0, onE1("kinematic", 40, 1)},
       {"E1 x5", "kinematic", 1000, 1000 / k, 0, onE1("kinematic", 1000, 5)},
@@ -595,6 +619,8 @@ int main(int argc, char** argv) {
     std::printf("\n");
   };
   std::printf("(CPU time; medians over the rounds of each round's ratio and difference)\n");
+  compare("E1 plugin kinematic 40", "E1 built-in kinematic 40");
+  compare("E1 observed kinematic 40", "E1 built-in kinematic 40");
   compare("5x2 flat dynamic 40", "E1 dynamic 40");
   compare("5x2 bumps dynamic 40", "5x2 flat dynamic 40");
   compare("5x2 troughs dynamic 40", "5x2 flat dynamic 40");

@@ -105,6 +105,7 @@ const LoadedPlugin* Catalogue::plugin(std::string_view origin) const {
 }
 
 Result<const LoadedPlugin*> Catalogue::load(const std::string& given, const SourceLocation& where) {
+  if (refuse_loading_) return Diagnostic{where, "plugin '" + given + "' not loaded: this program loads no plugins"};
   std::error_code error;
   if (!fs::exists(given, error))
     return Diagnostic{where, "plugin '" + given + "' not found (looked for " +

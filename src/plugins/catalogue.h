@@ -33,6 +33,10 @@ class Catalogue {
   Catalogue(const Catalogue&) = delete;
   Catalogue& operator=(const Catalogue&) = delete;
 
+  // From now on every load fails (fuzzers: a scenario must not make them
+  // load the libraries it names).
+  void refuseLoading() { refuse_loading_ = true; }
+
   // Loads the plugin library at `path` and adds the types it registers;
   // a library loaded before is not loaded again. Every error names `where`
   // (the scenario key, the command-line option or the environment variable
@@ -56,6 +60,7 @@ class Catalogue {
   ControllerRegistry controllers_;
   ObserverRegistry observers_;
   std::deque<LoadedPlugin> plugins_;
+  bool refuse_loading_ = false;
 };
 
 // The catalogue of the running program: what the swarmsim program loads

@@ -14,6 +14,19 @@
 
 namespace swarmsim::simulation {
 
+namespace {
+
+// Why an observer's column or metric name cannot go into timeseries.csv and
+// metrics.json as it is, or nothing.
+std::optional<std::string> misnamed(const std::string& name) {
+  if (name.empty()) return "an empty name";
+  if (name.find_first_of(",\"\n\r") != std::string::npos)
+    return "the name '" + name + "' (no comma, quote or line break)";
+  return std::nullopt;
+}
+
+}  // namespace
+
 Simulation::Simulation(std::shared_ptr<const PreparedScenario> scenario)
     : scenario_(std::move(scenario)),
       world_(scenario_->definition.world),
@@ -59,8 +72,11 @@ Result<std::unique_ptr<Simulation>> Simulation::create(
     try {
       slot.instance = observer.type->create(observer.definition->params, context);
       slot.first_column = columns.size();
-      for (const auto& column : slot.instance->columns())
+      for (const auto& column : slot.instance->columns()) {
+        if (const auto problem = misnamed(column))
+          return Diagnostic{observer.definition->where, slot.label + " gives a timeseries column " + *problem};
         columns.push_back(observer.definition->name + "." + column);
+      }
       slot.columns = columns.size() - slot.first_column;
     } catch (const std::exception& e) {
       return Diagnostic{observer.definition->where, slot.label + " could not be made: " + e.what()};
@@ -392,8 +408,11 @@ void Simulation::runObservers() {
   for (ObserverSlot& slot : observers_) {
     try {
       const InUserCode in(slot.label.c_str(), steps_, dt);
-      for (auto& m : slot.instance->metrics())
+      for (auto& m : slot.instance->metrics()) {
+        if (const auto problem = misnamed(m.name))
+          return fail(slot.label, ("its metrics: " + *problem).c_str());
         measured.push_back({slot.prepared->definition->name + "." + m.name, m.value});
+      }
     } catch (const std::exception& e) {
       return fail(slot.label + " (asked for its metrics)", e.what());
     }

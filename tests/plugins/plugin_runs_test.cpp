@@ -30,6 +30,26 @@ Result<std::unique_ptr<simulation::SwarmRun>> build(Catalogue& catalogue, const 
   return simulation::buildRun(file, options);
 }
 
+// Builds `file` and runs it into FOLDER/out, which it expects to succeed.
+std::unique_ptr<simulation::SwarmRun> runOrFail(Catalogue& catalogue, const std::string& file,
+                                               const TempFolder& folder) {
+  auto run = build(catalogue, file);
+  EXPECT_TRUE(run.ok()) << formatAll(run.errors());
+  if (!run) return nullptr;
+  simulation::RunOptions options;
+  options.output_directory = (folder.path() / "out").string();
+  const auto done = simulation::runToEnd(**run, options);
+  EXPECT_TRUE(done.ok()) << formatAll(done.errors());
+  return std::move(*run);
+}
+
+// FOLDER/out/metrics.json, parsed.
+Json metricsOf(const TempFolder& folder) {
+  const auto parsed = parseJson(readFile((folder.path() / "out/metrics.json").string()).value_or(""));
+  EXPECT_TRUE(parsed.value) << parsed.error;
+  return parsed.value.value_or(Json{});
+}
+
 const std::string kSpread = "observers:\n  - {type: test_spread, name: spread, params: {x: 1, y: 1}}\n";
 
 TEST(PluginRuns, AScenarioLoadsItsPluginRelativeToItselfAndRecordsIt) {
@@ -38,18 +58,12 @@ TEST(PluginRuns, AScenarioLoadsItsPluginRelativeToItselfAndRecordsIt) {
   const std::string file = folder.write(
       "scenario/run.yaml", footbots("../" + plugin, "{name: test_wanderer, params: {speed: 0.1}}", kSpread));
   Catalogue catalogue;
-  auto run = build(catalogue, file);
-  ASSERT_TRUE(run.ok()) << formatAll(run.errors());
+  ASSERT_TRUE(runOrFail(catalogue, file, folder));
   ASSERT_EQ(catalogue.plugins().size(), 1u);
   const LoadedPlugin& loaded = catalogue.plugins().front();
   EXPECT_EQ(loaded.path, fs::canonical(folder.path() / plugin).string());
-  simulation::RunOptions options;
-  options.output_directory = (folder.path() / "out").string();
-  ASSERT_TRUE(simulation::runToEnd(**run, options).ok());
-
-  const auto metrics = parseJson(*readFile((folder.path() / "out/metrics.json").string()));
-  ASSERT_TRUE(metrics.value) << metrics.error;
-  const Json* plugins = metrics.value->find("plugins");
+  const Json metrics = metricsOf(folder);
+  const Json* plugins = metrics.find("plugins");
   ASSERT_NE(plugins, nullptr);
   ASSERT_EQ(plugins->items.size(), 1u);
   EXPECT_EQ(plugins->items[0].find("path")->text, loaded.path);
@@ -68,21 +82,16 @@ TEST(PluginRuns, AnObserversColumnsAndMetricsAreItsOwnUnderItsName) {
   const std::string file =
       folder.write("run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", kSpread, 50));
   Catalogue catalogue;
-  auto run = build(catalogue, file);
-  ASSERT_TRUE(run.ok()) << formatAll(run.errors());
-  simulation::RunOptions options;
-  options.output_directory = (folder.path() / "out").string();
-  ASSERT_TRUE(simulation::runToEnd(**run, options).ok());
-  const auto metrics = parseJson(*readFile((folder.path() / "out/metrics.json").string()));
-  ASSERT_TRUE(metrics.value) << metrics.error;
-  const Json* mean = metrics.value->find("spread.mean_distance");
-  const Json* last = metrics.value->find("spread.final_distance");
+  ASSERT_TRUE(runOrFail(catalogue, file, folder));
+  const Json metrics = metricsOf(folder);
+  const Json* mean = metrics.find("spread.mean_distance");
+  const Json* last = metrics.find("spread.final_distance");
   ASSERT_NE(mean, nullptr);
   ASSERT_NE(last, nullptr);
   // Three robots placed inside [0.3, 1.7]^2: each within 1 m of the centre.
   EXPECT_GT(mean->number, 0.05);
   EXPECT_LT(mean->number, 1.0);
-  EXPECT_EQ(metrics.value->find("ended_early"), nullptr);
+  EXPECT_EQ(metrics.find("ended_early"), nullptr);
 
   const auto csv = *readFile((folder.path() / "out/timeseries.csv").string());
   const std::string header = csv.substr(0, csv.find('\n'));
@@ -100,19 +109,14 @@ TEST(PluginRuns, AnObserverMayEndTheRunEarlyWithAReason) {
                            "observers:\n  - {type: test_spread, params: {x: 1, y: 1, stop_change: 0.02}}\n",
                            1000));
   Catalogue catalogue;
-  auto run = build(catalogue, file);
-  ASSERT_TRUE(run.ok()) << formatAll(run.errors());
-  simulation::RunOptions options;
-  options.output_directory = (folder.path() / "out").string();
-  ASSERT_TRUE(simulation::runToEnd(**run, options).ok());
-  ASSERT_TRUE((*run)->endedEarly());
-  const long steps = (*run)->stepsDone();
+  const auto run = runOrFail(catalogue, file, folder);
+  ASSERT_TRUE(run && run->endedEarly());
+  const long steps = run->stepsDone();
   EXPECT_GT(steps, 0);
   EXPECT_LT(steps, 1000);
-  const auto metrics = parseJson(*readFile((folder.path() / "out/metrics.json").string()));
-  ASSERT_TRUE(metrics.value);
-  EXPECT_EQ(metrics.value->find("control_steps")->number, static_cast<double>(steps));
-  const Json* early = metrics.value->find("ended_early");
+  const Json metrics = metricsOf(folder);
+  EXPECT_EQ(metrics.find("control_steps")->number, static_cast<double>(steps));
+  const Json* early = metrics.find("ended_early");
   ASSERT_NE(early, nullptr);
   EXPECT_EQ(early->find("observer")->text, "test_spread");  // its default name: the type
   EXPECT_EQ(early->find("reason")->text, "the robots moved");
@@ -126,13 +130,9 @@ TEST(PluginRuns, RunsWithPluginsRepeatBitForBit) {
   std::string first;
   for (int k = 0; k < 2; ++k) {
     Catalogue catalogue;
-    auto run = build(catalogue, file);
-    ASSERT_TRUE(run.ok());
-    simulation::RunOptions options;
-    options.output_directory = (folder.path() / ("out" + std::to_string(k))).string();
-    ASSERT_TRUE(simulation::runToEnd(**run, options).ok());
-    const std::string both = *readFile(options.output_directory + "/metrics.json") +
-                             *readFile(options.output_directory + "/timeseries.csv");
+    ASSERT_TRUE(runOrFail(catalogue, file, folder));
+    const std::string both = *readFile((folder.path() / "out/metrics.json").string()) +
+                             *readFile((folder.path() / "out/timeseries.csv").string());
     if (k == 0) first = both;
     else EXPECT_EQ(both, first);
   }
