@@ -18,6 +18,7 @@ constexpr std::array kSignals{SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 struct Guarded {
   std::vector<std::string> discard;
   std::array<struct sigaction, kSignals.size()> previous{};
+  stack_t previous_stack{};
   bool active = false;
 };
 Guarded guarded;
@@ -106,7 +107,7 @@ CrashGuard::CrashGuard(std::vector<std::string> discard) {
   stack_t stack{};
   stack.ss_sp = alternate_stack;
   stack.ss_size = sizeof alternate_stack;
-  sigaltstack(&stack, nullptr);
+  sigaltstack(&stack, &guarded.previous_stack);
   struct sigaction action {};
   action.sa_handler = onCrash;
   action.sa_flags = SA_ONSTACK;
@@ -118,6 +119,7 @@ CrashGuard::CrashGuard(std::vector<std::string> discard) {
 CrashGuard::~CrashGuard() {
   guarded.active = false;
   for (std::size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &guarded.previous[k], nullptr);
+  sigaltstack(&guarded.previous_stack, nullptr);
   guarded.discard.clear();
 }
 

@@ -6,6 +6,8 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <string_view>
 #include <fstream>
 #include <mutex>
 #include <optional>
@@ -56,7 +58,14 @@ class HungRunWatchdog {
       std::unique_lock lock(mutex_);
       if (woken_.wait_until(lock, deadline, [this] { return done_; })) return;
       // write(2), not stdio: the stuck thread may hold stderr's lock.
-      [[maybe_unused]] const auto written = ::write(STDERR_FILENO, message_.data(), message_.size());
+      [[maybe_unused]] auto written = ::write(STDERR_FILENO, message_.data(), message_.size());
+      if (const volatile UserCode* code = running_code; code && code->label) {
+        const char* label = code->label;
+        const std::string_view inside = "it is inside ";
+        written = ::write(STDERR_FILENO, inside.data(), inside.size());
+        written = ::write(STDERR_FILENO, label, std::strlen(label));
+        written = ::write(STDERR_FILENO, "\n", 1);
+      }
       discard(discard_);
       std::_Exit(1);
     });

@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "common/json.h"
+#include "experiment/sweep.h"
+#include "experiment/sweep_runner.h"
 #include "plugins/plugin_test_support.h"
 #include "scenario/scenario_loader.h"
 #include "simulation/run.h"
@@ -211,6 +213,51 @@ TEST(PluginRunsDeathTest, AControllerThatCrashesEndsTheRunWithStatusOneNamingIt)
       "segmentation fault\\) at 0.4 s simulated \\(control step 5\\); no results written");
   EXPECT_FALSE(fs::exists(video));
   EXPECT_FALSE(fs::exists(folder.path() / "out/metrics.json"));
+}
+
+TEST(PluginRunsDeathTest, AControllerThatHangsIsNamedWhenTheWallTimeLimitEndsTheRun) {
+  const TempFolder folder("hang");
+  const std::string file =
+      folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, "{name: test_hanger, params: {at_step: 2}}"));
+  EXPECT_EXIT(
+      {
+        Catalogue catalogue;
+        auto run = build(catalogue, file);
+        if (!run) std::_Exit(3);
+        simulation::RunOptions options;
+        options.output_directory = (folder.path() / "out").string();
+        options.limits.wall_seconds = 0.2;
+        options.hung_grace = 0.1;
+        (void)simulation::runToEnd(**run, options);
+        std::_Exit(4);
+      },
+      ::testing::ExitedWithCode(1),
+      "inside one control step or observer that has not returned; no results written\nit is inside the "
+      "controller 'test_hanger' of robot 0 \\(group 'walkers'\\)");
+}
+
+TEST(PluginSweepsOfFaults, ARunWhoseControllerThrowsFailsAloneInASweep) {
+  const TempFolder folder("sweep-throws");
+  folder.write("run.yaml",
+               footbots(TEST_PLUGIN_FAULTY, "{name: test_thrower, params: {at_step: \"${at}\"}}", "", 20)
+                   .replace(0, 0, "parameters: {at: 5}\n"));
+  folder.write("sweep.yaml", "name: throws\nscenarios: [run.yaml]\ngrid: {at: [5, 1000]}\nrepetitions: 1\n");
+  Catalogue catalogue;
+  auto sweep = experiment::loadSweep((folder.path() / "sweep.yaml").string(), &catalogue);
+  ASSERT_TRUE(sweep.ok()) << formatAll(sweep.errors());
+  experiment::SweepOptions options;
+  options.out = (folder.path() / "out").string();
+  options.catalogue = &catalogue;
+  const auto summary = experiment::runSweep(*sweep, options);
+  ASSERT_TRUE(summary.ok()) << formatAll(summary.errors());
+  EXPECT_EQ(summary->done, 1);
+  EXPECT_EQ(summary->failed, 1);
+  const std::string index = readFile((folder.path() / "out/index.csv").string()).value_or("");
+  EXPECT_NE(index.find("exit status 1: " + (folder.path() / "run.yaml").string() +
+                       ": run failed: the controller 'test_thrower' of robot 0 (group 'walkers') threw at "
+                       "0.4 s simulated (control step 5): the test controller gives up; no results written"),
+            std::string::npos)
+      << index;
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
-// Controllers that fail during a run: one throws, one crashes.
+// Controllers that fail during a run: one throws, one crashes, one hangs.
 #include <swarmsim/control/plugin.h>
 
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 namespace {
 
@@ -14,15 +16,19 @@ struct FaultParams {
   }
 };
 
-template <bool kCrash>
+enum class Fault { throws, crashes, hangs };
+
+template <Fault kFault>
 class Faulty : public Controller {
  public:
   Faulty(const FaultParams& p, const ControllerContext&) : p_(p) {}
   void step(const Readings&, Commands&) override {
     if (++steps_ < p_.at_step) return;
-    if constexpr (kCrash) {
+    if constexpr (kFault == Fault::crashes) {
       volatile int* nowhere = nullptr;
       *nowhere = 1;
+    } else if constexpr (kFault == Fault::hangs) {
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
     } else {
       throw std::runtime_error("the test controller gives up");
     }
@@ -49,8 +55,9 @@ class ThrowingObserver : public Observer {
 }  // namespace
 
 SWARMSIM_PLUGIN(registry) {
-  registry.add<Faulty<false>, FaultParams>("test_thrower", "throws (test plugin)", FaultParams::schema());
-  registry.add<Faulty<true>, FaultParams>("test_crasher", "crashes (test plugin)", FaultParams::schema());
+  registry.add<Faulty<Fault::throws>, FaultParams>("test_thrower", "throws (test plugin)", FaultParams::schema());
+  registry.add<Faulty<Fault::crashes>, FaultParams>("test_crasher", "crashes (test plugin)", FaultParams::schema());
+  registry.add<Faulty<Fault::hangs>, FaultParams>("test_hanger", "never returns (test plugin)", FaultParams::schema());
   registry.add<ThrowingObserver, FaultParams>("test_throwing_observer", "throws (test plugin)",
                                               FaultParams::schema());
 }
