@@ -186,7 +186,7 @@ plugins::Catalogue& catalogue() {
   static plugins::Catalogue catalogue(registry);
   // The bench's plugin (tools/bench_plugin.cpp): harvester_storer and an observer.
   [[maybe_unused]] static const bool loaded =
-      (bench::orExit(catalogue.load(SWARMSIM_BENCH_PLUGIN, {"swarmsim_bench", 0, 0, "plugin"})), true);
+      (bench::orExit(catalogue.load(SWARMSIM_BENCH_PLUGIN, {"swarmsim_bench", 0, 0, "plugin"}, true)), true);
   return catalogue;
 }
 

@@ -302,7 +302,7 @@ Arguments parseArguments(int argc, char** argv) {
     a.command = argc > 2 ? argv[2] : "";
     return a;
   }
-  if (a.command == "--version" || a.command == "host") return a;
+  if (a.command == "--version") return a;
   if (a.command != "run" && a.command != "render" && a.command != "sweep" &&
       a.command != "report" && a.command != "collect" && a.command != "model" &&
       a.command != "validate" && a.command != "list" && a.command != "graph")
@@ -848,18 +848,12 @@ int list() {
   return kOk;
 }
 
-// SWARMSIM_PLUGIN_PATH's plugins, then the command line's; false (errors
-// printed) when one cannot be loaded.
+// SWARMSIM_PLUGIN_PATH's plugins, the installed ones, then the command
+// line's; false (errors printed) when one cannot be loaded.
 bool loadPlugins(const Arguments& a) {
-  plugins::Catalogue& catalogue = plugins::processCatalogue();
-  Diagnostics errors;
-  if (auto loaded = catalogue.loadFromEnvironment(); !loaded) errors = loaded.errors();
-  for (const auto& path : a.plugins)
-    if (auto loaded = catalogue.load(path, {"command line", 0, 0, "--plugin"}); !loaded)
-      errors.insert(errors.end(), loaded.errors().begin(), loaded.errors().end());
-  if (errors.empty()) return true;
-  std::cerr << formatAll(errors);
-  return false;
+  const auto loaded = plugins::processCatalogue().loadForEveryScenario(a.plugins);
+  if (!loaded) std::cerr << formatAll(loaded.errors());
+  return loaded.ok();
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ struct Colour {
   }
 };
 
+static_assert(describesEveryMember<Colour>());
+
 namespace colours {
 inline constexpr Colour off{0, 0, 0};
 inline constexpr Colour red{255, 0, 0};

@@ -45,6 +45,8 @@ struct ControllerContext {
   }
 };
 
+static_assert(describesEveryMember<ControllerStatus>() && describesEveryMember<ControllerContext>());
+
 class Controller {
  public:
   virtual ~Controller() = default;

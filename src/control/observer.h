@@ -122,6 +122,9 @@ struct ObserverContext {
 struct ObserverMetric {
   std::string name;
   double value = 0;
+  static constexpr auto fields() {
+    return std::tuple{field("name", &ObserverMetric::name), field("value", &ObserverMetric::value)};
+  }
 };
 
 class Observer {
@@ -143,6 +146,7 @@ class Observer {
 
 static_assert(describesEveryMember<RobotView>() && describesEveryMember<ObjectView>() &&
               describesEveryMember<Point2>() && describesEveryMember<ZoneView>() &&
-              describesEveryMember<RunView>() && describesEveryMember<ObserverContext>());
+              describesEveryMember<RunView>() && describesEveryMember<ObserverContext>() &&
+              describesEveryMember<ObserverMetric>());
 
 }  // namespace swarmsim

@@ -8,7 +8,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
+
+#include "fields.h"
 
 namespace swarmsim {
 
@@ -18,18 +21,32 @@ struct ParamInfo {
   std::string description;  // one line, with the unit
   std::string default_text;
   std::string range_text;   // e.g. "[0, 1]" or "partitioned|non_partitioned"
+  static constexpr auto fields() {
+    return std::tuple{field("name", &ParamInfo::name), field("type", &ParamInfo::type),
+        field("description", &ParamInfo::description), field("default_text", &ParamInfo::default_text),
+        field("range_text", &ParamInfo::range_text)};
+  }
 };
 
 // One key = value pair as written in a configuration file.
 struct ParamEntry {
   std::string key;
   std::string text;
+  static constexpr auto fields() {
+    return std::tuple{field("key", &ParamEntry::key), field("text", &ParamEntry::text)};
+  }
 };
 
 struct ParamError {
   std::size_t entry;  // index into the entries that were checked
   std::string message;
+  static constexpr auto fields() {
+    return std::tuple{field("entry", &ParamError::entry), field("message", &ParamError::message)};
+  }
 };
+
+static_assert(describesEveryMember<ParamInfo>() && describesEveryMember<ParamEntry>() &&
+              describesEveryMember<ParamError>());
 
 template <class P>
 class ParamSchema {

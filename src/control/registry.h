@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fields.h"
 #include "params.h"
 #include "surroundings.h"
 
@@ -48,7 +49,15 @@ class Registry {
     // Where it comes from: empty for swarmsim's own, else the plugin
     // library's path (set when a plugin's types join a catalogue).
     std::string origin;
+    static constexpr auto fields() {
+      return std::tuple{field("name", &Type::name), field("description", &Type::description),
+          field("params", &Type::params), field("devices", &Type::devices),
+          field("subtasks", &Type::subtasks), field("one_per", &Type::one_per),
+          field("misfits", &Type::misfits), field("check", &Type::check), field("create", &Type::create),
+          field("reconfigure", &Type::reconfigure), field("origin", &Type::origin)};
+    }
   };
+  static_assert(describesEveryMember<Type>());
 
   // T must be constructible as T(const P&, Args...); it can be reconfigured
   // during a run when it has reconfigure(const P&), and names the devices

@@ -4,6 +4,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -65,12 +66,15 @@ std::optional<std::string> misfit(const PluginStamp& theirs) {
     return std::string("it was built ") + (theirs.checked_containers ? "with" : "without") +
            " _GLIBCXX_DEBUG and swarmsim " + (ours.checked_containers ? "with" : "without") +
            ": the standard containers differ between the two; build both alike";
-  if (theirs.readings_size != ours.readings_size || theirs.commands_size != ours.commands_size)
+  // Readings and Commands may grow in a later patch release, never shrink;
+  // in the same release they are the same, unless the headers were edited.
+  const bool same_release = theirs.patch == ours.patch;
+  if (same_release ? theirs.readings_size != ours.readings_size || theirs.commands_size != ours.commands_size
+                   : theirs.readings_size > ours.readings_size || theirs.commands_size > ours.commands_size)
     return "its Readings and Commands are " + std::to_string(theirs.readings_size) + " and " +
-           std::to_string(theirs.commands_size) + " bytes, swarmsim's " +
+           std::to_string(theirs.commands_size) + " bytes, swarmsim " + mine + "'s " +
            std::to_string(ours.readings_size) + " and " + std::to_string(ours.commands_size) +
-           ", though both say " + mine + ": it was built against other headers than this "
-           "swarmsim's";
+           ": it was built against other headers than swarmsim " + built + "'s";
   return std::nullopt;
 }
 
@@ -104,7 +108,13 @@ const LoadedPlugin* Catalogue::plugin(std::string_view origin) const {
   return nullptr;
 }
 
-Result<const LoadedPlugin*> Catalogue::load(const std::string& given, const SourceLocation& where) {
+Result<const LoadedPlugin*> Catalogue::load(const std::string& path, const SourceLocation& where,
+                                            bool for_every_scenario) {
+  return load(path, where, for_every_scenario, false);
+}
+
+Result<const LoadedPlugin*> Catalogue::load(const std::string& given, const SourceLocation& where,
+                                            bool for_every_scenario, bool in_folder) {
   if (refuse_loading_) return Diagnostic{where, "plugin '" + given + "' not loaded: this program loads no plugins"};
   std::error_code error;
   if (!fs::exists(given, error))
@@ -114,7 +124,11 @@ Result<const LoadedPlugin*> Catalogue::load(const std::string& given, const Sour
     return Diagnostic{where, "plugin '" + given + "' is a folder, not a shared library"};
   const std::string path = fs::canonical(given, error).string();
   if (error) return Diagnostic{where, "plugin '" + given + "' cannot be read: " + error.message()};
-  if (const LoadedPlugin* loaded = plugin(path)) return loaded;
+  for (LoadedPlugin& loaded : plugins_)
+    if (loaded.path == path) {
+      loaded.for_every_scenario = loaded.for_every_scenario || for_every_scenario;
+      return &loaded;
+    }
   const auto bytes = readFile(path);
   if (!bytes) return Diagnostic{where, "plugin '" + given + "' cannot be read"};
   auto handle = open(path, where);
@@ -123,6 +137,12 @@ Result<const LoadedPlugin*> Catalogue::load(const std::string& given, const Sour
   const auto registration =
       reinterpret_cast<void (*)(PluginRegistry&)>(dlsym(*handle, kPluginRegisterSymbol));
   const std::string named = "plugin '" + given + "' ";
+  if (in_folder && !stamp) {  // not a plugin: maybe a library a plugin needs
+    dlclose(*handle);
+    return nullptr;
+  }
+  // A library refused from here on stays loaded: unloading code whose static
+  // constructors ran is no safer than keeping it.
   if (!stamp || !registration)
     return Diagnostic{where, named + "has no swarmsim entry point (" +
                                  (stamp ? kPluginRegisterSymbol : kPluginStampSymbol) +
@@ -131,7 +151,9 @@ Result<const LoadedPlugin*> Catalogue::load(const std::string& given, const Sour
   if (stamp->magic != kPluginMagic || stamp->stamp_version < 1)
     return Diagnostic{where, named + "has a " + kPluginStampSymbol +
                                  " that is not a swarmsim plugin stamp"};
-  if (const auto problem = misfit(*stamp)) return Diagnostic{where, named + "cannot be used: " + *problem};
+  if (const auto problem = misfit(*stamp))
+    return Diagnostic{where, named + "cannot be used: " + *problem + " (it was compiled with " +
+                                 (stamp->compiler ? stamp->compiler : "an unknown compiler") + ")"};
   PluginRegistry registered;
   try {
     registration(registered);
@@ -145,6 +167,7 @@ Result<const LoadedPlugin*> Catalogue::load(const std::string& given, const Sour
   loaded.path = path;
   loaded.hash = fnv1a(*bytes);
   loaded.built_against = version(stamp->major, stamp->minor, stamp->patch);
+  loaded.for_every_scenario = for_every_scenario;
   for (const auto& type : registered.controllers.types()) loaded.controllers.push_back(type.name);
   for (const auto& type : registered.observers.types()) loaded.observers.push_back(type.name);
   return &loaded;
@@ -159,7 +182,9 @@ Result<bool> Catalogue::merge(const std::string& path, PluginRegistry& registere
       const std::string& name = types[k].name;
       const auto twice = std::find_if(types.begin(), types.begin() + static_cast<long>(k),
                                       [&](const auto& t) { return t.name == name; });
-      if (twice != types.begin() + static_cast<long>(k)) {
+      if (const auto problem = plainNameProblem(name)) {
+        clashes.push_back({where, "plugin '" + path + "': its " + kind + " " + *problem});
+      } else if (twice != types.begin() + static_cast<long>(k)) {
         clashes.push_back({where, "plugin '" + path + "' registers the " + kind + " '" + name + "' twice"});
       } else if (const auto* existing = ours.find(name)) {
         clashes.push_back({where, "plugin '" + path + "': its " + kind + " '" + name +
@@ -187,17 +212,20 @@ Result<bool> Catalogue::merge(const std::string& path, PluginRegistry& registere
   return true;
 }
 
-Result<bool> Catalogue::loadFromEnvironment() {
+Result<bool> Catalogue::loadForEveryScenario(const std::vector<std::string>& paths) {
   Diagnostics errors;
+  const auto collect = [&](const Result<const LoadedPlugin*>& loaded) {
+    if (!loaded) errors.insert(errors.end(), loaded.errors().begin(), loaded.errors().end());
+  };
   const auto loadFolder = [&](const fs::path& folder, const SourceLocation& where) {
     std::vector<fs::path> libraries;
     std::error_code error;
-    for (const auto& entry : fs::directory_iterator(folder, error))
-      if (entry.path().extension() == ".so") libraries.push_back(entry.path());
+    for (auto entry = fs::directory_iterator(folder, error); !error && entry != fs::directory_iterator();
+         entry.increment(error))
+      if (entry->path().extension() == ".so") libraries.push_back(entry->path());
+    if (error) errors.push_back({where, "cannot read the plugin folder " + folder.string() + ": " + error.message()});
     std::sort(libraries.begin(), libraries.end());
-    for (const auto& library : libraries)
-      if (auto loaded = load(library.string(), where); !loaded)
-        errors.insert(errors.end(), loaded.errors().begin(), loaded.errors().end());
+    for (const auto& library : libraries) collect(load(library.string(), where, true, true));
   };
   if (const char* env = std::getenv("SWARMSIM_PLUGIN_PATH")) {
     const std::string all = env;
@@ -208,17 +236,24 @@ Result<bool> Catalogue::loadFromEnvironment() {
       if (entry.empty()) continue;
       const SourceLocation where{"SWARMSIM_PLUGIN_PATH", 0, 0, entry};
       std::error_code error;
-      if (fs::is_directory(entry, error))
-        loadFolder(entry, where);
-      else if (auto loaded = load(entry, where); !loaded)
-        errors.insert(errors.end(), loaded.errors().begin(), loaded.errors().end());
+      if (fs::is_directory(entry, error)) loadFolder(entry, where);
+      else collect(load(entry, where, true, false));
     }
   }
   std::error_code error;
   if (const auto& installed = installedPluginDirectory(); installed && fs::is_directory(*installed, error))
     loadFolder(*installed, SourceLocation{installed->string(), 0, 0, {}});
+  for (const auto& path : paths) collect(load(path, {"command line", 0, 0, "--plugin"}, true, false));
   if (!errors.empty()) return errors;
   return true;
+}
+
+std::optional<std::string> plainNameProblem(std::string_view name) {
+  if (name.empty()) return std::string("has an empty name");
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
+      return "'" + std::string(name) + "' is not a plain name (letters, digits, '_', '-' and '.' only)";
+  return std::nullopt;
 }
 
 Catalogue& processCatalogue() {

@@ -4,6 +4,7 @@
 // loaded once and never unloaded: its types' code must outlive every run.
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,6 +22,9 @@ struct LoadedPlugin {
   std::uint64_t hash = 0;    // FNV-1a of the file's bytes when it was loaded
   std::string built_against;  // the swarmsim version in its stamp, e.g. "0.2.0"
   std::vector<std::string> controllers, observers;  // the names it registered
+  // Loaded for every scenario (--plugin, SWARMSIM_PLUGIN_PATH, the
+  // installed folder), not by one scenario's `plugins` list.
+  bool for_every_scenario = false;
 };
 
 class Catalogue {
@@ -41,11 +45,15 @@ class Catalogue {
   // a library loaded before is not loaded again. Every error names `where`
   // (the scenario key, the command-line option or the environment variable
   // that gave the path); nothing is added then.
-  Result<const LoadedPlugin*> load(const std::string& path, const SourceLocation& where);
-  // The plugins of SWARMSIM_PLUGIN_PATH (colon-separated files, or folders
-  // whose *.so are all loaded, in name order), then those installed with
-  // swarmsim (PREFIX/lib/swarmsim/plugins).
-  Result<bool> loadFromEnvironment();
+  Result<const LoadedPlugin*> load(const std::string& path, const SourceLocation& where,
+                                   bool for_every_scenario = false);
+  // For every scenario: the plugins of SWARMSIM_PLUGIN_PATH (colon-separated
+  // files, or folders whose libraries are loaded in name order), those
+  // installed with swarmsim (PREFIX/lib/swarmsim/plugins), then `paths`
+  // (the command line's --plugin). In a folder, a library without
+  // swarmsim's entry point is left alone: it may be a plugin's own
+  // dependency.
+  Result<bool> loadForEveryScenario(const std::vector<std::string>& paths = {});
 
   const ControllerRegistry& controllers() const { return controllers_; }
   const ObserverRegistry& observers() const { return observers_; }
@@ -55,6 +63,9 @@ class Catalogue {
   const LoadedPlugin* plugin(std::string_view origin) const;
 
  private:
+  // `in_folder`: a library without the entry point is skipped, not an error.
+  Result<const LoadedPlugin*> load(const std::string& path, const SourceLocation& where,
+                                   bool for_every_scenario, bool in_folder);
   Result<bool> merge(const std::string& path, PluginRegistry& registered, const SourceLocation& where);
 
   ControllerRegistry controllers_;
@@ -67,6 +78,11 @@ class Catalogue {
 // its --plugin options and SWARMSIM_PLUGIN_PATH into, and what loads that
 // name no catalogue use.
 Catalogue& processCatalogue();
+
+// Why `name` cannot name a controller or observer type, or an observer's
+// column or metric, or nothing when it can: names go as they are into YAML,
+// CSV headers and JSON keys, so they are letters, digits, '_', '-' and '.'.
+std::optional<std::string> plainNameProblem(std::string_view name);
 
 // "a.so (hash 0123...)": how results and errors name a plugin.
 std::string describe(const LoadedPlugin& plugin);

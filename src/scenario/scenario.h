@@ -150,12 +150,6 @@ enum class OnPhysicsFault {
   disable,  // the robot leaves the world, and the run goes on
 };
 
-// A plugin library the scenario loads (its `plugins` list).
-struct PluginUse {
-  std::string path;  // absolute
-  SourceLocation where;
-};
-
 // An observer of the run (its `observers` list, docs/scenario.md).
 struct ObserverDefinition {
   std::string type;  // a registered observer type
@@ -179,7 +173,7 @@ struct ScenarioDefinition {
   world::WorldDefinition world;
   std::vector<RobotGroupDefinition> groups;
   std::vector<EventDefinition> events;  // in the order they fire
-  std::vector<PluginUse> plugins;
+  std::vector<std::string> plugins;  // the absolute paths of its `plugins` list
   std::vector<ObserverDefinition> observers;
   tasks::TaskGraph tasks;  // empty when the scenario declares none
   OutputsDefinition outputs;

@@ -645,7 +645,7 @@ void checkTierForWheelTorque(Reader& r, const Field& doc, const ScenarioDefiniti
 // Plugin libraries, relative to the scenario's folder, loaded into the
 // catalogue before any controller or observer name is looked up.
 void readPlugins(Reader& r, const Field& f, const fs::path& scenario_dir,
-                 plugins::Catalogue& catalogue, std::vector<PluginUse>& out) {
+                 plugins::Catalogue& catalogue, std::vector<std::string>& out) {
   if (!r.list(f)) return;
   for (const auto& item : f.items()) {
     std::string path;
@@ -657,7 +657,7 @@ void readPlugins(Reader& r, const Field& f, const fs::path& scenario_dir,
     const std::string absolute = absolutePath(scenario_dir / path).string();
     const auto loaded = catalogue.load(absolute, r.where(item));
     for (const auto& e : loaded.errors()) r.report(e);
-    if (loaded) out.push_back({(*loaded)->path, r.where(item)});
+    if (loaded) out.push_back((*loaded)->path);
   }
 }
 
@@ -677,14 +677,19 @@ void readObservers(Reader& r, const Field& f, const ObserverRegistry& registry,
                                 (names.empty() ? "(none: observers come from plugins)" : joinNames(names, ", ")));
       continue;
     }
+    // Its name prefixes its metrics and columns: plain, and without '.'.
+    const auto badName = [](const std::string& name) {
+      return plugins::plainNameProblem(name).has_value() || name.find('.') != std::string::npos;
+    };
+    const std::string rule = "an observer's name prefixes its metrics and columns: letters, digits, '_' and '-' only";
     if (item["name"].present()) {
-      readName(r, item["name"], observer.name, taken);
-      if (!observer.name.empty() && observer.name.find_first_of(".,\"\n") != std::string::npos)
-        r.error(item["name"], "an observer's name prefixes its metrics and columns: no '.', ',', "
-                              "quote or line break");
+      if (readName(r, item["name"], observer.name, taken) && badName(observer.name))
+        r.error(item["name"], rule);
     } else {
       observer.name = observer.type;
-      if (const auto [first, fresh] = taken.emplace(observer.name, item.path); !fresh)
+      if (badName(observer.name))
+        r.error(item, "its default name, the type '" + observer.type + "', cannot be used: " + rule + "; give it a name");
+      else if (const auto [first, fresh] = taken.emplace(observer.name, item.path); !fresh)
         r.error(item, "its default name '" + observer.name + "' is already taken by " + first->second +
                           "; give it a name");
     }
@@ -759,7 +764,7 @@ std::string resolvedYaml(YAML::Node document, const ScenarioDefinition& s) {
   // Absolute, so that the file runs again from the run's folder.
   if (!s.plugins.empty()) {
     YAML::Node plugins(YAML::NodeType::Sequence);
-    for (const auto& plugin : s.plugins) plugins.push_back(plugin.path);
+    for (const auto& plugin : s.plugins) plugins.push_back(plugin);
     document["plugins"] = plugins;
   }
   document["seed"] = std::to_string(s.seed);

@@ -85,15 +85,16 @@ Text describe(const UserCode& code, int signal) {
 }
 
 extern "C" void onCrash(int signal) {
-  volatile UserCode* code = running_code;
-  if (!code || !code->label || !guarded.active) {
+  const char* label = running_code.label.load(std::memory_order_acquire);
+  if (!label || !guarded.active) {
     // Swarmsim's own code: the signal's usual handling (the one before us).
     for (std::size_t k = 0; k < kSignals.size(); ++k)
       if (kSignals[k] == signal) sigaction(signal, &guarded.previous[k], nullptr);
     return;  // the faulting instruction runs again and raises it there
   }
-  const UserCode copy{code->label, code->step, code->control_step};
-  Text text = describe(copy, signal);
+  const UserCode code{label, running_code.step.load(std::memory_order_relaxed),
+                      running_code.control_step.load(std::memory_order_relaxed)};
+  Text text = describe(code, signal);
   text.add("\n");
   [[maybe_unused]] const auto written = ::write(STDERR_FILENO, text.c_str(), text.size());
   for (const auto& path : guarded.discard) unlink(path.c_str());
@@ -102,7 +103,11 @@ extern "C" void onCrash(int signal) {
 
 }  // namespace
 
-CrashGuard::CrashGuard(std::vector<std::string> discard) {
+CrashGuard::CrashGuard(std::vector<std::string> discard) : outermost_(!guarded.active) {
+  if (!outermost_) {  // inside another guard (a run built while one runs): its handlers stay
+    guarded.discard.insert(guarded.discard.end(), discard.begin(), discard.end());
+    return;
+  }
   guarded.discard = std::move(discard);
   stack_t stack{};
   stack.ss_sp = alternate_stack;
@@ -117,6 +122,7 @@ CrashGuard::CrashGuard(std::vector<std::string> discard) {
 }
 
 CrashGuard::~CrashGuard() {
+  if (!outermost_) return;
   guarded.active = false;
   for (std::size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &guarded.previous[k], nullptr);
   sigaltstack(&guarded.previous_stack, nullptr);

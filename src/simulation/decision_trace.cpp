@@ -66,7 +66,9 @@ void DecisionTrace::decided(long robot, long step, const Readings& in, const Com
   out_ << "{\"robot\": " << robot << ", \"step\": " << step
        << ", \"time\": " << jsonNumber(static_cast<double>(step) * control_step_);
   if (const auto changed = new_params_.find(robot); changed != new_params_.end()) {
-    out_ << ", \"params\": " << paramsJson(changed->second);
+    out_ << ", \"params\": [";
+    for (std::size_t k = 0; k < changed->second.size(); ++k) out_ << (k ? ", " : "") << paramsJson(changed->second[k]);
+    out_ << "]";
     new_params_.erase(changed);
   }
   out_ << ", \"readings\": " << trace::readingsJson(in) << ", \"commands\": " << trace::commandsJson(commands)
@@ -74,7 +76,7 @@ void DecisionTrace::decided(long robot, long step, const Readings& in, const Com
 }
 
 void DecisionTrace::reconfigured(long robot, long, const std::vector<ParamEntry>& params) {
-  new_params_[robot] = params;
+  new_params_[robot].push_back(params);
 }
 
 Result<bool> DecisionTrace::finish() {

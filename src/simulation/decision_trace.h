@@ -33,7 +33,8 @@ class DecisionTrace final : public DecisionRecorder, public RunObserver {
   std::string file_;
   double control_step_;
   std::ofstream out_;
-  std::map<long, std::vector<ParamEntry>> new_params_;  // to go with each robot's next line
+  // The parameters events gave each robot, in order, to go with its next line.
+  std::map<long, std::vector<std::vector<ParamEntry>>> new_params_;
 };
 
 // "0,3,7" or "all" (the robots placed at the start, of `count`): the ids, or

@@ -179,15 +179,27 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
                                                         const plugins::Catalogue& catalogue) {
   const ControllerRegistry& controllers = catalogue.controllers();
   auto prepared = std::make_shared<PreparedScenario>();
-  const auto uses = [&](const std::string& origin) {
+  Diagnostics errors;
+  // A type of plugin `origin` (empty: swarmsim's own), named at `where`:
+  // recorded; refused unless the scenario names the plugin or it is loaded
+  // for every scenario (else the scenario would run only after another
+  // that names it, in one sweep, and nowhere alone).
+  const auto uses = [&](const std::string& origin, const SourceLocation& where, const std::string& what) {
     const plugins::LoadedPlugin* plugin = catalogue.plugin(origin);
-    if (!plugin) return;
+    if (!plugin) return true;
+    const auto& named = prepared->definition.plugins;
+    if (!plugin->for_every_scenario && std::find(named.begin(), named.end(), plugin->path) == named.end()) {
+      errors.push_back({where, what + " comes from plugin " + plugin->path +
+                                   ", which this scenario does not name: add it to the scenario's "
+                                   "plugins, or load it with --plugin"});
+      return false;
+    }
     const auto& used = prepared->plugins;
     if (std::none_of(used.begin(), used.end(), [&](const auto& p) { return p.path == plugin->path; }))
       prepared->plugins.push_back(*plugin);
+    return true;
   };
   prepared->definition = std::move(definition);
-  Diagnostics errors;
   std::map<std::string, std::shared_ptr<const RobotHardware>> by_file;
   for (const auto& group : prepared->definition.groups) {
     auto& hardware = by_file[group.model];
@@ -232,8 +244,8 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
     reportMisfits(*controller, group.controller, surroundings(prepared->definition, group, body, *hardware->model),
                   errors);
     if (errors.size() > before) continue;
+    if (!uses(controller->origin, group.controller.where, "controller '" + controller->name + "'")) continue;
     prepared->groups.push_back({&group, hardware, controller, body});
-    uses(controller->origin);
   }
   for (const auto& observer : prepared->definition.observers) {
     const auto* type = catalogue.observers().find(observer.type);
@@ -242,8 +254,8 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
                                             joinNames(catalogue.observers().names(), ", ")});
       continue;
     }
+    if (!uses(type->origin, observer.where, "observer '" + type->name + "'")) continue;
     prepared->observers.push_back({&observer, type});
-    uses(type->origin);
   }
   if (auto problem = mapProblem(prepared->definition)) errors.push_back(*problem);
   if (errors.empty()) reportFaultMisfits(*prepared, errors);  // groups line up with the definition's

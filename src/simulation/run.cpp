@@ -59,8 +59,7 @@ class HungRunWatchdog {
       if (woken_.wait_until(lock, deadline, [this] { return done_; })) return;
       // write(2), not stdio: the stuck thread may hold stderr's lock.
       [[maybe_unused]] auto written = ::write(STDERR_FILENO, message_.data(), message_.size());
-      if (const volatile UserCode* code = running_code; code && code->label) {
-        const char* label = code->label;
+      if (const char* label = running_code.label.load(std::memory_order_acquire)) {
         const std::string_view inside = "it is inside ";
         written = ::write(STDERR_FILENO, inside.data(), inside.size());
         written = ::write(STDERR_FILENO, label, std::strlen(label));

@@ -16,12 +16,29 @@ namespace swarmsim::simulation {
 
 namespace {
 
-// Why an observer's column or metric name cannot go into timeseries.csv and
-// metrics.json as it is, or nothing.
-std::optional<std::string> misnamed(const std::string& name) {
-  if (name.empty()) return "an empty name";
-  if (name.find_first_of(",\"\n\r") != std::string::npos)
-    return "the name '" + name + "' (no comma, quote or line break)";
+// Calls `code`, a controller's or an observer's (named `label`), marked as
+// such for the crash guard; what it threw, if it did.
+template <class Code>
+std::optional<std::string> userCall(const std::string& label, long step, double control_step, Code&& code) {
+  try {
+    const InUserCode in(label.c_str(), step, control_step);
+    code();
+    return std::nullopt;
+  } catch (const std::exception& e) {
+    return std::string(e.what());
+  } catch (...) {
+    return std::string("a non-standard exception");
+  }
+}
+
+// The names an observer gives its columns or metrics: each plain
+// (plugins::plainName) and none twice; why not, or nothing.
+std::optional<std::string> misnamed(const std::vector<std::string>& names, const char* what) {
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (const auto problem = plugins::plainNameProblem(names[k])) return std::string(what) + " " + *problem;
+    if (std::find(names.begin(), names.begin() + static_cast<long>(k), names[k]) != names.begin() + static_cast<long>(k))
+      return std::string(what) + " '" + names[k] + "' twice";
+  }
   return std::nullopt;
 }
 
@@ -38,6 +55,7 @@ Simulation::Simulation(std::shared_ptr<const PreparedScenario> scenario)
 
 Result<std::unique_ptr<Simulation>> Simulation::create(
     std::shared_ptr<const PreparedScenario> scenario) {
+  const CrashGuard guard({});  // controllers' and observers' constructors run here
   std::unique_ptr<Simulation> simulation(new Simulation(std::move(scenario)));
   const auto& definition = simulation->scenario_->definition;
   // Controllers keep a pointer to their robot's stream: robots_ never moves.
@@ -60,47 +78,47 @@ Result<std::unique_ptr<Simulation>> Simulation::create(
           !added)
         return added.errors();
   }
-  Simulation& s = *simulation;
+  if (auto made = simulation->makeObservers(); !made) return made.errors();
+  return simulation;
+}
+
+Result<bool> Simulation::makeObservers() {
+  const auto& definition = scenario_->definition;
+  const double dt = definition.world.physics.control_step;
   std::vector<std::string> columns;
-  for (const PreparedObserver& observer : s.scenario_->observers) {
-    ObserverSlot& slot = s.observers_.emplace_back();
+  for (const PreparedObserver& observer : scenario_->observers) {
+    ObserverSlot& slot = observers_.emplace_back();
     slot.prepared = &observer;
     slot.label = "the observer '" + observer.definition->name + "' (" + observer.type->name +
                  (observer.type->origin.empty() ? "" : " of plugin " + observer.type->origin) + ")";
-    const ObserverContext context{definition.world.physics.control_step, definition.control_steps,
-                                  definition.seed};
-    try {
-      slot.instance = observer.type->create(observer.definition->params, context);
-      slot.first_column = columns.size();
-      for (const auto& column : slot.instance->columns()) {
-        if (const auto problem = misnamed(column))
-          return Diagnostic{observer.definition->where, slot.label + " gives a timeseries column " + *problem};
-        columns.push_back(observer.definition->name + "." + column);
-      }
-      slot.columns = columns.size() - slot.first_column;
-    } catch (const std::exception& e) {
-      return Diagnostic{observer.definition->where, slot.label + " could not be made: " + e.what()};
-    }
+    const ObserverContext context{dt, definition.control_steps, definition.seed};
+    std::vector<std::string> own;
+    if (const auto thrown = userCall(slot.label, 0, dt, [&] {
+          slot.instance = observer.type->create(observer.definition->params, context);
+          own = slot.instance->columns();
+        }))
+      return Diagnostic{observer.definition->where, slot.label + " could not be made: " + *thrown};
+    if (const auto problem = misnamed(own, "gives the timeseries column"))
+      return Diagnostic{observer.definition->where, slot.label + " " + *problem};
+    slot.first_column = columns.size();
+    slot.columns = own.size();
+    for (const auto& column : own) columns.push_back(observer.definition->name + "." + column);
   }
-  s.metrics_.observeColumns(std::move(columns));
-  if (!s.observers_.empty()) {
-    for (const auto& zone : definition.world.zones) {
-      auto& outline = s.zone_outlines_.emplace_back();
-      for (const auto& p : zone.area.points) outline.push_back({p.x(), p.y()});
-    }
-    for (std::size_t k = 0; k < definition.world.zones.size(); ++k) {
-      const auto& zone = definition.world.zones[k];
-      static constexpr std::array<std::string_view, 4> kRoles{"plain", "source", "exchange", "nest"};
-      s.zone_views_.push_back({zone.name, kRoles[static_cast<std::size_t>(zone.role)], zone.ground,
-                               s.zone_outlines_[k]});
-    }
-    for (std::size_t k = 0; k < s.objects_.size(); ++k)
-      s.object_views_.push_back({obstacles[s.objects_[k]].name, obstacles[s.objects_[k]].type});
-    s.observeObjects();
-    s.runObservers();  // step 0: the run as placed
-    if (s.failure_) return *s.failure_;
+  metrics_.observeColumns(std::move(columns));
+  if (observers_.empty()) return true;
+  for (const auto& zone : definition.world.zones) {
+    auto& outline = zone_outlines_.emplace_back();
+    for (const auto& p : zone.area.points) outline.push_back({p.x(), p.y()});
   }
-  return simulation;
+  for (std::size_t k = 0; k < definition.world.zones.size(); ++k) {
+    const auto& zone = definition.world.zones[k];
+    static constexpr std::array<std::string_view, 4> kRoles{"plain", "source", "exchange", "nest"};
+    zone_views_.push_back({zone.name, kRoles[static_cast<std::size_t>(zone.role)], zone.ground,
+                           zone_outlines_[k]});
+  }
+  for (std::size_t index : objects_)
+    object_views_.push_back({definition.world.obstacles[index].name, definition.world.obstacles[index].type});
+  return true;
 }
 
 Result<bool> Simulation::addRobot(const PreparedGroup& group, const world::Polygon& region,
@@ -130,11 +148,10 @@ Result<bool> Simulation::addRobot(const PreparedGroup& group, const world::Polyg
                                   &robot.controller_random};
   robot.label = "the controller '" + group.controller->name + "' of robot " +
                 std::to_string(index) + " (group '" + group.definition->name + "')";
-  try {
-    robot.controller = group.controller->create(group_params_[group_index], context);
-  } catch (const std::exception& e) {
-    return Diagnostic{group.definition->controller.where, robot.label + " could not be made: " + e.what()};
-  }
+  if (const auto thrown = userCall(robot.label, steps_, context.control_step, [&] {
+        robot.controller = group.controller->create(group_params_[group_index], context);
+      }))
+    return Diagnostic{group.definition->controller.where, robot.label + " could not be made: " + *thrown};
   signals_.emplace_back();
   return true;
 }
@@ -156,17 +173,15 @@ void Simulation::fire(const scenario::EventDefinition& event) {
   const PreparedGroup& group = scenario_->groups[event.group];
   if (event.action == Action::set) {
     group_params_[event.group] = event.params;
-    for (Robot& robot : robots_)
-      if (robot.group == &group && robot.presence != Presence::removed) try {
-          const InUserCode in(robot.label.c_str(), steps_,
-                              scenario_->definition.world.physics.control_step);
-          group.controller->reconfigure(*robot.controller, event.params);
-          const auto id = static_cast<std::size_t>(&robot - robots_.data());
-          if (recorder_ && id < recorded_.size() && recorded_[id])
-            recorder_->reconfigured(static_cast<long>(id), steps_, event.params);
-        } catch (const std::exception& e) {
-          return fail(robot.label + " (given new parameters)", e.what());
-        }
+    for (Robot& robot : robots_) {
+      if (robot.group != &group || robot.presence == Presence::removed) continue;
+      if (const auto thrown = userCall(robot.label, steps_, scenario_->definition.world.physics.control_step,
+                                       [&] { group.controller->reconfigure(*robot.controller, event.params); }))
+        return fail(robot.label + " threw when an event gave it new parameters", duringStep(), *thrown);
+      const auto id = static_cast<std::size_t>(&robot - robots_.data());
+      if (recorder_ && id < recorded_.size() && recorded_[id])
+        recorder_->reconfigured(static_cast<long>(id), steps_, event.params);
+    }
     return;
   }
   // Robots pushed or broken still work: the population is the same.
@@ -256,15 +271,11 @@ void Simulation::decide() {
     Robot& robot = robots_[id];
     if (robot.presence != Presence::working) continue;
     const Readings readings = view(robot.buffers);
-    try {
-      const InUserCode in(robot.label.c_str(), steps_, dt);
-      robot.controller->step(readings, robot.commands);
-      robot.status = robot.controller->status();
-    } catch (const std::exception& e) {
-      return fail(robot.label, e.what());
-    } catch (...) {
-      return fail(robot.label, "a non-standard exception");
-    }
+    if (const auto thrown = userCall(robot.label, steps_, dt, [&] {
+          robot.controller->step(readings, robot.commands);
+          robot.status = robot.controller->status();
+        }))
+      return fail(robot.label + " threw", duringStep(), *thrown);
     if (recorder_ && id < recorded_.size() && recorded_[id])
       recorder_->decided(static_cast<long>(id), steps_, readings, robot.commands, robot.status);
   }
@@ -272,17 +283,28 @@ void Simulation::decide() {
 
 void Simulation::recordDecisions(DecisionRecorder* recorder, const std::vector<long>& robots) {
   recorder_ = recorder;
-  recorded_.assign(robots_.capacity(), false);
+  recorded_.assign(static_cast<std::size_t>(scenario_->definition.robotCapacity()), false);
   for (long id : robots)
     if (id >= 0 && static_cast<std::size_t>(id) < recorded_.size()) recorded_[static_cast<std::size_t>(id)] = true;
 }
 
-void Simulation::fail(const std::string& label, const char* what) {
+std::string Simulation::duringStep() const {
   char when[96];
-  std::snprintf(when, sizeof when, " at %.1f s simulated (control step %ld)",
+  std::snprintf(when, sizeof when, "at %.1f s simulated (control step %ld)",
                 scenario_->definition.world.physics.control_step * static_cast<double>(steps_), steps_ + 1);
-  failure_ = fileError(scenario_->definition.file, "run failed: " + label + " threw" + when + ": " + what +
-                                                       "; no results written");
+  return when;
+}
+
+std::string Simulation::afterStep() const {
+  if (steps_ == 0) return "before the first control step";
+  char when[96];
+  std::snprintf(when, sizeof when, "after control step %ld (%.1f s simulated)", steps_, world_.time());
+  return when;
+}
+
+void Simulation::fail(const std::string& what, const std::string& when, const std::string& why) {
+  failure_ = fileError(scenario_->definition.file,
+                       "run failed: " + what + " " + when + ": " + why + "; no results written");
 }
 
 void Simulation::act() {
@@ -305,16 +327,18 @@ void Simulation::act() {
 // An object lies stored when it rests on the ground (its centre no higher
 // than half its height, and a centimetre) in a nest zone: dropped there,
 // not held over it.
-void Simulation::observeObjects() {
+bool Simulation::storedAt(std::size_t k, const world::Vec3& at) const {
   constexpr double kResting = 0.01;  // m
-  const auto& obstacles = scenario_->definition.world.obstacles;
+  const world::ZoneDefinition* zone = world_.zoneAt(at.head<2>());
+  return zone && zone->role == world::ZoneRole::nest &&
+         at.z() - world_.groundHeight(at.head<2>()) <=
+             scenario_->definition.world.obstacles[objects_[k]].size.z() / 2 + kResting;
+}
+
+void Simulation::observeObjects() {
   for (std::size_t k = 0; k < objects_.size(); ++k) {
     const world::Vec3 at = world_.obstaclePosition(objects_[k]);
-    const world::ZoneDefinition* zone = world_.zoneAt(at.head<2>());
-    const bool stored = zone && zone->role == world::ZoneRole::nest &&
-                        at.z() - world_.groundHeight(at.head<2>()) <=
-                            obstacles[objects_[k]].size.z() / 2 + kResting;
-    metrics_.objectAt(k, at, stored, world_.time());
+    metrics_.objectAt(k, at, storedAt(k, at), world_.time());
   }
 }
 
@@ -376,11 +400,11 @@ void Simulation::updateView() {
     const auto gripped = robot.group->body.gripper.present ? world_.grippedBody(robot.body) : std::nullopt;
     v.gripped_robot = gripped ? static_cast<std::int32_t>(*gripped) : -1;
   }
-  const auto& tracks = metrics_.objects();
   for (std::size_t k = 0; k < object_views_.size(); ++k) {
+    const world::Vec3 at = world_.obstaclePosition(objects_[k]);
     ObjectView& v = object_views_[k];
-    v.x = tracks[k].now.x(), v.y = tracks[k].now.y(), v.z = tracks[k].now.z();
-    v.stored = tracks[k].stored;
+    v.x = at.x(), v.y = at.y(), v.z = at.z();
+    v.stored = storedAt(k, at);
   }
 }
 
@@ -390,37 +414,36 @@ void Simulation::runObservers() {
   const RunView view{steps_, world_.time(), robot_views_, object_views_, zone_views_,
                      metrics_.preyDelivered()};
   const std::span<double> row = metrics_.observedRow();
-  for (ObserverSlot& slot : observers_) {
-    try {
-      const InUserCode in(slot.label.c_str(), steps_, dt);
-      slot.instance->observe(view, row.subspan(slot.first_column, slot.columns));
-      if (!ended_early_)
-        if (auto reason = slot.instance->stopReason())
-          ended_early_ = EarlyEnd{slot.prepared->definition->name, std::move(*reason), steps_};
-    } catch (const std::exception& e) {
-      return fail(slot.label, e.what());
-    } catch (...) {
-      return fail(slot.label, "a non-standard exception");
-    }
-  }
+  for (ObserverSlot& slot : observers_)
+    if (const auto thrown = userCall(slot.label, steps_, dt, [&] {
+          slot.instance->observe(view, row.subspan(slot.first_column, slot.columns));
+          if (auto reason = slot.instance->stopReason(); reason && !ended_early_)
+            ended_early_ = EarlyEnd{slot.prepared->definition->name, std::move(*reason), steps_};
+        }))
+      return fail(slot.label + " threw", afterStep(), *thrown);
   if (!finished()) return;
   std::vector<ObservedMetric> measured;
   for (ObserverSlot& slot : observers_) {
-    try {
-      const InUserCode in(slot.label.c_str(), steps_, dt);
-      for (auto& m : slot.instance->metrics()) {
-        if (const auto problem = misnamed(m.name))
-          return fail(slot.label, ("its metrics: " + *problem).c_str());
-        measured.push_back({slot.prepared->definition->name + "." + m.name, m.value});
-      }
-    } catch (const std::exception& e) {
-      return fail(slot.label + " (asked for its metrics)", e.what());
-    }
+    std::vector<ObserverMetric> own;
+    if (const auto thrown = userCall(slot.label, steps_, dt, [&] { own = slot.instance->metrics(); }))
+      return fail(slot.label + " threw when asked for its metrics", afterStep(), *thrown);
+    std::vector<std::string> names;
+    for (const auto& m : own) names.push_back(m.name);
+    if (const auto problem = misnamed(names, "gives the metric"))
+      return fail(slot.label + " " + *problem, afterStep(), "metrics.json cannot hold it");
+    for (const auto& m : own) measured.push_back({slot.prepared->definition->name + "." + m.name, m.value});
   }
   metrics_.observed(std::move(measured));
 }
 
 void Simulation::step() {
+  if (steps_ == 0 && !observers_.empty() && !observed_start_) {
+    // The run as placed, within the step loop (and under its crash guard
+    // and time limit): an observer may end it before the first step.
+    observed_start_ = true;
+    runObservers();
+    if (failure_ || ended_early_) return;
+  }
   fireEvents();
   if (failure_) return;
   sense();

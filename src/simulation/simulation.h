@@ -123,12 +123,20 @@ class Simulation final : public SwarmRun {
   void breakPart(Robot& robot, const scenario::FaultDefinition& fault);
   void observe();
   void observeObjects();
+  // Whether loose object k, at `at`, lies stored: at rest in a nest zone.
+  bool storedAt(std::size_t k, const world::Vec3& at) const;
   // The observers' part of observe(): the run's view, each observer, an
   // early end; at the end, their metrics.
+  Result<bool> makeObservers();
   void runObservers();
   void updateView();
-  // A controller or observer that threw: the run fails, naming it.
-  void fail(const std::string& label, const char* what);
+  // "at 1.2 s simulated (control step 7)": where a controller is now;
+  // "after control step 6 (1.2 s simulated)": where an observer is.
+  std::string duringStep() const;
+  std::string afterStep() const;
+  // A controller or an observer failed: the run fails, saying what, when
+  // and why.
+  void fail(const std::string& what, const std::string& when, const std::string& why);
 
   std::shared_ptr<const PreparedScenario> scenario_;
   world::World world_;
@@ -148,6 +156,7 @@ class Simulation final : public SwarmRun {
   std::vector<std::vector<Point2>> zone_outlines_;
   std::vector<ZoneView> zone_views_;
   std::optional<EarlyEnd> ended_early_;
+  bool observed_start_ = false;
   DecisionRecorder* recorder_ = nullptr;
   std::vector<bool> recorded_;  // by robot id
 };

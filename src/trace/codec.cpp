@@ -7,7 +7,10 @@
 #include <optional>
 #include <span>
 #include <type_traits>
+#include <utility>
 #include <vector>
+
+#include "control/params.h"
 
 namespace swarmsim::trace {
 namespace {
@@ -71,7 +74,10 @@ void put(std::string& out, const T& v) {
   } else if constexpr (std::is_integral_v<T>) {
     out += std::to_string(v);
   } else if constexpr (Named<T>) {
-    out += jsonQuoted(enumeratorNames(v)[static_cast<std::size_t>(v)]);
+    // A value a controller made up has no name: its number shows it.
+    const auto names = enumeratorNames(v);
+    const auto index = static_cast<std::size_t>(v);
+    out += index < names.size() ? jsonQuoted(names[index]) : std::to_string(index);
   } else if constexpr (std::is_same_v<T, Colour>) {
     out += "[" + std::to_string(v.r) + ", " + std::to_string(v.g) + ", " + std::to_string(v.b) + "]";
   } else if constexpr (std::is_same_v<T, Message>) {
@@ -183,16 +189,16 @@ class Decoder {
   template <class S>
   void object(const Json& j, const std::string& path, S& s, bool complete) {
     if (j.type != Json::Type::object) return error(path, "expected an object, got " + shown(j));
-    std::vector<std::string_view> valid;
-    forEachField<S>([&](const auto& f) { valid.push_back(f.name); });
+    std::vector<std::string> valid;
+    forEachField<S>([&](const auto& f) { valid.emplace_back(f.name); });
     for (std::size_t k = 0; k < j.members.size(); ++k) {
       const std::string& key = j.members[k].key;
       const std::string at = path.empty() ? key : path + "." + key;
       bool repeated = false;
       for (std::size_t m = 0; m < k; ++m) repeated = repeated || j.members[m].key == key;
       if (repeated) error(at, "given twice");
-      else if (std::find(valid.begin(), valid.end(), std::string_view(key)) == valid.end())
-        error(at, "unknown key; valid: " + joined(valid));
+      else if (std::find(valid.begin(), valid.end(), key) == valid.end())
+        error(at, "unknown key; valid: " + joinNames(valid, ", "));
     }
     forEachField<S>([&](const auto& f) {
       const std::string at = path.empty() ? std::string(f.name) : path + "." + std::string(f.name);
@@ -220,9 +226,7 @@ class Decoder {
     const char* end = j.text.data() + j.text.size();
     if (j.type == Json::Type::number)
       if (const auto [ptr, ec] = std::from_chars(j.text.data(), end, v); ec == std::errc() && ptr == end) {
-        if (v >= static_cast<long long>(std::numeric_limits<I>::min()) &&
-            static_cast<unsigned long long>(v) <= static_cast<unsigned long long>(std::numeric_limits<I>::max()))
-          return void(out = static_cast<I>(v));
+        if (std::in_range<I>(v)) return void(out = static_cast<I>(v));
         return error(path, "expected an integer from " + std::to_string(std::numeric_limits<I>::min()) +
                                " to " + std::to_string(std::numeric_limits<I>::max()) + ", got " + j.text);
       }
@@ -247,12 +251,6 @@ class Decoder {
     }
     error(path, "expected a message of " + std::to_string(kMessageBytes) + " bytes as " +
                     std::to_string(2 * kMessageBytes) + " hex digits, got " + shown(j));
-  }
-
-  static std::string joined(const std::vector<std::string_view>& names) {
-    std::string out;
-    for (const auto name : names) out += (out.empty() ? "" : ", ") + std::string(name);
-    return out;
   }
 
   static std::string shown(const Json& j) {

@@ -116,6 +116,7 @@ std::optional<std::uint64_t> wholeNumber(const Json* j) {
 // What a trace's header tells of robot `robot`.
 struct TracedRobot {
   std::string controller;
+  std::string plugin;  // the library it comes from; empty: swarmsim's own
   std::vector<ParamEntry> params;
   std::uint64_t seed = 0;
   double control_step = 0;
@@ -144,6 +145,8 @@ std::optional<TracedRobot> fromHeader(const Json& header, long robot, std::strin
       return std::nullopt;
     }
     traced.controller = controller->text;
+    if (const Json* plugin = r.find("plugin"); plugin && plugin->type == Json::Type::string)
+      traced.plugin = plugin->text;
     if (params)
       for (const auto& [key, value] : params->members) traced.params.push_back({key, scalarText(value)});
     return traced;
@@ -168,6 +171,8 @@ class Host {
       controller_ = type_.create(params_, context_);
     } catch (const std::exception& e) {
       return "the controller '" + type_.name + "' could not be made: " + e.what();
+    } catch (...) {
+      return "the controller '" + type_.name + "' could not be made: it threw a non-standard exception";
     }
     return std::nullopt;
   }
@@ -178,13 +183,18 @@ class Host {
                                   std::ostream& out, bool& bad_input) {
     const std::string at_line = where.file + ":" + std::to_string(where.line) + ": ";
     bad_input = true;
-    std::optional<std::vector<ParamEntry>> entries;
+    // New parameters before this step: one set, or a list of sets given
+    // one after the other (as events do).
+    std::vector<std::vector<ParamEntry>> updates;
     if (const Json* params = line.find("params")) {
-      if (params->type != Json::Type::object) return at_line + "params: expected an object";
-      entries.emplace();
-      for (const auto& [key, value] : params->members) entries->push_back({key, scalarText(value)});
-      if (auto problem = checked(*entries)) return at_line + *problem;
-      if (!type_.reconfigure)
+      const bool list = params->type == Json::Type::array;
+      for (const Json& set : list ? params->items : std::vector<Json>{*params}) {
+        if (set.type != Json::Type::object) return at_line + "params: expected an object, or a list of them";
+        auto& entries = updates.emplace_back();
+        for (const auto& [key, value] : set.members) entries.push_back({key, scalarText(value)});
+        if (auto problem = checked(entries)) return at_line + *problem;
+      }
+      if (!updates.empty() && !type_.reconfigure)
         return at_line + "the controller '" + type_.name + "' cannot take new parameters during a run";
     }
     const Json* readings = line.find("readings");
@@ -196,11 +206,14 @@ class Host {
     bad_input = false;
     ControllerStatus status;
     try {
-      if (entries) type_.reconfigure(*controller_, *entries);
+      for (const auto& entries : updates) type_.reconfigure(*controller_, entries);
       controller_->step(view(store_), commands_);
       status = controller_->status();
     } catch (const std::exception& e) {
       return "the controller '" + type_.name + "' threw at step " + std::to_string(number) + ": " + e.what();
+    } catch (...) {
+      return "the controller '" + type_.name + "' threw at step " + std::to_string(number) +
+             ": a non-standard exception";
     }
     out << "{\"step\": " << number << ", \"commands\": " << commandsJson(commands_)
         << ", \"status\": " << statusJson(status) << "}\n";
@@ -246,13 +259,8 @@ int hostMain(const std::vector<std::string>& args, std::istream& in, std::ostrea
     return 0;
   }
   plugins::Catalogue& catalogue = plugins::processCatalogue();
-  Diagnostics errors;
-  if (auto loaded = catalogue.loadFromEnvironment(); !loaded) errors = loaded.errors();
-  for (const auto& path : options->plugins)
-    if (auto loaded = catalogue.load(path, {"command line", 0, 0, "--plugin"}); !loaded)
-      errors.insert(errors.end(), loaded.errors().begin(), loaded.errors().end());
-  if (!errors.empty()) {
-    err << formatAll(errors);
+  if (const auto loaded = catalogue.loadForEveryScenario(options->plugins); !loaded) {
+    err << formatAll(loaded.errors());
     return 2;
   }
   const std::string file = "stdin";
@@ -293,6 +301,11 @@ int hostMain(const std::vector<std::string>& args, std::istream& in, std::ostrea
       return conflict("--seed", std::to_string(*options->seed), std::to_string(traced->seed));
     if (control_step && *control_step != traced->control_step)
       return conflict("--control-step", formatNumber(*control_step), formatNumber(traced->control_step));
+    if (!traced->plugin.empty())
+      if (const auto loaded = catalogue.load(traced->plugin, {file, 1, 0, "robots.plugin"}, true); !loaded) {
+        err << formatAll(loaded.errors());
+        return 2;
+      }
     controller_name = traced->controller;
     params = traced->params;
     seed = traced->seed;
@@ -344,8 +357,13 @@ int hostMain(const std::vector<std::string>& args, std::istream& in, std::ostrea
                "commands and status)\n";
         return 2;
       }
-    if (const Json* robot = json.find("robot"); robot && robot->text != std::to_string(options->robot))
-      return 0;  // another robot's line of a trace
+    if (const Json* robot = json.find("robot"); robot && robot->text != std::to_string(options->robot)) {
+      if (traced) return 0;  // another robot's line of the trace
+      // A driver's line for another robot would get no answer: refused.
+      err << file << ":" << line_number << ": robot: this line is robot " << robot->text
+          << "'s; the host runs robot " << options->robot << " (--robot)\n";
+      return 2;
+    }
     const Json* number = json.find("step");
     if (number && !wholeNumber(number)) {
       err << file << ":" << line_number << ": step: expected a whole number, got " << number->text << "\n";

@@ -66,6 +66,7 @@ std::vector<Layout> currentLayouts() {
       layoutOf<ControllerContext>("ControllerContext", true),
       layoutOf<RunView>("RunView", true),
       layoutOf<ObserverContext>("ObserverContext", true),
+      layoutOf<Surroundings>("Surroundings", true),
       stampLayout(),
       // Elements of lists, members of other structs, returned values: frozen.
       layoutOf<ProximityReading>("ProximityReading", false),
@@ -94,6 +95,18 @@ std::vector<Layout> currentLayouts() {
       layoutOf<ObjectView>("ObjectView", false),
       layoutOf<ZoneView>("ZoneView", false),
       layoutOf<Point2>("Point2", false),
+      layoutOf<ObserverMetric>("ObserverMetric", false),
+      // What a plugin's own code fills or runs: registrations, parameters,
+      // its random stream (inlined into the plugin).
+      layoutOf<ParamInfo>("ParamInfo", false),
+      layoutOf<ParamEntry>("ParamEntry", false),
+      layoutOf<ParamError>("ParamError", false),
+      layoutOf<MisfitParam>("MisfitParam", false),
+      layoutOf<ControllerRegistry::Type>("ControllerRegistry::Type", false),
+      layoutOf<ObserverRegistry::Type>("ObserverRegistry::Type", false),
+      {"ControllerRegistry", false, sizeof(ControllerRegistry), {}},
+      {"PluginRegistry", false, sizeof(PluginRegistry), {}},
+      {"RandomStream", false, sizeof(RandomStream), {}},
   };
 }
 
@@ -156,6 +169,22 @@ TEST(Abi, TheLayoutsAreThoseThisMinorVersionPublished) {
     ASSERT_GE(now->members.size(), was.members.size()) << was.name << " lost members" << advice;
     for (std::size_t k = 0; k < was.members.size(); ++k)
       EXPECT_EQ(now->members[k], was.members[k]) << was.name << " changed before its end" << advice;
+  }
+}
+
+// The field lists name each member once, in order (their count is checked
+// at compile time): offsets that only grow.
+TEST(Abi, EveryFieldListNamesTheMembersInOrder) {
+  for (const Layout& layout : currentLayouts()) {
+    long last = -1;
+    for (const auto& member : layout.members) {
+      std::istringstream fields(member);
+      std::string name;
+      long offset = 0;
+      fields >> name >> offset;
+      EXPECT_GT(offset, last) << layout.name << "." << name << " is not after the member before it";
+      last = offset;
+    }
   }
 }
 

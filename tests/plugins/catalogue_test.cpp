@@ -134,6 +134,13 @@ TEST(Catalogue, ANameTakenByABuiltInOrAnotherPluginIsAClash) {
                 fs::canonical(TEST_PLUGIN_GOOD).string() + "'; rename one of them");
 }
 
+TEST(Catalogue, ATypeNameThatIsNotPlainIsRefused) {
+  Catalogue catalogue;
+  EXPECT_EQ(refusal(catalogue, TEST_PLUGIN_BAD_NAME).message,
+            "plugin '" + fs::canonical(TEST_PLUGIN_BAD_NAME).string() +
+                "': its controller 'my,controller' is not a plain name (letters, digits, '_', '-' and '.' only)");
+}
+
 TEST(Catalogue, ARegistrationThatThrowsIsRefusedWithItsMessage) {
   Catalogue catalogue;
   EXPECT_EQ(refusal(catalogue, TEST_PLUGIN_BAD_REGISTRATION).message,
@@ -162,11 +169,12 @@ TEST(Catalogue, ThePluginPathLoadsFilesAndEveryLibraryInAFolder) {
   const TempFolder folder("plugin-path");
   fs::copy_file(TEST_PLUGIN_GOOD, folder.path() / "libgood.so");
   fs::copy_file(TEST_PLUGIN_FAULTY, folder.path() / "libfaulty.so");
+  fs::copy_file(TEST_PLUGIN_NO_ENTRY_POINT, folder.path() / "libhelper.so");  // a plugin's dependency
   folder.write("README", "not a library: left alone\n");
   {
     const PluginPath path(folder.path().string());
     Catalogue catalogue;
-    const auto loaded = catalogue.loadFromEnvironment();
+    const auto loaded = catalogue.loadForEveryScenario();
     ASSERT_TRUE(loaded.ok()) << formatAll(loaded.errors());
     ASSERT_EQ(catalogue.plugins().size(), 2u);
     EXPECT_EQ(fs::path(catalogue.plugins()[0].path).filename(), "libfaulty.so");  // in name order
@@ -174,7 +182,7 @@ TEST(Catalogue, ThePluginPathLoadsFilesAndEveryLibraryInAFolder) {
   }
   const PluginPath path(std::string(TEST_PLUGIN_CHECKED_CONTAINERS) + "::/no/such/plugin.so");
   Catalogue catalogue;
-  const auto loaded = catalogue.loadFromEnvironment();
+  const auto loaded = catalogue.loadForEveryScenario();
   ASSERT_FALSE(loaded.ok());
   ASSERT_EQ(loaded.errors().size(), 2u) << formatAll(loaded.errors());
   EXPECT_EQ(loaded.errors()[0].where.file, "SWARMSIM_PLUGIN_PATH");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include "common/json.h"
 #include "experiment/sweep.h"
@@ -125,6 +126,63 @@ TEST(PluginRuns, AnObserverMayEndTheRunEarlyWithAReason) {
   EXPECT_NEAR(early->find("time")->number, 0.1 * static_cast<double>(steps), 1e-9);
 }
 
+// The run's own results do not change when it is observed: the observer's
+// columns and keys are added, nothing else moves (an object that starts
+// stored in a nest keeps its first_store_time).
+TEST(PluginRuns, ObservingARunChangesNothingButWhatTheObserverAdds) {
+  const std::string world =
+      "zones:\n  - {name: nest, role: nest, ground: 0.3, rectangle: {min: [0, 0], max: [1, 1]}}\n"
+      "obstacles:\n  - {name: cube, size: [0.06, 0.06, 0.06], position: [0.5, 0.5], mass: 0.2, type: blue}\n";
+  std::string without, with;
+  for (const bool observed : {false, true}) {
+    const TempFolder folder(observed ? "observed" : "unobserved");
+    std::string text = footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", world + (observed ? kSpread : ""), 100);
+    text.replace(text.find("    controller:"), 0, "    level_of_detail: dynamic\n");
+    const std::string file = folder.write("run.yaml", text);
+    Catalogue catalogue;
+    ASSERT_TRUE(runOrFail(catalogue, file, folder));
+    std::string metrics = *readFile((folder.path() / "out/metrics.json").string());
+    std::string series = *readFile((folder.path() / "out/timeseries.csv").string());
+    EXPECT_NE(metrics.find("\"first_store_time\": 0.10000000000000001"), std::string::npos) << metrics;
+    if (observed) {  // take out what the observer adds
+      for (const char* key : {"  \"spread.mean_distance\"", "  \"spread.final_distance\""}) {
+        const auto at = metrics.find(key);
+        ASSERT_NE(at, std::string::npos);
+        metrics.erase(at, metrics.find('\n', at) + 1 - at);
+      }
+      std::string kept;
+      std::istringstream lines(series);
+      for (std::string line; std::getline(lines, line);) {
+        for (int k = 0; k < 2; ++k) line.erase(line.rfind(','));
+        kept += line + "\n";
+      }
+      series = kept;
+    }
+    const auto hash = metrics.find("  \"scenario_hash\"");  // the scenarios differ in their observers
+    metrics.erase(hash, metrics.find('\n', hash) + 1 - hash);
+    (observed ? with : without) = metrics + series;
+  }
+  EXPECT_EQ(with, without);
+}
+
+TEST(PluginRuns, AScenarioMustNameThePluginsItUses) {
+  const TempFolder folder("unnamed");
+  const std::string naming = folder.write("naming.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}"));
+  const std::string unnamed = folder.write("unnamed.yaml", footbots("", "{name: test_wanderer}"));
+  Catalogue catalogue;
+  ASSERT_TRUE(build(catalogue, naming).ok());  // loads the plugin...
+  const auto run = build(catalogue, unnamed);  // ...which this one does not name
+  ASSERT_FALSE(run.ok());
+  EXPECT_EQ(run.errors().front().format(),
+            unnamed + ":12:24: robots[0].controller.name: controller 'test_wanderer' comes from plugin " +
+                fs::canonical(TEST_PLUGIN_GOOD).string() +
+                ", which this scenario does not name: add it to the scenario's plugins, or load it with "
+                "--plugin");
+  Catalogue with_plugin;  // loaded for every scenario, as --plugin does
+  ASSERT_TRUE(with_plugin.loadForEveryScenario({TEST_PLUGIN_GOOD}).ok());
+  EXPECT_TRUE(build(with_plugin, unnamed).ok());
+}
+
 TEST(PluginRuns, RunsWithPluginsRepeatBitForBit) {
   const TempFolder folder("repeat");
   const std::string file =
@@ -188,8 +246,8 @@ TEST(PluginRuns, AnObserverThatThrowsEndsTheRunNamingIt) {
   expectFailure("{name: idle}", "observers:\n  - {type: test_throwing_observer, name: fussy, params: {at_step: 3}}\n",
                 "run failed: the observer 'fussy' (test_throwing_observer of plugin " +
                     fs::canonical(TEST_PLUGIN_FAULTY).string() +
-                    ") threw at 0.3 s simulated (control step 4): the test observer gives up; no results "
-                    "written");
+                    ") threw after control step 3 (0.3 s simulated): the test observer gives up; no "
+                    "results written");
 }
 
 TEST(PluginRunsDeathTest, AControllerThatCrashesEndsTheRunWithStatusOneNamingIt) {
@@ -213,6 +271,32 @@ TEST(PluginRunsDeathTest, AControllerThatCrashesEndsTheRunWithStatusOneNamingIt)
       "segmentation fault\\) at 0.4 s simulated \\(control step 5\\); no results written");
   EXPECT_FALSE(fs::exists(video));
   EXPECT_FALSE(fs::exists(folder.path() / "out/metrics.json"));
+}
+
+TEST(PluginRuns, AControllerWhoseConstructorThrowsIsRefusedBeforeTheRun) {
+  const TempFolder folder("make-throws");
+  const std::string file =
+      folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, "{name: test_thrower, params: {at_step: 0}}"));
+  Catalogue catalogue;
+  const auto run = build(catalogue, file);
+  ASSERT_FALSE(run.ok());
+  EXPECT_EQ(run.errors().front().format(),
+            file + ":12:24: robots[0].controller.name: the controller 'test_thrower' of robot 0 (group "
+                   "'walkers') could not be made: the test controller gives up");
+}
+
+TEST(PluginRunsDeathTest, AControllerWhoseConstructorCrashesIsNamed) {
+  const TempFolder folder("make-crashes");
+  const std::string file =
+      folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, "{name: test_crasher, params: {at_step: 0}}"));
+  EXPECT_EXIT(
+      {
+        Catalogue catalogue;
+        (void)build(catalogue, file);
+        std::_Exit(4);
+      },
+      ::testing::ExitedWithCode(1),
+      "run failed: the controller 'test_crasher' of robot 0 \\(group 'walkers'\\) crashed \\(SIGSEGV");
 }
 
 TEST(PluginRunsDeathTest, AControllerThatHangsIsNamedWhenTheWallTimeLimitEndsTheRun) {

@@ -94,6 +94,8 @@ TEST(Codec, CommandsAreWrittenWhole) {
   EXPECT_NE(text.find("\"rope_length\": \"inf\""), std::string::npos);
   EXPECT_NE(text.find("\"hands\": [{\"reach\": 0, \"angle\": 0, \"claw_closed\": true}, "), std::string::npos);
   EXPECT_TRUE(parseJson(text).value) << text;
+  c.prey = static_cast<PreyIntent>(7);  // no such value: written as its number
+  EXPECT_NE(commandsJson(c).find("\"prey\": 7,"), std::string::npos);
   EXPECT_EQ(statusJson({"harvest", true}),
             "{\"subtask\": \"harvest\", \"perceives_obstacle\": true, \"in_partition_manoeuvre\": false, "
             "\"switching_over\": false, \"finished\": \"\"}");
@@ -129,6 +131,8 @@ TEST(Codec, BadReadingsAreLocatedByLineAndKeyPath) {
   EXPECT_EQ(errorOf(R"({"hand_cameras": [[]]})"), "stdin:7: readings.hand_cameras: expected a list of 2, got a list");
   EXPECT_EQ(errorOf(R"({"battery": 0.5, "battery": 0.6})"), "stdin:7: readings.battery: given twice");
   EXPECT_EQ(errorOf(R"({"gripped_by": 1.5})"), "stdin:7: readings.gripped_by: expected an integer, got 1.5");
+  EXPECT_EQ(errorOf(R"({"gripped_by": -1, "camera": [{"colour": [-1, 0, 0], "angle": 0, "distance": 1}]})"),
+            "stdin:7: readings.camera[0].colour[0]: expected an integer from 0 to 255, got -1");
 }
 
 }  // namespace

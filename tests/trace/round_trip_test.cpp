@@ -109,7 +109,7 @@ TEST(RoundTrip, APluginControllerWithNewParametersMidRunReplaysToo) {
   options.catalogue = &catalogue;
   const std::string trace = traced(file, {2}, 300, options);
   fs::remove_all(dir);
-  EXPECT_NE(trace.find("\"step\": 120, \"time\": 12, \"params\": {\"turn_every\": \"1\", \"speed\": \"0.15\"}"),
+  EXPECT_NE(trace.find("\"step\": 120, \"time\": 12, \"params\": [{\"turn_every\": \"1\", \"speed\": \"0.15\"}]"),
             std::string::npos);
   expectReplayed(trace, 2, {"--plugin", TEST_PLUGIN_GOOD});
 }
@@ -153,6 +153,12 @@ TEST(Host, BadInputIsLocatedAndEndsWithStatusTwo) {
             0u);
   EXPECT_EQ(host({"--plugin", "/no/such.so", "--controller", "idle"}, "").second,
             "command line: --plugin: plugin '/no/such.so' not found (looked for /no/such.so)\n");
+}
+
+TEST(Host, ADriversLineForAnotherRobotIsRefused) {
+  EXPECT_EQ(host({"--controller", "idle", "--control-step", "0.1", "--robot", "2"},
+                 "{\"robot\": 1, \"readings\": {}}\n"),
+            std::make_pair(2, std::string("stdin:1: robot: this line is robot 1's; the host runs robot 2 (--robot)\n")));
 }
 
 TEST(Host, ATracesHeaderMustAgreeWithTheCommandLine) {

@@ -10,9 +10,10 @@ namespace {
 using namespace swarmsim;
 
 struct FaultParams {
-  long at_step = 5;  // the step it fails in (1 = the first)
+  long at_step = 5;  // the step it fails in (1 = the first; 0: when it is made)
   static ParamSchema<FaultParams> schema() {
-    return ParamSchema<FaultParams>().integer("at_step", &FaultParams::at_step, "fails then", 1, 100000);
+    return ParamSchema<FaultParams>().integer("at_step", &FaultParams::at_step, "fails then; 0: when made",
+                                              0, 100000);
   }
 };
 
@@ -21,9 +22,16 @@ enum class Fault { throws, crashes, hangs };
 template <Fault kFault>
 class Faulty : public Controller {
  public:
-  Faulty(const FaultParams& p, const ControllerContext&) : p_(p) {}
+  Faulty(const FaultParams& p, const ControllerContext&) : p_(p) {
+    if (p_.at_step == 0) fail();
+  }
   void step(const Readings&, Commands&) override {
-    if (++steps_ < p_.at_step) return;
+    if (++steps_ >= p_.at_step) fail();
+  }
+  ControllerStatus status() const override { return {}; }
+
+ private:
+  void fail() {
     if constexpr (kFault == Fault::crashes) {
       volatile int* nowhere = nullptr;
       *nowhere = 1;
@@ -33,9 +41,7 @@ class Faulty : public Controller {
       throw std::runtime_error("the test controller gives up");
     }
   }
-  ControllerStatus status() const override { return {}; }
 
- private:
   FaultParams p_;
   long steps_ = 0;
 };
