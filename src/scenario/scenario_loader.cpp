@@ -30,6 +30,9 @@ struct GroupContext {
   fs::path scenario_dir;
   const std::vector<std::string>& model_path;
   const ControllerRegistry& controllers;
+  // A plugin of the scenario could not be loaded: names it would have
+  // given are not reported unknown too (one error, not three).
+  bool plugins_missing = false;
 };
 
 Keys concat(Keys keys, const Keys& more) {
@@ -183,12 +186,13 @@ void readControllerParams(Reader& r, const Field& f, ControllerDefinition& contr
 }
 
 void readController(Reader& r, const Field& f, const ControllerRegistry& registry,
-                    ControllerDefinition& controller) {
+                    bool plugins_missing, ControllerDefinition& controller) {
   if (!r.map(f, {"name", "params"}, {"name"})) return;
   readControllerParams(r, f["params"], controller);
   if (!r.read(f["name"], controller.name)) return;
   controller.where = r.where(f["name"]);
   const auto* type = registry.find(controller.name);
+  if (!type && plugins_missing) return;
   if (!type) {
     const auto names = registry.names();
     return r.error(f["name"], "unknown controller '" + controller.name + "'; valid: " +
@@ -229,7 +233,7 @@ void readGroups(Reader& r, const Field& f, const GroupContext& context,
                 "wheel_torque needs level_of_detail: dynamic (kinematic robots have no motors" +
                     std::string(item["level_of_detail"].present() ? ")" : "; the default is kinematic)"));
     }
-    readController(r, item["controller"], context.controllers, group.controller);
+    readController(r, item["controller"], context.controllers, context.plugins_missing, group.controller);
     groups.push_back(std::move(group));
   }
 }
@@ -644,24 +648,33 @@ void checkTierForWheelTorque(Reader& r, const Field& doc, const ScenarioDefiniti
 
 // Plugin libraries, relative to the scenario's folder, loaded into the
 // catalogue before any controller or observer name is looked up.
-void readPlugins(Reader& r, const Field& f, const fs::path& scenario_dir,
+// False when one could not be loaded.
+bool readPlugins(Reader& r, const Field& f, const fs::path& scenario_dir,
                  plugins::Catalogue& catalogue, std::vector<std::string>& out) {
-  if (!r.list(f)) return;
+  if (!r.list(f)) return !f.present();
+  bool all = true;
   for (const auto& item : f.items()) {
     std::string path;
     if (!r.read(item, path)) continue;
     if (path.empty()) {
       r.error(item, "expected the path of a plugin library (a .so file)");
+      all = false;
       continue;
     }
     const std::string absolute = absolutePath(scenario_dir / path).string();
     const auto loaded = catalogue.load(absolute, r.where(item));
-    for (const auto& e : loaded.errors()) r.report(e);
+    for (auto e : loaded.errors()) {
+      if (e.message.ends_with(")") && e.message.find("' not found (looked for ") != std::string::npos)
+        e.message += "; build it first, or correct the path (relative to the scenario file)";
+      r.report(e);
+    }
     if (loaded) out.push_back((*loaded)->path);
+    all = all && loaded.ok();
   }
+  return all;
 }
 
-void readObservers(Reader& r, const Field& f, const ObserverRegistry& registry,
+void readObservers(Reader& r, const Field& f, const ObserverRegistry& registry, bool plugins_missing,
                    std::vector<ObserverDefinition>& out) {
   if (!r.list(f)) return;
   TakenNames taken;
@@ -671,6 +684,7 @@ void readObservers(Reader& r, const Field& f, const ObserverRegistry& registry,
     if (!r.read(item["type"], observer.type)) continue;
     observer.where = r.where(item["type"]);
     const auto* type = registry.find(observer.type);
+    if (!type && plugins_missing) continue;
     if (!type) {
       const auto names = registry.names();
       r.error(item["type"], "unknown observer '" + observer.type + "'; valid: " +
@@ -722,9 +736,9 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
   readZones(r, doc["zones"], s.world.arena.outline, s.world.zones);
   readLights(r, doc["lights"], s.world.lights);
   plugins::Catalogue& catalogue = options.catalogue ? *options.catalogue : plugins::processCatalogue();
-  readPlugins(r, doc["plugins"], fs::path(s.file).parent_path(), catalogue, s.plugins);
+  const bool plugins_loaded = readPlugins(r, doc["plugins"], fs::path(s.file).parent_path(), catalogue, s.plugins);
   const GroupContext context{s.world.arena.outline, fs::path(s.file).parent_path(),
-                             options.model_path, catalogue.controllers()};
+                             options.model_path, catalogue.controllers(), !plugins_loaded};
   readTerrain(r, doc["terrain"], s.world.arena.outline, context.scenario_dir, s.world.terrain);
   readCeiling(r, doc["ceiling"], s.world.arena, s.world.terrain, s.world.ceiling);
   TakenNames obstacle_names;  // shelves' and their parts' too
@@ -749,7 +763,7 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
         r.report({event.where, std::string("a '") +
                                    (event.action == EventDefinition::Action::push ? "push" : "fault") +
                                    "' event needs tier: physics (the abstract tier has no bodies)"});
-  readObservers(r, doc["observers"], catalogue.observers(), s.observers);
+  readObservers(r, doc["observers"], catalogue.observers(), context.plugins_missing, s.observers);
   if (s.tier == Tier::abstract && !s.observers.empty())
     r.error(doc["observers"], "observers need tier: physics (the abstract tier has no bodies to observe)");
   readCameras(r, doc["cameras"], s.world.arena.outline, s.robotCount(), s.cameras);

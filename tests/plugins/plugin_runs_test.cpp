@@ -204,9 +204,12 @@ TEST(PluginRuns, ABadPluginInAScenarioIsLocatedAtItsEntry) {
   Catalogue catalogue;
   const auto run = build(catalogue, file);
   ASSERT_FALSE(run.ok());
+  // One error: the plugin's controller is not reported unknown as well.
+  ASSERT_EQ(run.errors().size(), 1u) << formatAll(run.errors());
   EXPECT_EQ(run.errors().front().format(),
             file + ":5:11: plugins[0]: plugin '" + (folder.path() / "lib/missing.so").string() +
-                "' not found (looked for " + (folder.path() / "lib/missing.so").string() + ")");
+                "' not found (looked for " + (folder.path() / "lib/missing.so").string() +
+                "); build it first, or correct the path (relative to the scenario file)");
 }
 
 TEST(PluginRuns, AnUnknownObserverListsTheValidOnes) {
