@@ -253,23 +253,25 @@ TEST(PluginRuns, AnObserverThatThrowsEndsTheRunNamingIt) {
                     "results written");
 }
 
+// Builds and runs `file` into FOLDER/out with `options`, in a death test's
+// child: exit status 3 if it does not build, 4 if the run returns.
+[[noreturn]] void runInChild(const std::string& file, const TempFolder& folder, simulation::RunOptions options) {
+  Catalogue catalogue;
+  auto run = build(catalogue, file);
+  if (!run) std::_Exit(3);
+  options.output_directory = (folder.path() / "out").string();
+  (void)simulation::runToEnd(**run, options);
+  std::_Exit(4);
+}
+
 TEST(PluginRunsDeathTest, AControllerThatCrashesEndsTheRunWithStatusOneNamingIt) {
   const TempFolder folder("crash");
   const std::string file =
       folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, "{name: test_crasher, params: {at_step: 5}}"));
   const std::string video = folder.write("out/video.mp4", "frames");
-  EXPECT_EXIT(
-      {
-        Catalogue catalogue;
-        auto run = build(catalogue, file);
-        if (!run) std::_Exit(3);
-        simulation::RunOptions options;
-        options.output_directory = (folder.path() / "out").string();
-        options.discard_on_failure = {video};
-        (void)simulation::runToEnd(**run, options);
-        std::_Exit(4);
-      },
-      ::testing::ExitedWithCode(1),
+  simulation::RunOptions options;
+  options.discard_on_failure = {video};
+  EXPECT_EXIT(runInChild(file, folder, options), ::testing::ExitedWithCode(1),
       "run failed: the controller 'test_crasher' of robot 0 \\(group 'walkers'\\) crashed \\(SIGSEGV, a "
       "segmentation fault\\) at 0.4 s simulated \\(control step 5\\); no results written");
   EXPECT_FALSE(fs::exists(video));
@@ -292,13 +294,7 @@ TEST(PluginRunsDeathTest, AControllerWhoseConstructorCrashesIsNamed) {
   const TempFolder folder("make-crashes");
   const std::string file =
       folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, "{name: test_crasher, params: {at_step: 0}}"));
-  EXPECT_EXIT(
-      {
-        Catalogue catalogue;
-        (void)build(catalogue, file);
-        std::_Exit(4);
-      },
-      ::testing::ExitedWithCode(1),
+  EXPECT_EXIT(runInChild(file, folder, {}), ::testing::ExitedWithCode(1),
       "run failed: the controller 'test_crasher' of robot 0 \\(group 'walkers'\\) crashed \\(SIGSEGV");
 }
 
@@ -306,19 +302,10 @@ TEST(PluginRunsDeathTest, AControllerThatHangsIsNamedWhenTheWallTimeLimitEndsThe
   const TempFolder folder("hang");
   const std::string file =
       folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, "{name: test_hanger, params: {at_step: 2}}"));
-  EXPECT_EXIT(
-      {
-        Catalogue catalogue;
-        auto run = build(catalogue, file);
-        if (!run) std::_Exit(3);
-        simulation::RunOptions options;
-        options.output_directory = (folder.path() / "out").string();
-        options.limits.wall_seconds = 0.2;
-        options.hung_grace = 0.1;
-        (void)simulation::runToEnd(**run, options);
-        std::_Exit(4);
-      },
-      ::testing::ExitedWithCode(1),
+  simulation::RunOptions options;
+  options.limits.wall_seconds = 0.2;
+  options.hung_grace = 0.1;
+  EXPECT_EXIT(runInChild(file, folder, options), ::testing::ExitedWithCode(1),
       "inside one control step or observer that has not returned; no results written\nit is inside the "
       "controller 'test_hanger' of robot 0 \\(group 'walkers'\\)");
 }
