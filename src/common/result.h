@@ -10,7 +10,7 @@
 namespace swarmsim {
 
 template <class T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : value_(std::move(value)) {}
   Result(Diagnostics errors) : errors_(std::move(errors)) { assert(!errors_.empty()); }

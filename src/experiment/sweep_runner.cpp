@@ -259,7 +259,10 @@ Result<SweepSummary> runSweep(const SweepDefinition& sweep, const SweepOptions& 
         std::ostringstream json;
         json << "{\n  \"run\": " << jsonQuoted(runs[i].id) << ",\n  \"seed\": " << runs[i].seed
              << ",\n  \"reason\": " << jsonQuoted(records[i].message) << "\n}\n";
-        simulation::writeAtomically((fs::path(folder) / "failure.json").string(), json.str());
+        // Unwritten, the run reads as missing when the sweep resumes, and runs again.
+        if (auto written = simulation::writeAtomically((fs::path(folder) / "failure.json").string(), json.str());
+            !written)
+          records[i].message += " (and failure.json could not be written: " + written.errors().front().message + ")";
         ++summary.failed;
       }
       children.erase(child);

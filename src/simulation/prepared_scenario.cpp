@@ -43,8 +43,8 @@ constexpr double kMinDynamicWheelRadius = 0.005;  // m
 std::optional<std::string> dynamicProblem(const world::BodySpec& body,
                                           const world::PhysicsSettings& physics) {
   const bool wheeled = !body.flight.present && !body.climbing.present;
-  if (wheeled && body.mass <= 2 * body.wheel_mass)
-    return "the model's wheels weigh as much as the whole robot";
+  if (wheeled)
+    if (auto problem = world::dynamicWheeledProblem(body)) return problem;
   if (wheeled && body.wheel_radius < kMinDynamicWheelRadius)
     return "wheels under " + formatNumber(kMinDynamicWheelRadius) + " m radius";
   const double substep = physics.control_step / physics.substeps;

@@ -68,6 +68,18 @@ btSolverConstraint* rowOf(btScalar* lower_limit) {
 
 }  // namespace
 
+std::optional<std::string> dynamicWheeledProblem(const BodySpec& spec) {
+  if (!(spec.radius > 0)) return "a body without a radius";
+  if (!(spec.wheel_mass > 0)) return "wheels without mass";
+  if (!(spec.mass > 2 * spec.wheel_mass)) return "the model's wheels weigh as much as the whole robot";
+  if (!(spec.wheel_separation / 2 + spec.wheel_width / 2 <= spec.radius))
+    return "wheels that stick out of the body's footprint";
+  if (!(spec.height > clearance(spec))) return "a body lower than half its wheels' radius";
+  if (!(trackRadius(spec) > 0) || !(trackReach(spec) > trackRadius(spec)))
+    return "wheels too close to the rim for the chassis' tracks";
+  return std::nullopt;
+}
+
 // A wheel's hinge, with its motor in its last row. Bullet's solver calls
 // solveConstraintObsolete between an iteration's joints and its contacts:
 // there the left one shares both motors' torque again (shareTorque).
@@ -110,10 +122,7 @@ DynamicWheeledRobot::DynamicWheeledRobot(btDiscreteDynamicsWorld& world, const B
       hull_(btVector3(spec.radius, spec.radius, (spec.height - clearance(spec)) / 2)),
       track_(trackRadius(spec), 2 * (trackReach(spec) - trackRadius(spec))),
       wheel_shape_(btVector3(spec.wheel_radius, spec.wheel_width / 2, spec.wheel_radius)) {
-  assert(spec.radius > 0 && spec.height > clearance(spec) && trackRadius(spec) > 0);
-  assert(trackReach(spec) > trackRadius(spec));
-  assert(spec.mass > 2 * spec.wheel_mass && spec.wheel_mass > 0);
-  assert(spec.wheel_separation / 2 + spec.wheel_width / 2 <= spec.radius);
+  assert(!dynamicWheeledProblem(spec));  // refused when the scenario was prepared
   const double axle = spec.wheel_radius;
 
   // Chassis: hull and tracks, in its frame (on the axis, at axle height).

@@ -145,6 +145,12 @@ struct BodySpec {
   PowerSpec power;    // unused by a flying body, whose flight model drains its battery
 };
 
+// Why a body on wheels cannot be built at the dynamic level of detail (its
+// chassis, tracks and wheels would not fit together), or nothing when it
+// can; checked when a scenario is prepared, so that no model reaches the
+// world with a body that Bullet would simulate wrongly.
+std::optional<std::string> dynamicWheeledProblem(const BodySpec& spec);
+
 // What a dynamic body's torque and traction sensors measure, averaged over
 // the last control step. Zero for kinematic bodies.
 struct DriveForces {

@@ -210,5 +210,20 @@ TEST(DynamicRobot, WeakMotorsDriveMuchSlowerThanCommanded) {
   EXPECT_NEAR(distance(start_weak, w.pose(slow)), reachable, 0.2 * reachable);
 }
 
+// The optimised build has no asserts: a body that cannot be assembled is
+// named before it reaches the world.
+TEST(DynamicRobot, ABodyWhoseWheelsDoNotFitIsNamed) {
+  EXPECT_EQ(dynamicWheeledProblem(footBot()), std::nullopt);
+  BodySpec wide = footBot();
+  wide.wheel_separation = 2 * wide.radius;
+  EXPECT_EQ(dynamicWheeledProblem(wide), "wheels that stick out of the body's footprint");
+  BodySpec heavy_wheels = footBot();
+  heavy_wheels.wheel_mass = heavy_wheels.mass / 2;
+  EXPECT_EQ(dynamicWheeledProblem(heavy_wheels), "the model's wheels weigh as much as the whole robot");
+  BodySpec flat = footBot();
+  flat.height = flat.wheel_radius / 4;
+  EXPECT_EQ(dynamicWheeledProblem(flat), "a body lower than half its wheels' radius");
+}
+
 }  // namespace
 }  // namespace swarmsim::world
