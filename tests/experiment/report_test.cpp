@@ -26,6 +26,8 @@ TEST(StudentQuantile, MatchesTables) {
   EXPECT_NEAR(studentQuantile(0.975, 49), 2.0096, 1e-4);
   EXPECT_NEAR(studentQuantile(0.025, 9), -2.2622, 1e-4);
   EXPECT_NEAR(studentQuantile(0.95, 4), 2.1318, 1e-4);
+  // Two degrees of freedom have a closed form: (2p - 1) / sqrt(2 p (1 - p)).
+  EXPECT_NEAR(studentQuantile(0.975, 2), 4.302652729749463852, 4e-15);
 }
 
 TEST(Summarise, MeanSdAndConfidenceInterval) {
