@@ -18,6 +18,7 @@ function(swarmsim_test dir)
   endif()
 endfunction()
 
+swarmsim_test(common swarmsim_common)
 swarmsim_test(control swarmsim_control)
 swarmsim_test(world swarmsim_world PkgConfig::BULLET)  # motion_check_test builds bodies
 swarmsim_test(robots swarmsim_robots)

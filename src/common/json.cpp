@@ -47,17 +47,58 @@ class Parser {
           case 'r': c = '\r'; break;
           case 'b': c = '\b'; break;
           case 'f': c = '\f'; break;
-          case 'u':  // only what our own writers emit: ASCII control characters
-            if (at_ + 4 > text_.size()) return fail("truncated escape"), false;
-            c = static_cast<char>(std::strtol(std::string(text_.substr(at_, 4)).c_str(), nullptr, 16));
-            at_ += 4;
-            break;
-          default: break;  // \" \\ \/
+          case '"': case '\\': case '/': break;
+          case 'u':
+            if (!codePoint(out)) return false;
+            continue;
+          default: return fail("bad escape"), false;
         }
       }
       out += c;
     }
     return literal("\"");
+  }
+  // After "\\u": four hex digits (and a low surrogate's six more after a
+  // high one), appended as UTF-8. Trace files a user writes may hold any text.
+  bool codePoint(std::string& out) {
+    long point = hex4();
+    if (point < 0) return false;
+    if (point >= 0xDC00 && point <= 0xDFFF) return fail("bad escape: a lone low surrogate"), false;
+    if (point >= 0xD800 && point <= 0xDBFF) {
+      if (text_.substr(at_, 2) != "\\u") return fail("bad escape: a high surrogate alone"), false;
+      at_ += 2;
+      const long low = hex4();
+      if (low < 0) return false;
+      if (low < 0xDC00 || low > 0xDFFF) return fail("bad escape: a high surrogate alone"), false;
+      point = 0x10000 + ((point - 0xD800) << 10) + (low - 0xDC00);
+    }
+    const auto byte = [&](long b) { out += static_cast<char>(b); };
+    if (point < 0x80) {
+      byte(point);
+    } else if (point < 0x800) {
+      byte(0xC0 | point >> 6), byte(0x80 | (point & 0x3F));
+    } else if (point < 0x10000) {
+      byte(0xE0 | point >> 12), byte(0x80 | (point >> 6 & 0x3F)), byte(0x80 | (point & 0x3F));
+    } else {
+      byte(0xF0 | point >> 18), byte(0x80 | (point >> 12 & 0x3F)), byte(0x80 | (point >> 6 & 0x3F)),
+          byte(0x80 | (point & 0x3F));
+    }
+    return true;
+  }
+  long hex4() {
+    if (at_ + 4 > text_.size()) return fail("truncated escape"), -1;
+    long value = 0;
+    for (int k = 0; k < 4; ++k) {
+      const char c = text_[at_ + k];
+      const int digit = c >= '0' && c <= '9' ? c - '0'
+                        : c >= 'a' && c <= 'f' ? c - 'a' + 10
+                        : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                               : -1;
+      if (digit < 0) return fail("bad escape"), -1;
+      value = value * 16 + digit;
+    }
+    at_ += 4;
+    return value;
   }
   bool parse(Json& out, int depth) {
     if (depth > kMaxDepth) return fail("nested too deeply"), false;

@@ -1,6 +1,8 @@
 #pragma once
-// A small JSON reader for the files swarmsim writes itself (metrics.json,
-// sweep manifests), so that sweeps and reports can check and read them.
+// A small JSON reader for the files swarmsim writes (metrics.json, sweep
+// manifests, traces), and the writers' helpers. Not nlohmann-json: this one
+// keeps each number's literal and the members' order, and the trace reader
+// refuses a key given twice; docs/architecture.md has the measurements.
 #include <cstdint>
 #include <optional>
 #include <string>
