@@ -453,7 +453,8 @@ Run timeRun(const Case& c, std::uint64_t seed) {
   run.on_strip = on / robot_steps;
   run.near_strip = near / robot_steps;
   run.speed = path / (robots * c.steps * 0.2);
-  for (world::BodyId id = 0; id < robots; ++id) run.gripping += world.gripper(id).gripping;
+  for (world::BodyId id = 0; id < robots; ++id)
+    if (const auto* gripper = world.part<world::GripperControl>(id)) run.gripping += gripper->state().gripping;
   return run;
 }
 

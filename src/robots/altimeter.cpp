@@ -23,7 +23,8 @@ class Altimeter : public Sensor {
   explicit Altimeter(const AltimeterParams& p) : p_(p) {}
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    const double altitude = withNoise(context.world.flight(context.body).altitude, context);
+    const auto* flight = context.world.part<world::FlightControl>(context.body);
+    const double altitude = withNoise(flight ? flight->state().altitude : 0.0, context);
     // The noise is on the height the pressure tells, not on the pressure:
     // 10 % of 101 kPa would be 850 m.
     const double height = withNoise(context.world.position(context.body).z(), context);

@@ -32,7 +32,7 @@ class Arms : public Actuator {
  public:
   explicit Arms(const ArmsParams&) {}
   void apply(const Commands& commands, ActuationContext& context) const override {
-    context.world.setArms(context.body, armsCommand(commands.arms));
+    if (auto* arms = context.world.part<world::ArmsControl>(context.body)) arms->command(armsCommand(commands.arms));
   }
 };
 
@@ -42,7 +42,8 @@ class ArmEncoders : public Sensor {
  public:
   explicit ArmEncoders(const ArmEncodersParams&) {}
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    const world::ArmsState arms = context.world.arms(context.body);
+    const auto* control = context.world.part<world::ArmsControl>(context.body);
+    const world::ArmsState arms = control ? control->state() : world::ArmsState{};
     ArmsReading& reading = out.arms.emplace();
     reading.nose = withNoise(arms.nose, context);
     reading.nose_torque = withNoise(arms.nose_torque, context);

@@ -17,7 +17,8 @@ class Battery : public Sensor {
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     const double full = context.world.spec(context.body).flight.battery;
-    out.battery = std::clamp(context.world.flight(context.body).battery / full, 0.0, 1.0);
+    const auto* flight = context.world.part<world::FlightControl>(context.body);
+    out.battery = std::clamp((flight ? flight->state().battery : 0.0) / full, 0.0, 1.0);
   }
 
   double bodyReach() const override { return 0; }

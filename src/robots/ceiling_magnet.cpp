@@ -21,7 +21,7 @@ class CeilingMagnet : public Actuator {
  public:
   explicit CeilingMagnet(const world::FlightSpec&) {}
   void apply(const Commands& commands, ActuationContext& context) const override {
-    context.world.setMagnet(context.body, commands.magnet_on);
+    if (auto* flight = context.world.part<world::FlightControl>(context.body)) flight->setMagnet(commands.magnet_on);
   }
 };
 
@@ -31,7 +31,8 @@ class MagnetSensor : public Sensor {
  public:
   explicit MagnetSensor(const MagnetSensorParams&) {}
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    out.attached = context.world.flight(context.body).attached;
+    const auto* flight = context.world.part<world::FlightControl>(context.body);
+    out.attached = flight && flight->state().attached;
   }
   double bodyReach() const override { return 0; }
 };

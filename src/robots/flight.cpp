@@ -37,8 +37,8 @@ class Flight : public Actuator {
  public:
   explicit Flight(const world::FlightSpec&) {}
   void apply(const Commands& commands, ActuationContext& context) const override {
-    context.world.setFlightTarget(
-        context.body, flightTarget(commands.flight, context.world.startPose(context.body)));
+    if (auto* flight = context.world.part<world::FlightControl>(context.body))
+      flight->setTarget(flightTarget(commands.flight, context.world.startPose(context.body)));
   }
 };
 

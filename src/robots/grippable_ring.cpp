@@ -19,7 +19,7 @@ class GrippableRingSensor : public Sensor {
  public:
   explicit GrippableRingSensor(const world::GrippableRing&) {}
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    out.gripped_by = context.world.gripper(context.body).gripped_by;
+    out.gripped_by = context.world.grippedBy(context.body);
   }
   double bodyReach() const override { return 0; }
 };

@@ -23,11 +23,13 @@ class Gripper : public Actuator {
  public:
   explicit Gripper(const world::GripperSpec&) {}
   void apply(const Commands& commands, ActuationContext& context) const override {
-    context.world.setGripper(context.body, commands.gripper_closed);
+    world::GripperControl* gripper = context.world.part<world::GripperControl>(context.body);
+    if (!gripper) return;  // a kinematic body's gripper does nothing
+    gripper->setClosed(commands.gripper_closed);
     const auto mode = commands.turret == TurretDrive::free    ? world::TurretMode::free
                       : commands.turret == TurretDrive::speed ? world::TurretMode::speed
                                                               : world::TurretMode::locked;
-    context.world.setTurret(context.body, mode, commands.turret_speed);
+    gripper->setTurret(mode, commands.turret_speed);
   }
 };
 
@@ -37,7 +39,8 @@ class GripperSensor : public Sensor {
  public:
   explicit GripperSensor(const GripperSensorParams&) {}
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    const world::GripperState state = context.world.gripper(context.body);
+    const auto* gripper = context.world.part<world::GripperControl>(context.body);
+    const world::GripperState state = gripper ? gripper->state() : world::GripperState{};
     out.gripper = GripperReading{state.turret_angle, state.closed, state.gripping, state.broke};
   }
   double bodyReach() const override { return 0; }

@@ -16,7 +16,8 @@ class OpticalFlow : public Sensor {
   explicit OpticalFlow(const OpticalFlowParams&) {}
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    const world::Vec3 v = context.world.flight(context.body).velocity;
+    const auto* flight = context.world.part<world::FlightControl>(context.body);
+    const world::Vec3 v = (flight ? flight->state() : world::FlightState{}).velocity;
     const world::Vec2& h = context.heading;
     const OdometryFrame odometry(context.world.startPose(context.body));
     const world::Vec3 at = odometry.pointFromWorld(

@@ -35,8 +35,8 @@ class RopeLauncher : public Actuator {
  public:
   explicit RopeLauncher(const world::ClimbingSpec&) {}
   void apply(const Commands& commands, ActuationContext& context) const override {
-    context.world.setRope(context.body,
-                          {commands.rope_launched, commands.rope_length, commands.fans});
+    if (auto* rope = context.world.part<world::RopeControl>(context.body))
+      rope->command({commands.rope_launched, commands.rope_length, commands.fans});
   }
 };
 
@@ -54,7 +54,8 @@ class RopeSensor : public Sensor {
  public:
   explicit RopeSensor(const RopeSensorParams&) {}
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    const world::RopeState rope = context.world.rope(context.body);
+    const auto* control = context.world.part<world::RopeControl>(context.body);
+    const world::RopeState rope = control ? control->state() : world::RopeState{};
     out.rope = RopeReading{rope.attached, rope.missed, withNoise(rope.length, context),
                            withNoise(rope.tension, context)};
   }

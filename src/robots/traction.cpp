@@ -12,7 +12,8 @@ class Traction : public Sensor {
  public:
   explicit Traction(const TractionParams&) {}
   void read(const SensingContext& context, ReadingBuffers& out) const override {
-    const world::DriveForces f = context.world.driveForces(context.body);
+    const auto* drive = context.world.part<world::DriveSensors>(context.body);
+    const world::DriveForces f = drive ? drive->forces() : world::DriveForces{};
     out.forces = ForceReading{withNoise(f.left_torque, context), withNoise(f.right_torque, context),
                               withNoise(f.traction.x(), context), withNoise(f.traction.y(), context),
                               withNoise(f.turret_torque, context)};

@@ -7,8 +7,9 @@
 namespace swarmsim::simulation {
 
 GripSample sampleGrip(const world::World& world, world::BodyId body) {
-  const world::GripperState state = world.gripper(body);
-  return {state.gripping, state.gripped_by > 0, state.broke, world.grippedBody(body)};
+  const auto* gripper = world.part<world::GripperControl>(body);
+  const world::GripperState state = gripper ? gripper->state() : world::GripperState{};
+  return {state.gripping, world.grippedBy(body) > 0, state.broke, gripper ? gripper->held() : std::nullopt};
 }
 
 const char* fateName(RobotFate fate) {

@@ -394,10 +394,12 @@ void Simulation::updateView() {
     v.carrying_prey = signals.carrying_prey;
     v.prey_type = signals.prey_type;
     v.held_object = -1;
-    if (const auto held = world_.heldObstacle(robot.body))
+    const auto* arms = world_.part<world::ArmsControl>(robot.body);
+    if (const auto held = arms ? arms->heldObstacle() : std::nullopt)
       for (std::size_t k = 0; k < objects_.size(); ++k)
         if (objects_[k] == *held) v.held_object = static_cast<std::int32_t>(k);
-    const auto gripped = robot.group->body.gripper.present ? world_.grippedBody(robot.body) : std::nullopt;
+    const auto* gripper = world_.part<world::GripperControl>(robot.body);
+    const auto gripped = gripper ? gripper->held() : std::nullopt;
     v.gripped_robot = gripped ? static_cast<std::int32_t>(*gripped) : -1;
   }
   for (std::size_t k = 0; k < object_views_.size(); ++k) {
@@ -476,7 +478,7 @@ void Simulation::breakPart(Robot& robot, const scenario::FaultDefinition& fault)
       robot.faults.gripper_jammed = true;
       break;
     case Kind::battery:
-      world_.emptyBattery(robot.body);
+      if (auto* flight = world_.part<world::FlightControl>(robot.body)) flight->emptyBattery();
       break;
   }
 }

@@ -30,9 +30,8 @@ struct LaunchRay : btCollisionWorld::ClosestRayResultCallback {
 
 }  // namespace
 
-ClimbingRobot::ClimbingRobot(btDiscreteDynamicsWorld& world, const BodySpec& spec,
-                             const Pose2& start, double ground, int group, int mask, int user_index)
-    : RigidRobot(world, spec.climbing.centre_height),
+ClimbingRobot::ClimbingRobot(const BodyContext& context, const BodySpec& spec, const Pose2& start, BodyId id)
+    : RigidRobot(context.bullet, spec.climbing.centre_height),
       spec_(spec.climbing),
       top_(spec.height),
       base_(btVector3(spec.radius, spec.radius, spec.climbing.base_height / 2)),
@@ -47,15 +46,28 @@ ClimbingRobot::ClimbingRobot(btDiscreteDynamicsWorld& world, const BodySpec& spe
       &upper_);
   // spec.mass is the whole robot's; the arms' links are bodies of their own.
   const double arms = spec_.arms.present ? 2 * spec_.arms.hand_mass + HandBotArms::kNoseMass : 0;
-  addBody(spec, spec.mass - arms, spec_.inertia, start, ground, group, mask, user_index);
+  addBody(context, spec, spec.mass - arms, spec_.inertia, start, id);
   body().setDamping(kAirDamping, kAirAngularDamping);
-  if (spec_.arms.present)
-    arms_ = std::make_unique<HandBotArms>(world, body(), spec, spec_.centre_height, group, mask);
+  if (spec_.arms.present) arms_ = std::make_unique<HandBotArms>(context, body(), spec, spec_.centre_height);
 }
 
 ClimbingRobot::~ClimbingRobot() = default;
 
-void ClimbingRobot::command(const RopeCommand& command) {
+void* ClimbingRobot::part(PartKind kind) {
+  if (kind == PartKind::rope) return static_cast<RopeControl*>(this);
+  if (kind == PartKind::arms && arms_) return static_cast<ArmsControl*>(arms_.get());
+  return nullptr;
+}
+
+LinkPose ClimbingRobot::link(std::size_t k) const {
+  const btTransform& t = (k == 0 ? arms_->nose() : arms_->handBody(static_cast<int>(k) - 1)).getWorldTransform();
+  return {fromBullet(t.getOrigin()), fromBullet(t.getRotation())};
+}
+
+void ClimbingRobot::command(const RopeCommand& asked) {
+  RopeCommand command = asked;
+  if (std::isnan(command.length)) command.length = state().length;
+  if (!std::isfinite(command.fans)) command.fans = 0;
   if (command.launched && !command_.launched) launch_pending_ = true;
   if (!command.launched) {
     end_.reset();
@@ -77,7 +89,8 @@ btVector3 ClimbingRobot::launcher() const {
   return body().getCenterOfMassTransform() * btVector3(0, 0, top_ - centreHeight());
 }
 
-void ClimbingRobot::applyForces(double dt, double) {
+void ClimbingRobot::beforeSubStep(const SubStep& step) {
+  const double dt = step.dt;
   const btVector3 axis = body().getCenterOfMassTransform().getBasis().getColumn(2);
   body().applyTorque(axis * (command_.fans * spec_.fan_torque));
   time_sum_ += dt;
@@ -102,7 +115,9 @@ void ClimbingRobot::applyForces(double dt, double) {
   pull_ = tension;
 }
 
-void ClimbingRobot::afterStep(double dt, double, const CeilingDefinition& ceiling) {
+void ClimbingRobot::afterSubStep(const SubStep& sub_step) {
+  const double dt = sub_step.dt;
+  const CeilingDefinition& ceiling = sub_step.ceiling;
   if (arms_) arms_->afterStep(dt);
   if (launch_pending_) launch(ceiling);
   if (!end_) return;
@@ -136,7 +151,7 @@ void ClimbingRobot::launch(const CeilingDefinition& ceiling) {
   length_ = reach;
 }
 
-RopeState ClimbingRobot::rope() const {
+RopeState ClimbingRobot::state() const {
   return {end_.has_value(), missed_, end_ ? length_ : 0, tension_};
 }
 

@@ -11,24 +11,28 @@
 
 namespace swarmsim::world {
 
-class ClimbingRobot final : public RigidRobot {
+class ClimbingRobot final : public RigidRobot, public RopeControl {
  public:
-  // Adds the body to `world`, standing with its bottom at height `ground`.
-  ClimbingRobot(btDiscreteDynamicsWorld& world, const BodySpec& spec, const Pose2& start,
-                double ground, int group, int mask, int user_index);
+  // Adds the body to `context.bullet`, standing on the ground at `start`.
+  ClimbingRobot(const BodyContext& context, const BodySpec& spec, const Pose2& start, BodyId id);
   ~ClimbingRobot() override;
 
-  void command(const RopeCommand& command);
+  // A length that is not a number holds the rope where it is, fans that
+  // are not stop, rather than breaking the world.
+  void command(const RopeCommand& command) override;
+  RopeState state() const override;
   void startControlStep() override;
   // The rope pulls the launcher towards its end; the fans turn the body.
-  void applyForces(double dt, double gravity) override;
+  void beforeSubStep(const SubStep& step) override;
   // A launch finds its end on the ceiling; the winch winds towards its target.
-  void afterStep(double dt, double gravity, const CeilingDefinition& ceiling) override;
+  void afterSubStep(const SubStep& step) override;
 
-  RopeState rope() const;
   double motorWork() const override { return winch_work_; }
-  HandBotArms* arms() { return arms_.get(); }
-  const HandBotArms* arms() const { return arms_.get(); }
+  // With arms: the nose, the left hand and the right hand.
+  std::size_t linkCount() const override { return arms_ ? 3 : 0; }
+  LinkPose link(std::size_t k) const override;
+  // Its rope, and its arms if it has them.
+  void* part(PartKind kind) override;
 
  private:
   btVector3 launcher() const;  // the rope's start, on the body's top

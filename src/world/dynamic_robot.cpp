@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "world/bullet_conversions.h"
+#include "world/grips.h"
+#include "world/static_friction.h"
 
 namespace swarmsim::world {
 
@@ -114,16 +116,18 @@ class DynamicWheeledRobot::Axle final : public btHingeConstraint {
   int rows_ = 0;
 };
 
-DynamicWheeledRobot::DynamicWheeledRobot(btDiscreteDynamicsWorld& world, const BodySpec& spec,
-                                         const Pose2& start, double ground, int group, int mask,
-                                         int user_index)
-    : world_(world),
+DynamicWheeledRobot::DynamicWheeledRobot(const BodyContext& context, const BodySpec& spec, const Pose2& start,
+                                         BodyId id)
+    : world_(context.bullet),
+      grips_(context.grips),
+      id_(id),
       spec_(spec),
       hull_(btVector3(spec.radius, spec.radius, (spec.height - clearance(spec)) / 2)),
       track_(trackRadius(spec), 2 * (trackReach(spec) - trackRadius(spec))),
       wheel_shape_(btVector3(spec.wheel_radius, spec.wheel_width / 2, spec.wheel_radius)) {
   assert(!dynamicWheeledProblem(spec));  // refused when the scenario was prepared
   const double axle = spec.wheel_radius;
+  const double ground = groundUnder(context, spec, start);
 
   // Chassis: hull and tracks, in its frame (on the axis, at axle height).
   const double hull_height = spec.height - clearance(spec);
@@ -146,20 +150,20 @@ DynamicWheeledRobot::DynamicWheeledRobot(btDiscreteDynamicsWorld& world, const B
   info.m_startWorldTransform = btTransform(toBullet(heading), btVector3(start.x, start.y, ground + axle));
   info.m_friction = kChassisFriction;
   chassis_ = std::make_unique<btRigidBody>(info);
-  chassis_->setUserIndex(user_index);
+  chassis_->setUserIndex(static_cast<int>(id));
   chassis_->setUserIndex2(kChassisTag);
   chassis_->setUserPointer(this);
   chassis_->setActivationState(DISABLE_DEACTIVATION);
   // Only points nearer than half the tracks' gap are solved: on flat floor
   // the tracks hang 1 mm up, and solving their points halved a crowd's speed.
   chassis_->setContactProcessingThreshold(kTrackGap / 2);
-  world_.addRigidBody(chassis_.get(), group, mask);
+  world_.addRigidBody(chassis_.get(), kMovingGroup, kMovingMask);
 
   // A wheel is a disc with a rounded rim (its margin is half its width):
   // one smooth contact point on the ground, no edges to rock on.
   wheel_shape_.setMargin(spec.wheel_width / 2);
-  addWheel(left_, 1, group);
-  addWheel(right_, -1, group);
+  addWheel(left_, 1, kMovingGroup);
+  addWheel(right_, -1, kMovingGroup);
 
   // With one friction direction per contact (Bullet's default) a wheel's
   // single contact point holds only along its current slip; at rest the
@@ -276,6 +280,20 @@ void DynamicWheeledRobot::measure(double dt) {
 void DynamicWheeledRobot::startControlStep() {
   left_.torque_sum = right_.torque_sum = 0;
   left_.work_sum = right_.work_sum = 0;
+}
+
+void DynamicWheeledRobot::endControlStep(double dt) {
+  const Turret& turret = grips_.turret(id_);
+  forces_.left_torque = left_.torque_sum / dt;
+  forces_.right_torque = right_.torque_sum / dt;
+  forces_.traction = turret.traction_sum / dt;
+  forces_.turret_torque = turret.torque_sum / dt;
+}
+
+void* DynamicWheeledRobot::part(PartKind kind) {
+  if (kind == PartKind::drive) return static_cast<DriveSensors*>(this);
+  if (kind == PartKind::gripper && spec_.gripper.present) return static_cast<GripperControl*>(&grips_.turret(id_));
+  return nullptr;
 }
 
 // Bullet keeps a contact point fixed on the wheel, so a rolling wheel
@@ -450,7 +468,5 @@ Eigen::Quaterniond DynamicWheeledRobot::orientation() const {
   return fromBullet(chassis_->getWorldTransform().getRotation());
 }
 
-btRigidBody& DynamicWheeledRobot::chassis() { return *chassis_; }
-const btRigidBody& DynamicWheeledRobot::chassis() const { return *chassis_; }
 
 }  // namespace swarmsim::world

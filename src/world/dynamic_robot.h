@@ -8,37 +8,31 @@
 #include <utility>
 #include <vector>
 
+#include "world/body.h"
 #include "world/joint_feedback.h"
-#include "world/world.h"
 
 namespace swarmsim::world {
 
-// Friction of every static body (floor, terrain, walls); parts that touch
-// them scale theirs by it, since Bullet multiplies the two.
-inline constexpr double kStaticFriction = 0.5;
-
-class DynamicWheeledRobot {
+class DynamicWheeledRobot final : public Body, public DriveSensors {
  public:
-  // Adds the bodies and constraints to `world`, the robot standing with
-  // its footprint at height `ground`. The chassis gets `group`/`mask` as
-  // collision filter and `user_index` (the BodyId) as its user index;
-  // every other part gets user index -1. Also sets the world's solver modes
-  // the robot needs (see the .cpp).
-  DynamicWheeledRobot(btDiscreteDynamicsWorld& world, const BodySpec& spec,
-                      const Pose2& start, double ground, int group, int mask, int user_index);
-  ~DynamicWheeledRobot();  // removes everything it added
-  DynamicWheeledRobot(const DynamicWheeledRobot&) = delete;
-  DynamicWheeledRobot& operator=(const DynamicWheeledRobot&) = delete;
+  // Adds the bodies and constraints to `context.bullet`, the robot
+  // standing on the ground at `start`. The chassis gets `id` as its user
+  // index; every other part gets user index -1. Also sets the world's
+  // solver modes the robot needs (see the .cpp).
+  DynamicWheeledRobot(const BodyContext& context, const BodySpec& spec, const Pose2& start, BodyId id);
+  ~DynamicWheeledRobot() override;  // removes everything it added
 
   // Target rim speeds (m/s), already capped by the caller.
-  void setWheelSpeeds(double left, double right);
-  // Called before every physics sub-step of length `dt` (s): motor impulse
-  // limits are per step, so they are scaled here.
-  void applyMotors(double dt);
-  // Called after every sub-step: adds the motor torques times `dt` to the
+  void setWheelSpeeds(double left, double right) override;
+  void startControlStep() override;
+  // Before every physics sub-step: motor impulse limits are per step, so
+  // they are scaled here.
+  void beforeSubStep(const SubStep& step) override { applyMotors(step.dt); }
+  // After every sub-step: adds the motor torques times the sub-step to the
   // control step's sums, which startControlStep() clears.
-  void measure(double dt);
-  void startControlStep();
+  void afterSubStep(const SubStep& step) override { measure(step.dt); }
+  void endControlStep(double dt) override;
+  DriveForces forces() const override { return forces_; }
 
   // The world's solver calls this with every contact manifold it is about
   // to solve: tracks drive their contacts, wheels keep one point on the
@@ -52,15 +46,15 @@ class DynamicWheeledRobot {
   // their wheel's and track's rows, to share their torque by load.
   static void bindContactRows(Batch& batch, btConstraintArray& contact_rows, btConstraintArray& friction_rows);
 
-  Vec3 position() const;  // chassis centre of the footprint, on the ground
-  Eigen::Quaterniond orientation() const;
-  btRigidBody& chassis();
-  const btRigidBody& chassis() const;
-  double leftTorqueSum() const { return left_.torque_sum; }  // N m s, this control step
+  Vec3 position() const override;  // chassis centre of the footprint, on the ground
+  Eigen::Quaterniond orientation() const override;
+  btRigidBody* rigidBody() override { return chassis_.get(); }
+  double frameHeight() const override { return spec_.wheel_radius; }  // the chassis' frame: axle height
   // J both motors gave their wheels and tracks this control step, braking
   // counted as work too (the motors are not regenerative).
-  double motorWork() const { return left_.work_sum + right_.work_sum; }
-  double rightTorqueSum() const { return right_.torque_sum; }
+  double motorWork() const override { return left_.work_sum + right_.work_sum; }
+  // Its drive sensors, and its gripper if it has one.
+  void* part(PartKind kind) override;
 
  private:
   class Axle;  // a wheel's hinge and motor (see the .cpp)
@@ -82,6 +76,8 @@ class DynamicWheeledRobot {
     double work_sum = 0;       // J the motor gave, over this control step
     std::vector<Contact> wheel_contacts, track_contacts;  // this sub-step's
   };
+  void applyMotors(double dt);
+  void measure(double dt);
   void addWheel(Side& side, double y, int group);
   double spinOf(const Side& side) const;
   void rollWheelContacts(btPersistentManifold& m, const Side& side);
@@ -91,6 +87,8 @@ class DynamicWheeledRobot {
   static void forEachSolvedContact(btPersistentManifold** manifolds, int count, F&& f);
 
   btDiscreteDynamicsWorld& world_;
+  Grips& grips_;
+  BodyId id_;
   BodySpec spec_;
   btCylinderShapeZ hull_;
   btCapsuleShapeX track_;
@@ -98,6 +96,7 @@ class DynamicWheeledRobot {
   btCylinderShape wheel_shape_;
   std::unique_ptr<btRigidBody> chassis_;  // its frame: on the axis, at axle height
   Side left_, right_;                     // left at body +y
+  DriveForces forces_;                    // of the last control step
 };
 
 }  // namespace swarmsim::world

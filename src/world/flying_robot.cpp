@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "world/bullet_conversions.h"
+#include "world/terrain.h"
 
 namespace swarmsim::world {
 
@@ -31,32 +32,43 @@ btVector3 clampNorm(const btVector3& v, double limit) {
 
 }  // namespace
 
-FlyingRobot::FlyingRobot(btDiscreteDynamicsWorld& world, const BodySpec& spec, const Pose2& start,
-                         double ground, int group, int mask, int user_index)
-    : RigidRobot(world, spec.flight.centre_height),
+FlyingRobot::FlyingRobot(const BodyContext& context, const BodySpec& spec, const Pose2& start, BodyId id)
+    : RigidRobot(context.bullet, spec.flight.centre_height),
+      terrain_(context.definition.terrain),
       spec_(spec),
       hull_(btVector3(spec.radius, spec.radius, spec.height / 2)),
-      battery_(spec.flight.battery) {
+      battery_(spec.flight.battery),
+      magnet_(context.bullet) {
   shape_.addChildShape(btTransform(btQuaternion::getIdentity(),
                                    btVector3(0, 0, spec.height / 2 - spec.flight.centre_height)),
                        &hull_);
-  addBody(spec, spec.mass, spec.flight.inertia, start, ground, group, mask, user_index);
+  addBody(context, spec, spec.mass, spec.flight.inertia, start, id);
 }
 
-FlyingRobot::~FlyingRobot() { detach(); }
+void FlyingRobot::setTarget(const FlightTarget& target) {
+  const bool finite = target.position.allFinite() && target.velocity.allFinite() && std::isfinite(target.yaw);
+  target_ = finite ? target : FlightTarget{};
+}
 
 void FlyingRobot::emptyBattery() {
   battery_ = 0;
   magnet_on_ = may_attach_ = false;
-  detach();
+  magnet_.release();
 }
 
 void FlyingRobot::setMagnet(bool on) {
   if (battery_ <= 0 || on == magnet_on_) return;  // switching the magnet takes power
   magnet_on_ = on;
   may_attach_ = on;
-  if (!on) detach();
+  if (!on) magnet_.release();
 }
+
+FlightState FlyingRobot::state() const {
+  const Vec3 p = position();
+  return {velocity(), p.z() - groundHeight(terrain_, {p.x(), p.y()}), magnet_.holding(), battery_, actual_.thrust};
+}
+
+double FlyingRobot::energyUsed(double, double, const PowerSpec&) const { return spec_.flight.battery - battery_; }
 
 FlyingRobot::Forces FlyingRobot::commanded(double gravity) const {
   Forces out;
@@ -104,9 +116,10 @@ FlyingRobot::Forces FlyingRobot::commanded(double gravity) const {
   return out;
 }
 
-void FlyingRobot::applyForces(double dt, double gravity) {
+void FlyingRobot::beforeSubStep(const SubStep& step) {
+  const double dt = step.dt;
   const FlightSpec& f = spec_.flight;
-  const Forces wanted = commanded(gravity);
+  const Forces wanted = commanded(step.gravity);
   const double lag = dt / (f.time_constant + dt);
   actual_.thrust += (wanted.thrust - actual_.thrust) * lag;
   for (std::size_t k = 0; k < 4; ++k) actual_.fans[k] += (wanted.fans[k] - actual_.fans[k]) * lag;
@@ -121,16 +134,18 @@ void FlyingRobot::applyForces(double dt, double gravity) {
   body().applyTorque(axis * fan_torque + actual_.tilt_torque - body().getAngularVelocity() * f.angular_drag);
 }
 
-void FlyingRobot::afterStep(double dt, double gravity, const CeilingDefinition& ceiling) {
+void FlyingRobot::afterSubStep(const SubStep& step) {
+  const double dt = step.dt;
+  const CeilingDefinition& ceiling = step.ceiling;
   const FlightSpec& f = spec_.flight;
   if (battery_ > 0) {
-    const double hover = spec_.mass * gravity;
+    const double hover = spec_.mass * step.gravity;
     const double rotors = f.hover_power * std::pow(actual_.thrust / hover, 1.5);
     battery_ = std::max(0.0, battery_ - (f.idle_power + rotors) * dt);
   }
-  if (attached()) {
-    if (magnet_feedback_.m_appliedForceBodyB.length() > f.magnet_force) {
-      detach();
+  if (magnet_.holding()) {
+    if (magnet_.force() > f.magnet_force) {
+      magnet_.release();
       may_attach_ = false;  // until it has left the ceiling
     }
     return;
@@ -143,24 +158,7 @@ void FlyingRobot::afterStep(double dt, double gravity, const CeilingDefinition& 
   if (!touching) may_attach_ = magnet_on_;
   if (magnet_on_ && may_attach_ && touching && axis.z() >= kMagnetLevel &&
       ceiling.ferromagneticAt(Vec2(top.x(), top.y())))
-    attach();
-}
-
-void FlyingRobot::attach() {
-  magnet_joint_ = std::make_unique<btGeneric6DofSpring2Constraint>(body(), btTransform::getIdentity());
-  magnet_joint_->setLinearLowerLimit(btVector3(0, 0, 0));
-  magnet_joint_->setLinearUpperLimit(btVector3(0, 0, 0));
-  magnet_joint_->setAngularLowerLimit(btVector3(0, 0, 0));
-  magnet_joint_->setAngularUpperLimit(btVector3(0, 0, 0));
-  magnet_feedback_ = JointFeedback();  // none of the last attachment's
-  magnet_joint_->setJointFeedback(&magnet_feedback_);
-  world_.addConstraint(magnet_joint_.get());
-}
-
-void FlyingRobot::detach() {
-  if (!magnet_joint_) return;
-  world_.removeConstraint(magnet_joint_.get());
-  magnet_joint_.reset();
+    magnet_.hold(body());
 }
 
 }  // namespace swarmsim::world

@@ -7,31 +7,32 @@
 #include <array>
 #include <memory>
 
-#include "world/joint_feedback.h"
+#include "world/grips.h"
 #include "world/rigid_robot.h"
 
 namespace swarmsim::world {
 
-class FlyingRobot final : public RigidRobot {
+class FlyingRobot final : public RigidRobot, public FlightControl {
  public:
-  // Adds the body to `world`, standing with its bottom at height `ground`.
-  FlyingRobot(btDiscreteDynamicsWorld& world, const BodySpec& spec, const Pose2& start, double ground,
-              int group, int mask, int user_index);
-  ~FlyingRobot() override;  // lets go of the ceiling
+  // Adds the body to `context.bullet`, standing on the ground at `start`.
+  FlyingRobot(const BodyContext& context, const BodySpec& spec, const Pose2& start, BodyId id);
 
-  void setTarget(const FlightTarget& target) { target_ = target; }
-  void setMagnet(bool on);
+  // A target that is not a number stops the rotors rather than the world.
+  void setTarget(const FlightTarget& target) override;
+  void setMagnet(bool on) override;
+  // A fault: the rotors stop and the magnet lets go of the ceiling.
+  void emptyBattery() override;
+  FlightState state() const override;
   // The flight controller sets rotor and fan forces, and the air drags.
-  void applyForces(double dt, double gravity) override;
+  void beforeSubStep(const SubStep& step) override;
   // The battery drains; the magnet holds to the ceiling if it touches a
   // ferromagnetic part of it, and lets go when pulled harder than it holds.
-  void afterStep(double dt, double gravity, const CeilingDefinition& ceiling) override;
-
-  bool attached() const { return magnet_joint_ != nullptr; }
-  double battery() const { return battery_; }
-  // A fault: the rotors stop and the magnet lets go of the ceiling.
-  void emptyBattery();
-  double thrust() const { return actual_.thrust; }
+  void afterSubStep(const SubStep& step) override;
+  // What its battery lost.
+  double energyUsed(double before, double dt, const PowerSpec& power) const override;
+  void* part(PartKind kind) override {
+    return kind == PartKind::flight ? static_cast<FlightControl*>(this) : nullptr;
+  }
 
  private:
   struct Forces {
@@ -40,9 +41,8 @@ class FlyingRobot final : public RigidRobot {
     btVector3 tilt_torque{0, 0, 0};  // N m, world frame, roll and pitch control
   };
   Forces commanded(double gravity) const;
-  void attach();
-  void detach();
 
+  const TerrainDefinition& terrain_;  // for the altitude
   BodySpec spec_;
   btCylinderShapeZ hull_;
   FlightTarget target_;
@@ -50,8 +50,7 @@ class FlyingRobot final : public RigidRobot {
   double battery_;     // J
   bool magnet_on_ = false;
   bool may_attach_ = false;  // off after a pull-off, until the magnet leaves the ceiling
-  std::unique_ptr<btGeneric6DofSpring2Constraint> magnet_joint_;
-  JointFeedback magnet_feedback_;
+  MagnetHold magnet_;  // lets go of the ceiling before the body leaves the world
 };
 
 }  // namespace swarmsim::world

@@ -48,9 +48,10 @@ void servo(btGeneric6DofSpring2Constraint& j, int axis, double target, double sp
 
 }  // namespace
 
-HandBotArms::HandBotArms(btDiscreteDynamicsWorld& world, btRigidBody& chassis, const BodySpec& spec,
-                         double centre_height, int group, int mask)
-    : world_(world),
+HandBotArms::HandBotArms(const BodyContext& context, btRigidBody& chassis, const BodySpec& spec,
+                         double centre_height)
+    : world_(context.bullet),
+      obstacles_(context.obstacles),
       chassis_(chassis),
       spec_(spec.climbing.arms),
       front_(spec.climbing.body_depth / 2),
@@ -75,7 +76,7 @@ HandBotArms::HandBotArms(btDiscreteDynamicsWorld& world, btRigidBody& chassis, c
     const btTransform start = body * nose_in_body * hand_in_nose *
                               btTransform(btQuaternion::getIdentity(), btVector3(spec_.min_reach - front_, 0, 0));
     h.body = rigidBody(spec_.hand_mass, h.shape, start);
-    world_.addRigidBody(h.body.get(), group, mask);
+    world_.addRigidBody(h.body.get(), kMovingGroup, kMovingMask);
     h.arm = joint(*nose_, *h.body, hand_in_nose, btTransform::getIdentity());
     // Limits a little beyond the reach: Bullet's servo creeps through a
     // limit it is driven to (measured: 5 mm/s hanging).
@@ -103,7 +104,18 @@ HandBotArms::~HandBotArms() {
   world_.removeRigidBody(nose_.get());
 }
 
-void HandBotArms::command(const ArmsCommand& command) {
+void HandBotArms::command(const ArmsCommand& asked) {
+  ArmsCommand command = asked;
+  bool finite = std::isfinite(command.nose);
+  for (const ArmCommand& arm : command.arms) finite = finite && std::isfinite(arm.reach) && std::isfinite(arm.hand);
+  if (!finite) {
+    const ArmsState now = state();
+    if (!std::isfinite(command.nose)) command.nose = now.nose;
+    for (int k = 0; k < 2; ++k) {
+      if (!std::isfinite(command.arms[k].reach)) command.arms[k].reach = now.arms[k].reach;
+      if (!std::isfinite(command.arms[k].hand)) command.arms[k].hand = now.arms[k].hand;
+    }
+  }
   // Bullet's angular servo targets and angles turn the other way round.
   nose_joint_->setServoTarget(kAbout, -std::clamp(command.nose, -spec_.nose_range, spec_.nose_range));
   for (int k = 0; k < 2; ++k) {
@@ -191,6 +203,19 @@ void HandBotArms::letGo(Hand& hand) {
   if (!hand.hold) return;
   world_.removeConstraint(hand.hold.get());
   hand.hold.reset();
+}
+
+std::optional<std::size_t> HandBotArms::heldObstacle() const {
+  for (const Hand& h : hands_)
+    if (h.hold)
+      for (std::size_t index = 0; index < obstacles_.size(); ++index)
+        if (obstacles_[index].get() == &h.hold->getRigidBodyB()) return index;
+  return std::nullopt;
+}
+
+LinkPose HandBotArms::hand(int k) const {
+  const btTransform& t = hands_[k].body->getWorldTransform();
+  return {fromBullet(t.getOrigin()), fromBullet(t.getRotation())};
 }
 
 ArmsState HandBotArms::state() const {

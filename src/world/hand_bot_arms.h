@@ -9,38 +9,39 @@
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <vector>
 
+#include "world/body.h"
 #include "world/joint_feedback.h"
-#include "world/world.h"
 
 namespace swarmsim::world {
 
-class HandBotArms {
+class HandBotArms final : public ArmsControl {
  public:
   // Mass of the nose, which carries both arms (kg).
   static constexpr double kNoseMass = 0.1;
 
   // Mounts the arms on `chassis`, whose frame is at the centre of mass,
   // `centre_height` above the body's bottom; hands at their shortest reach.
-  HandBotArms(btDiscreteDynamicsWorld& world, btRigidBody& chassis, const BodySpec& spec,
-              double centre_height, int group, int mask);
-  ~HandBotArms();
+  HandBotArms(const BodyContext& context, btRigidBody& chassis, const BodySpec& spec, double centre_height);
+  ~HandBotArms() override;
   HandBotArms(const HandBotArms&) = delete;
   HandBotArms& operator=(const HandBotArms&) = delete;
 
-  void command(const ArmsCommand& command);
+  // A target that is not a number holds its joint where it is, rather
+  // than breaking the world.
+  void command(const ArmsCommand& command) override;
+  ArmsState state() const override;
+  std::optional<std::size_t> heldObstacle() const override;
+  LinkPose hand(int k) const override;
   void startControlStep();
   // After every sub-step: a closed claw grips what its hand touches; the
   // joints' and holds' loads add up (a hold pulled harder than the claw's
   // force over a control step breaks at the next one's start).
   void afterStep(double dt);
-  ArmsState state() const;
   const btRigidBody& nose() const { return *nose_; }
-  const btRigidBody& hand(int k) const { return *hands_[k].body; }
-  // What hand k's claw holds; nullptr: nothing.
-  const btRigidBody* held(int k) const {
-    return hands_[k].hold ? &hands_[k].hold->getRigidBodyB() : nullptr;
-  }
+  const btRigidBody& handBody(int k) const { return *hands_[k].body; }
 
  private:
   struct Hand {
@@ -61,6 +62,7 @@ class HandBotArms {
   void letGo(Hand& hand);
 
   btDiscreteDynamicsWorld& world_;
+  const std::vector<std::unique_ptr<btRigidBody>>& obstacles_;  // the world's, which claws may hold
   btRigidBody& chassis_;
   ArmsSpec spec_;
   double front_;  // m, the nose's axis ahead of the body's axis

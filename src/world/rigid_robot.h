@@ -8,41 +8,36 @@
 
 #include <memory>
 
-#include "world/world.h"
+#include "world/body.h"
 
 namespace swarmsim::world {
 
-class RigidRobot {
+class RigidRobot : public Body {
  public:
-  virtual ~RigidRobot();  // removes the body from the world
-  RigidRobot(const RigidRobot&) = delete;
-  RigidRobot& operator=(const RigidRobot&) = delete;
+  ~RigidRobot() override;  // removes the body from the world
 
-  // Before the first sub-step of a control step.
-  virtual void startControlStep() {}
-  // Before every physics sub-step of `dt` seconds: the robot's own forces.
-  virtual void applyForces(double dt, double gravity) = 0;
-  // After every sub-step: what the step did to it (energy, joints to the
-  // ceiling).
-  virtual void afterStep(double dt, double gravity, const CeilingDefinition& ceiling) = 0;
+  // Before every physics sub-step: the robot's own forces. After every
+  // sub-step: what the step did to it (energy, joints to the ceiling).
+  void beforeSubStep(const SubStep& step) override = 0;
+  void afterSubStep(const SubStep& step) override = 0;
 
-  // J its motors did this control step (the hand-bot's winch).
-  virtual double motorWork() const { return 0; }
-
-  Vec3 position() const;  // the centre of its bottom
-  Eigen::Quaterniond orientation() const;
+  Vec3 position() const override;  // the centre of its bottom
+  Eigen::Quaterniond orientation() const override;
   Vec3 velocity() const;
-  double centreHeight() const { return centre_height_; }
+  btRigidBody* rigidBody() override { return body_.get(); }
+  double frameHeight() const override { return centre_height_; }  // at the centre of mass
+  bool leavesTheFloor() const override { return true; }
   btRigidBody& body() { return *body_; }
   const btRigidBody& body() const { return *body_; }
 
  protected:
   RigidRobot(btDiscreteDynamicsWorld& world, double centre_height)
       : world_(world), centre_height_(centre_height) {}
+  double centreHeight() const { return centre_height_; }
   // Adds the body of `mass` with the hull `shape_` holds by now, standing
-  // with its bottom at height `ground`.
-  void addBody(const BodySpec& spec, double mass, const Vec3& inertia, const Pose2& start,
-               double ground, int group, int mask, int user_index);
+  // with its bottom on the ground under `start`, with `id` as its user index.
+  void addBody(const BodyContext& context, const BodySpec& spec, double mass, const Vec3& inertia,
+               const Pose2& start, BodyId id);
 
   btDiscreteDynamicsWorld& world_;
   btCompoundShape shape_{false, 2};

@@ -13,35 +13,25 @@
 
 #include "world/body_grid.h"
 #include "world/bullet_conversions.h"
-#include "world/dynamic_robot.h"
 #include "world/climbing_robot.h"
+#include "world/dynamic_robot.h"
 #include "world/flying_robot.h"
+#include "world/grips.h"
+#include "world/kinematic_body.h"
 #include "world/motion_check.h"
+#include "world/static_friction.h"
 #include "world/terrain.h"
 
 namespace swarmsim::world {
 
 namespace {
 
-// Collision filter groups. Kinematic robots never pair with walls in the
-// broadphase: their wall contacts are resolved exactly against the outline.
-constexpr int kKinematicGroup = btBroadphaseProxy::KinematicFilter;
-constexpr int kKinematicMask = btBroadphaseProxy::KinematicFilter | btBroadphaseProxy::DefaultFilter;
-constexpr int kDynamicGroup = btBroadphaseProxy::DefaultFilter;
-constexpr int kDynamicMask = btBroadphaseProxy::AllFilter;
-
 // Overlaps are resolved by passes over the pairs the broadphase found once
 // per step, until none is deeper than the tolerance. Walls are resolved
 // exactly in every pass, so robots never end a step inside a wall.
 constexpr int kMaxResolutionPasses = 16;
 constexpr double kOverlapTolerance = 1e-4;  // m
-constexpr double kPairMargin = 0.02;        // m, AABB inflation for the passes
 constexpr double kGridCell = 0.5;           // m, about the camera's range
-// A held ring's turret: light against the chassis (kg), but with an inertia
-// (kg m^2) about ten times a 10 cm ring's: with its own, the solver left the
-// two joints through it 2 cm soft under a robot's pull.
-constexpr double kTurretMass = 0.1;
-constexpr double kTurretInertia = 0.005;
 
 bool isConvex(const Polygon& polygon) {
   const auto& p = polygon.points;
@@ -164,9 +154,6 @@ class IslandWorld final : public btDiscreteDynamicsWorld {
 
 constexpr double kHeightFieldMargin = 0.0;  // m
 
-// A jaw touches a ring when it is this close to the ring's surface.
-constexpr double kJawTouch = 0.01;  // m: the open jaw spans 2 cm
-
 struct Wall {
   Vec2 a, b;
   Vec2 inward;  // unit normal pointing into the arena
@@ -183,64 +170,28 @@ bool pokesThrough(const Vec2& rim_point, const Wall& w, double depth_limit) {
   return u >= 0 && u <= 1;
 }
 
-// While a body's ring is held: its turret as a body of its own on a hinge
-// about the body's axis, so the ring turns with the turret when the turret
-// is free or driven, as on the robot (one turret carries gripper and ring).
-struct HeldRing {
-  std::unique_ptr<btRigidBody> turret;
-  std::unique_ptr<btGeneric6DofSpring2Constraint> hinge;  // chassis (A) to turret (B)
-  JointFeedback feedback;
-  double base_angle;  // the body's turret angle when the ring was first gripped
-  int grips = 0;      // grippers that hold it
-};
-
-struct Body {
+// A body in the world, of whichever kind, and what the world keeps of it
+// when it has left.
+struct Slot {
   BodySpec spec;
-  double left = 0, right = 0;
-  // Gripper and turret (dynamic bodies with a gripper).
-  bool gripper_closed = false;
-  bool grip_broke = false;  // in the current control step
-  TurretMode turret_mode = TurretMode::locked;
-  double turret_speed = 0;  // rad/s, TurretMode::speed
-  double turret_angle = 0;  // rad, while neither gripping nor held
-  std::unique_ptr<HeldRing> held_ring;
-  // Sums over the control step's sub-steps (s), for DriveForces.
-  Vec2 traction_sum{0, 0};
-  double turret_torque_sum = 0;
-  DriveForces forces;
-  Pose2 pose;  // kinematic and removed bodies only
   Pose2 start;
-  std::unique_ptr<btCollisionObject> object;  // kinematic bodies only
-  std::unique_ptr<DynamicWheeledRobot> dynamic;
-  std::unique_ptr<RigidRobot> rigid;  // a flying or climbing body, as one of these says
-  FlyingRobot* flying = nullptr;
-  ClimbingRobot* climbing = nullptr;
-  bool removed = false;
+  Pose2 pose;  // where it was when it left the world
   double energy = 0;  // J spent (docs/physics.md, "Energy")
-  bool kinematic() const { return !dynamic && !rigid && !removed; }
+  std::unique_ptr<Body> body;  // nullptr once it has left the world
+  // The body again when it is kinematic: the world pushes these apart itself.
+  KinematicWheeledBody* kinematic = nullptr;
 };
 
-Pose2 integrateDifferentialDrive(const Pose2& p, double left, double right, double separation,
-                                 double dt) {
-  const double v = (left + right) / 2;
-  const double w = (right - left) / separation;
-  Pose2 next = p;
-  if (std::abs(w * dt) < 1e-9) {
-    next.x += v * std::cos(p.yaw) * dt;
-    next.y += v * std::sin(p.yaw) * dt;
-  } else {
-    next.yaw = p.yaw + w * dt;
-    next.x += v / w * (std::sin(next.yaw) - std::sin(p.yaw));
-    next.y -= v / w * (std::cos(next.yaw) - std::cos(p.yaw));
-  }
-  // One step turns far less than a full turn: one correction wraps it.
-  if (next.yaw > M_PI) next.yaw -= 2 * M_PI;
-  if (next.yaw < -M_PI) next.yaw += 2 * M_PI;
-  return next;
-}
-
-double yawOf(const Eigen::Quaterniond& q) {
-  return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+// The body of a kind for `spec`: one line per kind.
+std::unique_ptr<Body> makeBody(const BodyContext& context, const BodySpec& spec, const Pose2& start, BodyId id,
+                               KinematicWheeledBody*& kinematic) {
+  if (spec.flight.present) return std::make_unique<FlyingRobot>(context, spec, start, id);
+  if (spec.climbing.present) return std::make_unique<ClimbingRobot>(context, spec, start, id);
+  if (spec.level_of_detail == LevelOfDetail::dynamic)
+    return std::make_unique<DynamicWheeledRobot>(context, spec, start, id);
+  auto body = std::make_unique<KinematicWheeledBody>(context, spec, start, static_cast<int>(id));
+  kinematic = body.get();
+  return body;
 }
 
 }  // namespace
@@ -251,7 +202,7 @@ struct World::Impl {
   std::vector<Box2> zone_bounds;  // one per zone, a cheap first test
   bool convex = false;
   long steps = 0;
-  std::vector<Body> bodies;
+  std::vector<Slot> bodies;
   bool has_dynamic = false;
   double max_radius = 0;
 
@@ -259,24 +210,14 @@ struct World::Impl {
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   DrivenSolver solver;
-  btSphereShape turret_shape{0.01};  // held rings' turrets, which touch nothing
   IslandWorld bullet{&dispatcher, &broadphase, &solver, &configuration};
+  Grips grips{bullet};
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
   std::vector<std::unique_ptr<btRigidBody>> obstacles;  // as definition.obstacles
   std::vector<ObstacleRole> obstacle_roles;             // as definition.obstacles
   std::vector<double> obstacle_reach;  // m, from each obstacle's centre to its farthest corner
   std::vector<std::size_t> fixed_obstacles;  // those that block lines of sight
-
-  // A joint from a gripper's turret axis to the turret of the body whose
-  // ring it holds.
-  struct Grip {
-    BodyId gripper, held;
-    double base_angle;  // turret angle when it closed
-    std::unique_ptr<btGeneric6DofSpring2Constraint> joint;
-    std::unique_ptr<JointFeedback> feedback;
-  };
-  std::vector<Grip> grips;
 
   std::vector<Vec2> displacement;          // per body, one resolution pass
   std::vector<std::pair<BodyId, BodyId>> robot_pairs;
@@ -302,10 +243,8 @@ struct World::Impl {
   }
 
   ~Impl() {
-    while (!grips.empty()) release(grips.size() - 1);
-    for (auto& b : bodies)
-      if (b.object) bullet.removeCollisionObject(b.object.get());
-    bodies.clear();  // dynamic robots remove themselves from `bullet`
+    grips.releaseAll();
+    bodies.clear();  // bodies remove themselves from `bullet`
     for (auto& b : static_bodies) bullet.removeRigidBody(b.get());
     for (auto& b : obstacles) bullet.removeRigidBody(b.get());
   }
@@ -497,54 +436,29 @@ struct World::Impl {
   }
 
   Vec2 liveCentre(BodyId id) const {
-    const Body& b = bodies[id];
-    if (b.dynamic || b.rigid) {
-      const Vec3 p = livePosition(b);
+    const Slot& b = bodies[id];
+    if (b.body) {
+      const Vec3 p = b.body->position();
       return {p.x(), p.y()};
     }
     return {b.pose.x, b.pose.y};
   }
 
-  static Vec3 livePosition(const Body& b) {
-    if (b.dynamic) return b.dynamic->position();
-    if (b.rigid) return b.rigid->position();
-    return {b.pose.x, b.pose.y, 0};  // kinematic and removed: on the floor
+  static Vec3 livePosition(const Slot& b) {
+    if (b.body) return b.body->position();
+    return {b.pose.x, b.pose.y, 0};  // removed: on the floor
   }
 
   // A flying or climbing body's bottom above the top of a body on the
   // floor: the two cannot touch, and one's sensors at the other's height
   // miss it.
-  bool above(const Body& b, double top) const { return b.rigid && livePosition(b).z() > top; }
-
-  // The Bullet body that carries a dynamic body's ring, and its frame's
-  // height above the body's bottom; none for kinematic bodies.
-  static btRigidBody* chassisOf(const Body& b) {
-    if (b.dynamic) return &b.dynamic->chassis();
-    if (b.rigid) return &b.rigid->body();
-    return nullptr;
-  }
-  static double frameHeight(const Body& b) {
-    return b.rigid ? b.rigid->centreHeight() : b.spec.wheel_radius;
-  }
-
-  void syncKinematic(Body& b) {
-    // A Z cylinder looks the same at every yaw: only its position matters.
-    b.object->setWorldTransform(
-        btTransform(btQuaternion::getIdentity(), btVector3(b.pose.x, b.pose.y, b.spec.height / 2)));
-    // Inflated so that the pairs found once per step still cover the small
-    // moves of the resolution passes.
-    const double reach = b.spec.radius + kPairMargin;
-    broadphase.setAabb(b.object->getBroadphaseHandle(),
-                       btVector3(b.pose.x - reach, b.pose.y - reach, 0),
-                       btVector3(b.pose.x + reach, b.pose.y + reach, b.spec.height), &dispatcher);
+  static bool above(const Slot& b, double top) {
+    return b.body && b.body->leavesTheFloor() && b.body->position().z() > top;
   }
 
   void stepKinematic(double dt) {
     for (auto& b : bodies)
-      if (b.kinematic()) {
-        b.pose = integrateDifferentialDrive(b.pose, b.left, b.right, b.spec.wheel_separation, dt);
-        syncKinematic(b);
-      }
+      if (b.kinematic) b.kinematic->drive(dt);
     broadphase.calculateOverlappingPairs(&dispatcher);
     collectRobotPairs();
     for (int pass = 0; pass < kMaxResolutionPasses; ++pass)
@@ -552,7 +466,7 @@ struct World::Impl {
     // Dynamic bodies collide with the kinematic ones where they now are.
     if (has_dynamic)
       for (auto& b : bodies)
-        if (b.kinematic()) syncKinematic(b);
+        if (b.kinematic) b.kinematic->sync();
   }
 
   void collectRobotPairs() {
@@ -575,11 +489,10 @@ struct World::Impl {
     double deepest = 0;
     for (const auto& [i, j] : robot_pairs) deepest = std::max(deepest, separate(i, j));
     for (BodyId id = 0; id < bodies.size(); ++id) {
-      Body& b = bodies[id];
-      if (!b.kinematic()) continue;
-      b.pose.x += displacement[id].x();
-      b.pose.y += displacement[id].y();
-      deepest = std::max(deepest, keepInsideWalls(b));
+      KinematicWheeledBody* b = bodies[id].kinematic;
+      if (!b) continue;
+      b->moveTo(b->centre() + displacement[id]);
+      deepest = std::max(deepest, keepInsideWalls(*b, bodies[id].spec.radius));
     }
     return deepest;
   }
@@ -594,7 +507,7 @@ struct World::Impl {
     const Vec2 normal = distance > 1e-12 ? Vec2(delta / distance) : Vec2(1, 0);
     const double overlap = minimum - distance;
     if (above(bodies[i], bodies[j].spec.height) || above(bodies[j], bodies[i].spec.height)) return 0;
-    const bool i_moves = bodies[i].kinematic(), j_moves = bodies[j].kinematic();
+    const bool i_moves = bodies[i].kinematic, j_moves = bodies[j].kinematic;
     if (!i_moves && !j_moves) return 0;  // Bullet's contacts handle these
     const double share = (i_moves && j_moves) ? 0.5 : 1.0;
     if (i_moves) displacement[i] -= normal * overlap * share;
@@ -603,9 +516,8 @@ struct World::Impl {
   }
 
   // Projects the body back inside the walls; returns how deep it was (m).
-  double keepInsideWalls(Body& b) {
-    const double r = b.spec.radius;
-    Vec2 p(b.pose.x, b.pose.y);
+  double keepInsideWalls(KinematicWheeledBody& b, double r) {
+    Vec2 p = b.centre();
     // Far from every wall's line: nothing to do (the usual case).
     bool near_a_wall = false;
     for (const Wall& w : walls) near_a_wall |= w.inward.dot(p - w.a) < r;
@@ -625,8 +537,7 @@ struct World::Impl {
       p = closest + (distance > 1e-12 ? Vec2(away / distance) : w.inward) * r;
       depth = std::max(depth, r - distance);
     }
-    b.pose.x = p.x();
-    b.pose.y = p.y();
+    b.moveTo(p);
     return depth;
   }
 
@@ -643,239 +554,33 @@ struct World::Impl {
   void stepDynamic(double dt) {
     const int substeps = definition.physics.substeps;
     const double h = dt / substeps;
-    for (auto& b : bodies) {
-      if (b.rigid) b.rigid->startControlStep();
-      if (b.dynamic) b.dynamic->startControlStep();
-      b.traction_sum.setZero();
-      b.turret_torque_sum = 0;
-      b.grip_broke = false;
-    }
-    const double g = definition.physics.gravity;
+    for (auto& b : bodies)
+      if (b.body) b.body->startControlStep();
+    grips.startControlStep();
+    const SubStep step{h, definition.physics.gravity, definition.ceiling};
     for (int s = 0; s < substeps; ++s) {
-      for (auto& b : bodies) {
-        if (b.dynamic) b.dynamic->applyMotors(h);
-        if (b.rigid) b.rigid->applyForces(h, g);
-      }
+      for (auto& b : bodies)
+        if (b.body) b.body->beforeSubStep(step);
       bullet.stepSimulation(h, 0);
-      for (auto& b : bodies) {
-        if (b.dynamic) b.dynamic->measure(h);
-        if (b.rigid) b.rigid->afterStep(h, g, definition.ceiling);
-      }
-      measureGrips(h);
+      for (auto& b : bodies)
+        if (b.body) b.body->afterSubStep(step);
+      grips.afterSubStep(h);
     }
-    for (auto& b : bodies) {
-      if (!b.dynamic) continue;
-      b.forces.left_torque = b.dynamic->leftTorqueSum() / dt;
-      b.forces.right_torque = b.dynamic->rightTorqueSum() / dt;
-      b.forces.traction = b.traction_sum / dt;
-      b.forces.turret_torque = b.turret_torque_sum / dt;
-      if (b.turret_mode == TurretMode::speed && !b.held_ring && !gripOf(static_cast<BodyId>(&b - bodies.data())))
-        b.turret_angle += std::clamp(b.turret_speed, -b.spec.gripper.turret_speed, b.spec.gripper.turret_speed) * dt;
-    }
+    for (auto& b : bodies)
+      if (b.body) b.body->endControlStep(dt);
+    grips.endControlStep(dt);
   }
 
-  // Grip forces feed the traction sensors; a grip pulled beyond its
-  // gripper's limit breaks.
-  void measureGrips(double h) {
-    for (std::size_t i = 0; i < grips.size();) {
-      Grip& g = grips[i];
-      Body& gripper = bodies[g.gripper];
-      const btJointFeedback& f = *g.feedback;
-      const btTransform& t = gripper.dynamic->chassis().getWorldTransform();
-      gripper.traction_sum += horizontal(t, f.m_appliedForceBodyA) * h;
-      gripper.turret_torque_sum += f.m_appliedTorqueBodyA.dot(t.getBasis().getColumn(2)) * h;
-      if (f.m_appliedForceBodyA.length() > gripper.spec.gripper.break_force) {
-        gripper.turret_angle = turretAngle(*g.joint, g.base_angle);
-        gripper.grip_broke = true;
-        release(i);
-      } else {
-        ++i;
-      }
-    }
-    if (grips.empty()) return;  // no held rings either: spare the scan of every body
-    for (Body& held : bodies) {
-      if (!held.held_ring) continue;
-      const btJointFeedback& f = held.held_ring->feedback;
-      const btTransform& t = chassisOf(held)->getWorldTransform();
-      held.traction_sum += horizontal(t, f.m_appliedForceBodyA) * h;
-      held.turret_torque_sum += f.m_appliedTorqueBodyA.dot(t.getBasis().getColumn(2)) * h;
-    }
-  }
-
-  // A world force in a body's horizontal frame.
-  static Vec2 horizontal(const btTransform& t, const btVector3& force) {
-    const btVector3 local = t.getBasis().transpose() * force;
-    return Vec2(local.x(), local.y());
-  }
-
-  const Grip* gripOf(BodyId gripper) const {
-    for (const Grip& g : grips)
-      if (g.gripper == gripper) return &g;
-    return nullptr;
-  }
-
-  // A turret's angle on its body from the joint about its axis (body A):
-  // the constraint's angle turns frame A against frame B, so the turret
-  // turns the other way.
-  static double turretAngle(btGeneric6DofSpring2Constraint& joint, double base_angle) {
-    joint.calculateTransforms();
-    return base_angle - joint.getAngle(2);
-  }
-
-  double turretAngle(BodyId id) const {
-    const Body& b = bodies[id];
-    if (const Grip* g = gripOf(id)) return turretAngle(*g->joint, g->base_angle);
-    if (b.held_ring) return turretAngle(*b.held_ring->hinge, b.held_ring->base_angle);
-    return b.turret_angle;
-  }
-
-  void release(std::size_t index) {
-    const BodyId held = grips[index].held;
-    ignoreContacts(grips[index].gripper, held, false);
-    bullet.removeConstraint(grips[index].joint.get());
-    grips.erase(grips.begin() + static_cast<std::ptrdiff_t>(index));
-    Body& b = bodies[held];
-    if (--b.held_ring->grips > 0) return;
-    b.turret_angle = turretAngle(held);
-    bullet.removeConstraint(b.held_ring->hinge.get());
-    bullet.removeRigidBody(b.held_ring->turret.get());
-    b.held_ring.reset();
-  }
-
-  // The jaw's point in the world: on the turret, `reach` from the axis.
-  btVector3 jawPoint(const Body& b) const {
-    const GripperSpec& g = b.spec.gripper;
-    const btVector3 local(g.reach * std::cos(b.turret_angle), g.reach * std::sin(b.turret_angle),
-                          g.height - b.spec.wheel_radius);
-    return b.dynamic->chassis().getWorldTransform() * local;
-  }
-
-  // The body whose ring the jaw touches (the nearest to its surface), or none.
-  std::optional<BodyId> ringAtJaw(BodyId id) const {
-    const btVector3 jaw = jawPoint(bodies[id]);
-    std::optional<BodyId> best;
-    double best_gap = kJawTouch;
-    for (BodyId other = 0; other < bodies.size(); ++other) {
-      const Body& o = bodies[other];
-      if (other == id || !chassisOf(o) || !o.spec.ring.present) continue;
-      // In the other body's frame, from its footprint centre.
-      const btVector3 p = chassisOf(o)->getWorldTransform().invXform(jaw) + btVector3(0, 0, frameHeight(o));
-      const double gap = std::abs(std::hypot(p.x(), p.y()) - o.spec.ring.radius);
-      const bool level = std::abs(p.z() - o.spec.ring.height) <= o.spec.ring.thickness / 2 + kJawTouch;
-      if (level && gap <= best_gap) {
-        best_gap = gap;
-        best = other;
-      }
-    }
-    return best;
-  }
-
-  // A gripper on `id` closes on `other`'s ring: a joint from the gripper's
-  // turret axis, at the jaw's height, to the other's turret.
-  void grip(BodyId id, BodyId other) {
-    Body& b = bodies[id];
-    btRigidBody& turret = holdRing(other);
-    const btTransform frame_a(btQuaternion(btVector3(0, 0, 1), b.turret_angle),
-                              btVector3(0, 0, b.spec.gripper.height - b.spec.wheel_radius));
-    btTransform frame_b =
-        turret.getWorldTransform().inverse() * b.dynamic->chassis().getWorldTransform() * frame_a;
-    // A ring built lower than the jaw (the hand-bot's) is pulled up to it:
-    // grippers that together hold the robot's weight lift it off its base.
-    const double lift = b.spec.gripper.height - bodies[other].spec.ring.height;
-    if (lift > 0) frame_b.getOrigin() -= btVector3(0, 0, lift);
-    Grip g{id, other, b.turret_angle,
-           std::make_unique<btGeneric6DofSpring2Constraint>(b.dynamic->chassis(), turret, frame_a, frame_b),
-           std::make_unique<JointFeedback>()};
-    g.joint->setLinearLowerLimit(btVector3(0, 0, 0));
-    g.joint->setLinearUpperLimit(btVector3(0, 0, 0));
-    g.joint->setJointFeedback(g.feedback.get());
-    bullet.addConstraint(g.joint.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
-    ignoreContacts(id, other, true);  // the jaw reaches inside the other's outline
-    grips.push_back(std::move(g));
-    driveTurret(*grips.back().joint, b);
-  }
-
-  void ignoreContacts(BodyId a, BodyId b, bool ignore) {
-    chassisOf(bodies[a])->setIgnoreCollisionCheck(chassisOf(bodies[b]), ignore);
-    chassisOf(bodies[b])->setIgnoreCollisionCheck(chassisOf(bodies[a]), ignore);
-  }
-
-  // The turret of a body whose ring a gripper closes on, made on the first grip.
-  btRigidBody& holdRing(BodyId id) {
-    Body& b = bodies[id];
-    if (!b.held_ring) {
-      auto ring = std::make_unique<HeldRing>();
-      ring->base_angle = b.turret_angle;
-      btRigidBody& chassis = *chassisOf(b);
-      btRigidBody::btRigidBodyConstructionInfo info(kTurretMass, nullptr, &turret_shape,
-                                                    btVector3(1, 1, 1) * kTurretInertia);
-      info.m_startWorldTransform = chassis.getWorldTransform();
-      ring->turret = std::make_unique<btRigidBody>(info);
-      ring->turret->setActivationState(DISABLE_DEACTIVATION);
-      ring->turret->setLinearVelocity(chassis.getLinearVelocity());
-      ring->turret->setAngularVelocity(chassis.getAngularVelocity());
-      bullet.addRigidBody(ring->turret.get(), 0, 0);  // touches nothing
-      ring->hinge = std::make_unique<btGeneric6DofSpring2Constraint>(
-          chassis, *ring->turret, btTransform::getIdentity(), btTransform::getIdentity());
-      ring->hinge->setLinearLowerLimit(btVector3(0, 0, 0));
-      ring->hinge->setLinearUpperLimit(btVector3(0, 0, 0));
-      ring->hinge->setJointFeedback(&ring->feedback);
-      bullet.addConstraint(ring->hinge.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
-      b.held_ring = std::move(ring);
-      driveTurret(*b.held_ring->hinge, b);
-    }
-    ++b.held_ring->grips;
-    return *b.held_ring->turret;
-  }
-
-  // A joint about a turret's axis (angular z) as `b` drives its turret:
-  // locked where it is, free, or turned at the commanded speed.
-  static void driveTurret(btGeneric6DofSpring2Constraint& j, const Body& b) {
-    j.setAngularLowerLimit(btVector3(0, 0, 0));
-    j.setAngularUpperLimit(btVector3(0, 0, 0));
-    j.enableMotor(5, false);
-    if (b.turret_mode == TurretMode::locked) {
-      j.calculateTransforms();
-      const double angle = j.getAngle(2);
-      j.setAngularLowerLimit(btVector3(0, 0, angle));
-      j.setAngularUpperLimit(btVector3(0, 0, angle));
-      return;
-    }
-    j.setAngularLowerLimit(btVector3(0, 0, 1));  // lower above upper: free
-    j.setAngularUpperLimit(btVector3(0, 0, -1));
-    if (b.turret_mode == TurretMode::speed) {
-      j.enableMotor(5, true);
-      j.setTargetVelocity(5, -std::clamp(b.turret_speed, -b.spec.gripper.turret_speed, b.spec.gripper.turret_speed));
-      j.setMaxMotorForce(5, b.spec.gripper.turret_torque);
-    }
-  }
-
-  // A flying body has spent what its battery lost; any other its
-  // electronics' idle power and its motors' work at their efficiency.
+  // docs/physics.md, "Energy".
   void spendEnergy(double dt) {
-    for (Body& b : bodies) {
-      if (b.removed) continue;
-      if (b.flying) {
-        b.energy = b.spec.flight.battery - b.flying->battery();
-        continue;
-      }
-      const double work = b.dynamic ? b.dynamic->motorWork() : b.rigid ? b.rigid->motorWork() : 0;
-      b.energy += b.spec.power.idle * dt + work / b.spec.power.motor_efficiency;
-    }
-  }
-
-  void releaseAllOf(BodyId id) {
-    for (std::size_t i = 0; i < grips.size();)
-      if (grips[i].gripper == id || grips[i].held == id)
-        release(i);
-      else
-        ++i;
+    for (Slot& b : bodies)
+      if (b.body) b.energy = b.body->energyUsed(b.energy, dt, b.spec.power);
   }
 
   void refreshQueries() {
     grid.clear();
     for (BodyId id = 0; id < bodies.size(); ++id) {
-      if (bodies[id].removed) continue;
+      if (!bodies[id].body) continue;
       centres[id] = liveCentre(id);
       grid.insert(id, centres[id]);
     }
@@ -892,52 +597,23 @@ const WorldDefinition& World::definition() const { return impl_->definition; }
 BodyId World::addRobot(const BodySpec& spec, const Pose2& start) {
   auto& impl = *impl_;
   const auto id = static_cast<BodyId>(impl.bodies.size());
-  Body body;
-  body.spec = spec;
-  body.pose = body.start = start;
-  if (spec.flight.present) {
-    const double ground = highestGroundNear(impl.definition.terrain, {start.x, start.y}, spec.radius);
-    auto flying = std::make_unique<FlyingRobot>(impl.bullet, spec, start, ground, kDynamicGroup, kDynamicMask,
-                                                static_cast<int>(id));
-    body.flying = flying.get();
-    body.rigid = std::move(flying);
-    impl.has_dynamic = true;
-  } else if (spec.climbing.present) {
-    const double ground = highestGroundNear(impl.definition.terrain, {start.x, start.y}, spec.radius);
-    auto climbing = std::make_unique<ClimbingRobot>(impl.bullet, spec, start, ground, kDynamicGroup,
-                                                    kDynamicMask, static_cast<int>(id));
-    body.climbing = climbing.get();
-    body.rigid = std::move(climbing);
-    impl.has_dynamic = true;
-  } else if (spec.level_of_detail == LevelOfDetail::dynamic) {
-    const double ground = highestGroundNear(impl.definition.terrain, {start.x, start.y}, spec.radius);
-    body.dynamic = std::make_unique<DynamicWheeledRobot>(impl.bullet, spec, start, ground, kDynamicGroup,
-                                                         kDynamicMask, static_cast<int>(id));
-    impl.has_dynamic = true;
-  } else {
-    auto shape = std::make_unique<btCylinderShapeZ>(btVector3(spec.radius, spec.radius, spec.height / 2));
-    body.object = std::make_unique<btCollisionObject>();
-    body.object->setCollisionShape(shape.get());
-    body.object->setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT);
-    body.object->setUserIndex(static_cast<int>(id));
-    impl.static_shapes.push_back(std::move(shape));
-    impl.bullet.addCollisionObject(body.object.get(), kKinematicGroup, kKinematicMask);
-  }
+  Slot& slot = impl.bodies.emplace_back();
+  slot.spec = spec;
+  slot.pose = slot.start = start;
+  const BodyContext context{impl.bullet, impl.definition, impl.obstacles, impl.grips};
+  slot.body = makeBody(context, spec, start, id, slot.kinematic);
+  impl.grips.add(id, spec, *slot.body);
+  if (!slot.kinematic) impl.has_dynamic = true;
   impl.max_radius = std::max(impl.max_radius, spec.radius);
-  impl.bodies.push_back(std::move(body));
   impl.centres.push_back(impl.liveCentre(id));
   impl.grid.insert(id, impl.centres.back());
-  if (impl.bodies.back().kinematic()) impl.syncKinematic(impl.bodies.back());
+  if (slot.kinematic) slot.kinematic->sync();
   return id;
 }
 
-void World::emptyBattery(BodyId id) {
-  if (FlyingRobot* flying = impl_->bodies.at(id).flying) flying->emptyBattery();
-}
-
 void World::push(BodyId id, const Vec3& impulse) {
-  Body& b = impl_->bodies.at(id);
-  btRigidBody* body = b.dynamic ? &b.dynamic->chassis() : b.rigid ? &b.rigid->body() : nullptr;
+  Slot& b = impl_->bodies.at(id);
+  btRigidBody* body = b.body ? b.body->rigidBody() : nullptr;
   if (!body) return;
   body->activate(true);
   body->applyCentralImpulse(toBullet(impulse));
@@ -945,32 +621,26 @@ void World::push(BodyId id, const Vec3& impulse) {
 
 void World::removeBody(BodyId id) {
   auto& impl = *impl_;
-  Body& b = impl.bodies.at(id);
-  if (b.removed) return;
-  impl.releaseAllOf(id);
-  b.pose = pose(id);
-  if (b.object) impl.bullet.removeCollisionObject(b.object.get());
-  b.object.reset();
-  b.dynamic.reset();  // removes itself from `bullet`
-  b.rigid.reset();    // so does this
-  b.flying = nullptr;
-  b.climbing = nullptr;
-  b.removed = true;
+  Slot& b = impl.bodies.at(id);
+  if (!b.body) return;
+  impl.grips.remove(id);
+  b.pose = b.body->pose();
+  b.body.reset();  // takes itself out of `bullet`
+  b.kinematic = nullptr;
   impl.refreshQueries();
 }
 
-bool World::removed(BodyId id) const { return impl_->bodies.at(id).removed; }
+bool World::removed(BodyId id) const { return !impl_->bodies.at(id).body; }
 
 std::span<const Vec2> World::centres() const { return impl_->centres; }
 
 void World::setWheelSpeeds(BodyId id, double left, double right) {
-  Body& b = impl_->bodies.at(id);
-  if (b.removed) return;
+  Slot& b = impl_->bodies.at(id);
+  if (!b.body) return;
   const double cap = b.spec.max_wheel_speed;
   // A controller's NaN or infinity stops the wheel rather than the world.
-  b.left = std::isfinite(left) ? std::clamp(left, -cap, cap) : 0.0;
-  b.right = std::isfinite(right) ? std::clamp(right, -cap, cap) : 0.0;
-  if (b.dynamic) b.dynamic->setWheelSpeeds(b.left, b.right);
+  b.body->setWheelSpeeds(std::isfinite(left) ? std::clamp(left, -cap, cap) : 0.0,
+                         std::isfinite(right) ? std::clamp(right, -cap, cap) : 0.0);
 }
 
 void World::step() {
@@ -986,9 +656,8 @@ std::vector<MotionFault> World::motionFaults() const {
   auto& impl = *impl_;
   std::vector<std::optional<std::string>> causes(impl.bodies.size());
   for (BodyId id = 0; id < impl.bodies.size(); ++id) {
-    const Body& b = impl.bodies[id];
-    if (b.dynamic) causes[id] = bodyFault(b.dynamic->chassis(), "its body");
-    if (b.rigid) causes[id] = bodyFault(b.rigid->body(), "its body");
+    const Slot& b = impl.bodies[id];
+    if (const btRigidBody* body = b.body ? b.body->rigidBody() : nullptr) causes[id] = bodyFault(*body, "its body");
   }
   // A joint belongs to its first body that is a robot's own (wheels, arms
   // and turrets are parts, with user index -1).
@@ -1016,18 +685,15 @@ double World::energyUsed(BodyId id) const { return impl_->bodies.at(id).energy; 
 double World::time() const { return impl_->steps * impl_->definition.physics.control_step; }
 
 Pose2 World::pose(BodyId id) const {
-  const Body& b = impl_->bodies.at(id);
-  if (!b.dynamic && !b.rigid) return b.pose;
-  const Vec3 p = Impl::livePosition(b);
-  return {p.x(), p.y(), yawOf(orientation(id))};
+  const Slot& b = impl_->bodies.at(id);
+  return b.body ? b.body->pose() : b.pose;
 }
 
 Vec3 World::position(BodyId id) const { return Impl::livePosition(impl_->bodies.at(id)); }
 
 Eigen::Quaterniond World::orientation(BodyId id) const {
-  const Body& b = impl_->bodies.at(id);
-  if (b.dynamic) return b.dynamic->orientation();
-  if (b.rigid) return b.rigid->orientation();
+  const Slot& b = impl_->bodies.at(id);
+  if (b.body) return b.body->orientation();
   return Eigen::Quaterniond(Eigen::AngleAxisd(b.pose.yaw, Vec3::UnitZ()));
 }
 
@@ -1056,7 +722,7 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
   auto& near = impl.scratch;
   near.clear();
   for (BodyId other : candidates) {
-    const Body& o = impl.bodies[other];
+    const Slot& o = impl.bodies[other];
     const double touch = reach + o.spec.radius;
     const double bottom = Impl::livePosition(o).z();
     if (other != from && z >= bottom && z <= bottom + o.spec.height &&
@@ -1155,145 +821,19 @@ bool World::isFree(const Vec2& centre, double radius) const {
   return near.empty();
 }
 
-void World::setGripper(BodyId id, bool closed) {
-  auto& impl = *impl_;
-  Body& b = impl.bodies.at(id);
-  if (!b.dynamic || !b.spec.gripper.present || closed == b.gripper_closed) return;
-  b.gripper_closed = closed;
-  if (!closed) {
-    if (const auto* g = impl.gripOf(id)) {
-      b.turret_angle = impl.turretAngle(id);
-      impl.release(static_cast<std::size_t>(g - impl.grips.data()));
-    }
-    return;
-  }
-  if (const auto other = impl.ringAtJaw(id)) impl.grip(id, *other);
+void* World::partOf(BodyId id, PartKind kind) const {
+  const Slot& b = impl_->bodies.at(id);
+  return b.body ? b.body->part(kind) : nullptr;
 }
 
-void World::setTurret(BodyId id, TurretMode mode, double speed) {
-  auto& impl = *impl_;
-  Body& b = impl.bodies.at(id);
-  if (!b.dynamic || !b.spec.gripper.present) return;
-  if (mode == b.turret_mode && speed == b.turret_speed) return;
-  b.turret_mode = mode;
-  b.turret_speed = std::isfinite(speed) ? speed : 0.0;
-  for (auto& g : impl.grips)
-    if (g.gripper == id) impl.driveTurret(*g.joint, b);
-  if (b.held_ring) impl.driveTurret(*b.held_ring->hinge, b);
-}
-
-GripperState World::gripper(BodyId id) const {
-  const auto& impl = *impl_;
-  const Body& b = impl.bodies.at(id);
-  GripperState state;
-  state.closed = b.gripper_closed;
-  state.broke = b.grip_broke;
-  const auto* g = impl.gripOf(id);
-  state.gripping = g != nullptr;
-  state.turret_angle = impl.turretAngle(id);
-  state.turret_angle = std::remainder(state.turret_angle, 2 * M_PI);
-  for (const auto& grip : impl.grips) state.gripped_by += grip.held == id;
-  return state;
-}
-
-DriveForces World::driveForces(BodyId id) const { return impl_->bodies.at(id).forces; }
-
-std::optional<BodyId> World::grippedBody(BodyId id) const {
-  const auto* g = impl_->gripOf(id);
-  return g ? std::optional<BodyId>(g->held) : std::nullopt;
-}
-
-void World::setFlightTarget(BodyId id, const FlightTarget& target) {
-  Body& b = impl_->bodies.at(id);
-  if (!b.flying) return;
-  const bool finite = target.position.allFinite() && target.velocity.allFinite() && std::isfinite(target.yaw);
-  b.flying->setTarget(finite ? target : FlightTarget{});  // a controller's NaN stops the rotors, not the world
-}
-
-void World::setMagnet(BodyId id, bool on) {
-  Body& b = impl_->bodies.at(id);
-  if (b.flying) b.flying->setMagnet(on);
-}
-
-FlightState World::flight(BodyId id) const {
-  const Body& b = impl_->bodies.at(id);
-  if (!b.flying) return {};
-  const Vec3 p = b.flying->position();
-  return {b.flying->velocity(), p.z() - groundHeight({p.x(), p.y()}), b.flying->attached(), b.flying->battery(),
-          b.flying->thrust()};
-}
-
-void World::setRope(BodyId id, const RopeCommand& command) {
-  Body& b = impl_->bodies.at(id);
-  if (!b.climbing) return;
-  RopeCommand safe = command;
-  // A controller's NaN holds the rope where it is rather than breaking the world.
-  if (std::isnan(safe.length)) safe.length = b.climbing->rope().length;
-  if (!std::isfinite(safe.fans)) safe.fans = 0;
-  b.climbing->command(safe);
-}
-
-RopeState World::rope(BodyId id) const {
-  const Body& b = impl_->bodies.at(id);
-  return b.climbing ? b.climbing->rope() : RopeState{};
-}
-
-void World::setArms(BodyId id, const ArmsCommand& command) {
-  Body& b = impl_->bodies.at(id);
-  if (!b.climbing || !b.climbing->arms()) return;
-  ArmsCommand safe = command;
-  // A controller's NaN holds a joint still rather than breaking the world.
-  bool finite = std::isfinite(safe.nose);
-  for (const ArmCommand& arm : safe.arms) finite = finite && std::isfinite(arm.reach) && std::isfinite(arm.hand);
-  if (!finite) {
-    const ArmsState now = b.climbing->arms()->state();
-    if (!std::isfinite(safe.nose)) safe.nose = now.nose;
-    for (int k = 0; k < 2; ++k) {
-      if (!std::isfinite(safe.arms[k].reach)) safe.arms[k].reach = now.arms[k].reach;
-      if (!std::isfinite(safe.arms[k].hand)) safe.arms[k].hand = now.arms[k].hand;
-    }
-  }
-  b.climbing->arms()->command(safe);
-}
-
-ArmsState World::arms(BodyId id) const {
-  const Body& b = impl_->bodies.at(id);
-  return b.climbing && b.climbing->arms() ? b.climbing->arms()->state() : ArmsState{};
-}
-
-std::optional<std::size_t> World::heldObstacle(BodyId id) const {
-  const Body& b = impl_->bodies.at(id);
-  if (!b.climbing || !b.climbing->arms()) return std::nullopt;
-  for (int k = 0; k < 2; ++k)
-    if (const btRigidBody* held = b.climbing->arms()->held(k))
-      for (std::size_t index = 0; index < impl_->obstacles.size(); ++index)
-        if (impl_->obstacles[index].get() == held) return index;
-  return std::nullopt;
-}
-
-Vec3 World::handPosition(BodyId id, int k) const {
-  const Body& b = impl_->bodies.at(id);
-  if (!b.climbing || !b.climbing->arms()) return position(id);
-  return fromBullet(b.climbing->arms()->hand(k).getWorldTransform().getOrigin());
-}
-
-Eigen::Quaterniond World::handOrientation(BodyId id, int k) const {
-  const Body& b = impl_->bodies.at(id);
-  if (!b.climbing || !b.climbing->arms()) return orientation(id);
-  return fromBullet(b.climbing->arms()->hand(k).getWorldTransform().getRotation());
-}
+int World::grippedBy(BodyId id) const { return impl_->grips.grippedBy(id); }
 
 std::size_t World::movingLinkCount(BodyId id) const {
-  const Body& b = impl_->bodies.at(id);
-  return b.climbing && b.climbing->arms() ? 3 : 0;  // the nose and two hands
+  const Slot& b = impl_->bodies.at(id);
+  return b.body ? b.body->linkCount() : 0;
 }
 
-LinkPose World::movingLink(BodyId id, std::size_t k) const {
-  const HandBotArms& arms = *impl_->bodies.at(id).climbing->arms();
-  const btTransform& t =
-      (k == 0 ? arms.nose() : arms.hand(static_cast<int>(k) - 1)).getWorldTransform();
-  return {fromBullet(t.getOrigin()), fromBullet(t.getRotation())};
-}
+LinkPose World::movingLink(BodyId id, std::size_t k) const { return impl_->bodies.at(id).body->link(k); }
 
 const Pose2& World::startPose(BodyId id) const { return impl_->bodies.at(id).start; }
 

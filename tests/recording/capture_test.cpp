@@ -115,7 +115,7 @@ TEST(CaptureFrame, PlacesTheHandBotsNoseAndHandsWhereTheWorldHasThem) {
   const auto sim = handbot("{nose: 0.4, left_reach: 0.35, left_hand: 0.8}", 15);
   const world::World& world = sim->world();
   const world::BodyId body = sim->robots()[0].body;
-  ASSERT_NEAR(world.arms(body).arms[0].reach, 0.35, 0.005);
+  ASSERT_NEAR(world.part<world::ArmsControl>(body)->state().arms[0].reach, 0.35, 0.005);
   const Scene scene = captureScene(*sim);
   Frame frame;
   captureFrame(*sim, frame);
@@ -134,14 +134,14 @@ TEST(CaptureFrame, PlacesTheHandBotsNoseAndHandsWhereTheWorldHasThem) {
     return world.orientation(body).inverse() * (p - world.position(body));
   };
   EXPECT_LT((inBody(world.movingLink(body, 0).position) - Eigen::Vector3d(0.07, 0, 0.27)).norm(), 0.005);
-  EXPECT_LT((inBody(world.handPosition(body, 0)) -
+  EXPECT_LT((inBody(world.part<world::ArmsControl>(body)->hand(0).position) -
              Eigen::Vector3d(0.35, 0.1 * std::cos(0.4), 0.27 + 0.1 * std::sin(0.4)))
                 .norm(),
             0.006);
   // Drawn with the frame's pose of their link, the left hand's cube and
   // claws sit on the hand the physics moves.
-  const Eigen::Vector3d hand = world.handPosition(body, 0);
-  const Eigen::Quaterniond turned = world.handOrientation(body, 0);
+  const Eigen::Vector3d hand = world.part<world::ArmsControl>(body)->hand(0).position;
+  const Eigen::Quaterniond turned = world.part<world::ArmsControl>(body)->hand(0).orientation;
   const BodyPose& left = state.moving_links[1];
   int drawn = 0;
   for (const VisualPart& part : scene.kinds[0].parts) {

@@ -105,7 +105,7 @@ TEST(ArmCamera, EachHandSeesFromItsPalmAndTurnsWithTheHand) {
   // up is the robot's right, so the cube shows at the image's top.
   world::ArmsCommand turned;
   turned.arms[1].hand = M_PI / 2;
-  scene.world.setArms(scene.handbot, turned);
+  scene.world.part<world::ArmsControl>(scene.handbot)->command(turned);
   scene.settle(1.5);
   const auto quarter = scene.see(kRightHand);
   ASSERT_EQ(quarter.size(), 1u);

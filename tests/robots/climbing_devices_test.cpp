@@ -106,7 +106,7 @@ TEST(RopeLauncher, TheRopeReadsWithTheScenariosNoise) {
 TEST(Fans, TurnTheHangingRobotAboutItsRope) {
   Hall hall;
   hall.run(launched(std::numeric_limits<double>::infinity()), 0.2);
-  const double length = hall.world.rope(hall.body).length - 0.5;
+  const double length = hall.world.part<world::RopeControl>(hall.body)->state().length - 0.5;
   hall.run(launched(length), 8);
   const double before = hall.world.pose(hall.body).yaw;
   hall.run(launched(length, 1.0), 0.6);
@@ -117,7 +117,7 @@ TEST(ArmEncoders, ReadTheWorldsArms) {
   Hall hall;
   const auto r = hall.run(Commands{}, 0.2);
   ASSERT_TRUE(r.arms.has_value());
-  const world::ArmsState state = hall.world.arms(hall.body);
+  const world::ArmsState state = hall.world.part<world::ArmsControl>(hall.body)->state();
   EXPECT_EQ(r.arms->nose, state.nose);
   EXPECT_EQ(r.arms->nose_torque, state.nose_torque);
   for (std::size_t k = 0; k < 2; ++k) {

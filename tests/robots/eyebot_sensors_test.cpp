@@ -51,7 +51,7 @@ TEST(DownwardCamera, SeesALitRobotBelowWhereTheFishEyePutsIt) {
   const BodyId lit = bench.add(footBot(), {3.6, 2.2, 1.0});  // 0.6 m ahead and 0.8 m right
   bench.add(footBot(), {2.5, 3.5, 0});                       // unlit: not seen
   bench.signals[lit].leds = colours::red;
-  bench.world.setFlightTarget(eye, flyTo({3, 3, 2}));
+  bench.world.part<world::FlightControl>(eye)->setTarget(flyTo({3, 3, 2}));
   stepFor(bench.world, kHover);
   const auto camera = downwardCamera();
   auto r = bench.read(*camera, eye);
@@ -104,7 +104,7 @@ TEST(DownwardCamera, AShelfBoardHidesTheRobotUnderItAndShowsWhatIsOnIt) {
   const BodyId eye = bench.add(eyeBot(), {3, 3, 0});
   const BodyId under = bench.add(footBot(), {2.2, 3.8, 0});
   bench.signals[under].leds = colours::blue;
-  bench.world.setFlightTarget(eye, flyTo({3, 3, 2}));
+  bench.world.part<world::FlightControl>(eye)->setTarget(flyTo({3, 3, 2}));
   stepFor(bench.world, kHover);
   const auto r = bench.read(*downwardCamera(), eye);
   EXPECT_EQ(find(r, SeenKind::robot), nullptr);  // the line to its top crosses the board
@@ -125,8 +125,8 @@ TEST(UpwardCamera, SeesAnEyeBotAboveAndNotOneBelow) {
   const BodyId below = bench.add(eyeBot(), {2.3, 3, 0});  // stays on the floor
   bench.signals[above].leds = colours::green;
   bench.signals[below].leds = colours::blue;
-  bench.world.setFlightTarget(me, flyTo({3, 3, 1}));
-  bench.world.setFlightTarget(above, flyTo({3.6, 3, 2.2}));
+  bench.world.part<world::FlightControl>(me)->setTarget(flyTo({3, 3, 1}));
+  bench.world.part<world::FlightControl>(above)->setTarget(flyTo({3.6, 3, 2.2}));
   stepFor(bench.world, kHover);
   const auto camera = makeSensor("upward_camera", {{"range", "3"}});
   const auto r = bench.read(*camera, me);
@@ -152,7 +152,7 @@ TEST(RangeAndBearing, ReachesAnEyeBotIn3DOverAWallThatBlocksTheGround) {
     c.message[0] = static_cast<std::uint8_t>(40 + b);
     bench.apply(*emitter, b, c);
   }
-  bench.world.setFlightTarget(eye, flyTo({1.5, 1.5, 1.5}));
+  bench.world.part<world::FlightControl>(eye)->setTarget(flyTo({1.5, 1.5, 1.5}));
   stepFor(bench.world, kHover);
   const auto receiver = makeSensor("range_and_bearing", {{"range", "3"}, {"height", "0.1"}});
   const auto from = [&](const ReadingBuffers& r, BodyId b) -> const RangeAndBearingPacket* {

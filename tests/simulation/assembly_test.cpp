@@ -97,11 +97,11 @@ TEST(RoughStore, OnlyGrippedPairsReachTheSourceSide) {
   while (!run.finished()) {
     run.step();
     for (const auto& robot : run.robots()) {
-      const auto state = run.world().gripper(robot.body);
+      const auto state = run.world().part<world::GripperControl>(robot.body)->state();
       gripped |= state.gripping;
       if (run.world().pose(robot.body).x > 0.95) continue;  // before the first trough
       ++seen_beyond;
-      EXPECT_TRUE(state.gripping || state.gripped_by > 0) << "robot " << robot.body;
+      EXPECT_TRUE(state.gripping || run.world().grippedBy(robot.body) > 0) << "robot " << robot.body;
     }
   }
   ASSERT_FALSE(run.failure());

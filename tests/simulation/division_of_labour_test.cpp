@@ -350,13 +350,13 @@ TEST(DivisionOfLabour, TimeAssembledAndGripsComeFromTheWorldsGrips) {
     }
   };
   advance(1);  // settle on the floor
-  w.setGripper(a, true);
-  ASSERT_TRUE(w.gripper(a).gripping);
+  w.part<world::GripperControl>(a)->setClosed(true);
+  ASSERT_TRUE(w.part<world::GripperControl>(a)->state().gripping);
   advance(10);  // held 10 steps
-  w.setGripper(a, false);
+  w.part<world::GripperControl>(a)->setClosed(false);
   advance(5);
-  w.setGripper(a, true);
-  ASSERT_TRUE(w.gripper(a).gripping);
+  w.part<world::GripperControl>(a)->setClosed(true);
+  ASSERT_TRUE(w.part<world::GripperControl>(a)->state().gripping);
   w.setWheelSpeeds(b, 0.1, 0.1);  // pulls harder than a's 2 N grip holds
   long held = 0;  // steps it held before the step it broke in
   for (bool broke = false; !broke;) {

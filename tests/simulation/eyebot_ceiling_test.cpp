@@ -30,7 +30,7 @@ std::vector<Sample> fly(const std::map<std::string, std::string>& parameters) {
     run.step();
     const Robot& robot = run.robots().front();
     samples.push_back({std::string(robot.status.subtask), run.world().position(robot.body),
-                       run.world().flight(robot.body)});
+                       run.world().part<world::FlightControl>(robot.body)->state()});
   }
   return samples;
 }

@@ -133,9 +133,9 @@ TEST(Faults, AJammedGripperOpensAndNoLongerCloses) {
   // Every robot keeps commanding its gripper closed; robot 1's opens.
   const auto t = run("fault: [1], gripper: jammed", 20, "dynamic", "{grip: 1}");
   ASSERT_TRUE(t.faulty);
-  EXPECT_FALSE(t.faulty->world().gripper(1).closed);
-  EXPECT_TRUE(t.sound->world().gripper(1).closed);
-  for (long id : {0, 2, 3}) EXPECT_TRUE(t.faulty->world().gripper(id).closed);
+  EXPECT_FALSE(t.faulty->world().part<world::GripperControl>(1)->state().closed);
+  EXPECT_TRUE(t.sound->world().part<world::GripperControl>(1)->state().closed);
+  for (long id : {0, 2, 3}) EXPECT_TRUE(t.faulty->world().part<world::GripperControl>(id)->state().closed);
   ASSERT_TRUE(readings(*t.faulty, 1).gripper);  // and its own sensor tells it
   EXPECT_NE(readings(*t.faulty, 1).gripper->closed, readings(*t.sound, 1).gripper->closed);
 }

@@ -26,7 +26,7 @@ TEST(HandbotTransport, ThreeFootBotsCarryAHandBotTwoMetres) {
     if (run.robots()[1].status.subtask != "carry") continue;
     ++carrying;
     for (std::size_t k = 1; k < run.robots().size(); ++k)
-      EXPECT_TRUE(w.gripper(run.robots()[k].body).gripping) << k;
+      EXPECT_TRUE(w.part<world::GripperControl>(run.robots()[k].body)->state().gripping) << k;
     lowest_carried = std::min(lowest_carried, w.position(hand).z());
     highest = std::max(highest, w.position(hand).z());
   }

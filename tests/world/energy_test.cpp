@@ -49,10 +49,10 @@ TEST(Energy, TheWinchSpendsTheWorkOfLiftingTheRobot) {
   hand_bot.climbing.present = true;
   World w(hall);
   const BodyId id = w.addRobot(powered(hand_bot), {2, 2, 0});
-  w.setRope(id, {.launched = true, .length = INFINITY});
+  w.part<RopeControl>(id)->command({.launched = true, .length = INFINITY});
   w.step();
   const double before = w.energyUsed(id);
-  w.setRope(id, {.launched = true, .length = w.rope(id).length - 1.0});
+  w.part<RopeControl>(id)->command({.launched = true, .length = w.part<RopeControl>(id)->state().length - 1.0});
   stepFor(w, 15);  // 1 m at 0.1 m/s, then it settles
   const double lifted = w.position(id).z();
   const double work = (w.energyUsed(id) - before - kIdle * 15) * kEfficiency;
@@ -64,9 +64,9 @@ TEST(Energy, AFlyingRobotSpendsWhatItsBatteryLoses) {
   hall.ceiling = {.present = true, .height = 3, .all_ferromagnetic = true, .ferromagnetic = {}};
   World w(hall);
   const BodyId id = w.addRobot(testing::eyeBot(), {3, 3, 0});
-  w.setFlightTarget(id, testing::flyTo({3, 3, 1}));
+  w.part<FlightControl>(id)->setTarget(testing::flyTo({3, 3, 1}));
   stepFor(w, 10);
-  EXPECT_NEAR(w.energyUsed(id), testing::eyeBot().flight.battery - w.flight(id).battery, 1e-9);
+  EXPECT_NEAR(w.energyUsed(id), testing::eyeBot().flight.battery - w.part<FlightControl>(id)->state().battery, 1e-9);
   EXPECT_GT(w.energyUsed(id), 1000);  // about 120 W hovering
 }
 

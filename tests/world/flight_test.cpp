@@ -33,14 +33,14 @@ TEST(Flight, TakesOffAndHoldsItsAltitudeLevel) {
   World w(hall());
   const BodyId id = w.addRobot(eyeBot(), {3, 3, 0});
   EXPECT_NEAR(w.position(id).z(), 0, 0.01);  // standing on the floor
-  w.setFlightTarget(id, flyTo({3, 3, 1}));
+  w.part<FlightControl>(id)->setTarget(flyTo({3, 3, 1}));
   stepFor(w, 10);
   EXPECT_NEAR(w.position(id).z(), 1, 0.03);
-  EXPECT_NEAR(w.flight(id).altitude, 1, 0.03);
-  EXPECT_LT(w.flight(id).velocity.norm(), 0.02);
+  EXPECT_NEAR(w.part<FlightControl>(id)->state().altitude, 1, 0.03);
+  EXPECT_LT(w.part<FlightControl>(id)->state().velocity.norm(), 0.02);
   EXPECT_LT(tilt(w, id), 0.01);
   // Holding it, the rotor carries the weight.
-  EXPECT_NEAR(w.flight(id).thrust, 9.81, 0.1);
+  EXPECT_NEAR(w.part<FlightControl>(id)->state().thrust, 9.81, 0.1);
   stepFor(w, 20);
   EXPECT_NEAR(w.position(id).z(), 1, 0.01);
   EXPECT_NEAR(w.position(id).x(), 3, 0.01);
@@ -50,13 +50,13 @@ TEST(Flight, TakesOffAndHoldsItsAltitudeLevel) {
 TEST(Flight, FliesToAPointNoFasterThanItsLimitAndTurnsToItsHeading) {
   World w(hall());
   const BodyId id = w.addRobot(eyeBot(), {1, 3, 0});
-  w.setFlightTarget(id, flyTo({1, 3, 1}));
+  w.part<FlightControl>(id)->setTarget(flyTo({1, 3, 1}));
   stepFor(w, 6);
-  w.setFlightTarget(id, flyTo({4, 3, 1}, M_PI / 2));
+  w.part<FlightControl>(id)->setTarget(flyTo({4, 3, 1}, M_PI / 2));
   double fastest = 0, arrived = -1;
   for (int i = 0; i < 100; ++i) {
     w.step();
-    const Vec3 v = w.flight(id).velocity;
+    const Vec3 v = w.part<FlightControl>(id)->state().velocity;
     fastest = std::max(fastest, std::hypot(v.x(), v.y()));
     if (arrived < 0 && (w.position(id) - Vec3(4, 3, 1)).norm() < 0.05) arrived = (i + 1) * 0.2;
   }
@@ -71,9 +71,9 @@ TEST(Flight, FliesToAPointNoFasterThanItsLimitAndTurnsToItsHeading) {
 TEST(Flight, FallsWithItsRotorsOff) {
   World w(hall());
   const BodyId id = w.addRobot(eyeBot(), {3, 3, 0});
-  w.setFlightTarget(id, flyTo({3, 3, 1.5}));
+  w.part<FlightControl>(id)->setTarget(flyTo({3, 3, 1.5}));
   stepFor(w, 10);
-  w.setFlightTarget(id, FlightTarget{});
+  w.part<FlightControl>(id)->setTarget(FlightTarget{});
   w.step();  // 0.2 s: the rotor spins down over its 0.1 s lag
   EXPECT_LT(w.position(id).z(), 1.45);
   stepFor(w, 1.0);  // free fall from 1.5 m takes 0.55 s
@@ -82,16 +82,16 @@ TEST(Flight, FallsWithItsRotorsOff) {
 
 // Up to the ceiling with the magnet on, then rotors off: it hangs there.
 double hangFromCeiling(World& w, BodyId id) {
-  w.setMagnet(id, true);
-  w.setFlightTarget(id, flyTo({3, 3, 1}));
+  w.part<FlightControl>(id)->setMagnet(true);
+  w.part<FlightControl>(id)->setTarget(flyTo({3, 3, 1}));
   stepFor(w, 8);
-  w.setFlightTarget(id, flyTo({3, 3, kCeiling}));  // above where its top meets the ceiling
+  w.part<FlightControl>(id)->setTarget(flyTo({3, 3, kCeiling}));  // above where its top meets the ceiling
   double waited = 0;
-  while (!w.flight(id).attached && waited < 20) {
+  while (!w.part<FlightControl>(id)->state().attached && waited < 20) {
     w.step();
     waited += 0.2;
   }
-  w.setFlightTarget(id, FlightTarget{});
+  w.part<FlightControl>(id)->setTarget(FlightTarget{});
   return waited;
 }
 
@@ -99,19 +99,19 @@ TEST(Flight, HangsFromAFerromagneticCeilingWithItsRotorsOff) {
   World w(hall());
   const BodyId id = w.addRobot(eyeBot(), {3, 3, 0});
   EXPECT_LT(hangFromCeiling(w, id), 20);
-  ASSERT_TRUE(w.flight(id).attached);
+  ASSERT_TRUE(w.part<FlightControl>(id)->state().attached);
   stepFor(w, 60);
-  EXPECT_TRUE(w.flight(id).attached);
+  EXPECT_TRUE(w.part<FlightControl>(id)->state().attached);
   EXPECT_NEAR(w.position(id).z(), kCeiling - 0.566, 0.02);
-  EXPECT_LT(w.flight(id).thrust, 0.01);
+  EXPECT_LT(w.part<FlightControl>(id)->state().thrust, 0.01);
   // Switched off, the magnet lets it fall at g: over the first 0.2 s air
   // drag takes 4 % off the drop and the 100 Hz integrator adds 5 %.
-  w.setMagnet(id, false);
+  w.part<FlightControl>(id)->setMagnet(false);
   const double hanging_at = w.position(id).z();
   w.step();
   EXPECT_NEAR(hanging_at - w.position(id).z(), 0.5 * 9.81 * 0.2 * 0.2, 0.01);
   stepFor(w, 1.3);
-  EXPECT_FALSE(w.flight(id).attached);
+  EXPECT_FALSE(w.part<FlightControl>(id)->state().attached);
   EXPECT_LT(w.position(id).z(), 0.02);
 }
 
@@ -119,7 +119,7 @@ TEST(Flight, TheMagnetHoldsNothingWhereTheCeilingIsNotFerromagnetic) {
   World w(hall(/*ferromagnetic=*/false));
   const BodyId id = w.addRobot(eyeBot(), {3, 3, 0});
   hangFromCeiling(w, id);
-  EXPECT_FALSE(w.flight(id).attached);
+  EXPECT_FALSE(w.part<FlightControl>(id)->state().attached);
   stepFor(w, 3);
   EXPECT_LT(w.position(id).z(), 0.02);
 }
@@ -131,7 +131,7 @@ TEST(Flight, AMagnetWeakerThanTheWeightCannotHoldIt) {
   const BodyId id = w.addRobot(weak, {3, 3, 0});
   hangFromCeiling(w, id);
   stepFor(w, 3);
-  EXPECT_FALSE(w.flight(id).attached);
+  EXPECT_FALSE(w.part<FlightControl>(id)->state().attached);
   EXPECT_LT(w.position(id).z(), 0.02);
 }
 
@@ -139,16 +139,16 @@ TEST(Flight, AMagnetWeakerThanTheWeightCannotHoldIt) {
 TEST(Flight, FlyingDrainsTheBatterySixTimesFasterThanHanging) {
   World w(hall());
   const BodyId id = w.addRobot(eyeBot(), {3, 3, 0});
-  w.setFlightTarget(id, flyTo({3, 3, 1}));
+  w.part<FlightControl>(id)->setTarget(flyTo({3, 3, 1}));
   stepFor(w, 10);
-  const double before_hover = w.flight(id).battery;
+  const double before_hover = w.part<FlightControl>(id)->state().battery;
   stepFor(w, 10);
-  const double hovering = (before_hover - w.flight(id).battery) / 10;  // W
+  const double hovering = (before_hover - w.part<FlightControl>(id)->state().battery) / 10;  // W
   hangFromCeiling(w, id);
   stepFor(w, 2);  // the rotor spins down
-  const double before_hang = w.flight(id).battery;
+  const double before_hang = w.part<FlightControl>(id)->state().battery;
   stepFor(w, 10);
-  const double hanging = (before_hang - w.flight(id).battery) / 10;
+  const double hanging = (before_hang - w.part<FlightControl>(id)->state().battery) / 10;
   EXPECT_NEAR(hovering, 120, 3);
   EXPECT_NEAR(hanging, 20, 0.5);
   const double capacity = eyeBot().flight.battery;
@@ -161,11 +161,11 @@ TEST(Flight, AnEmptyBatteryDropsIt) {
   BodySpec small = eyeBot();
   small.flight.battery = 1500;  // J: about 12 s at 120 W
   const BodyId id = w.addRobot(small, {3, 3, 0});
-  w.setFlightTarget(id, flyTo({3, 3, 1}));
+  w.part<FlightControl>(id)->setTarget(flyTo({3, 3, 1}));
   stepFor(w, 8);
   EXPECT_NEAR(w.position(id).z(), 1, 0.05);
   stepFor(w, 8);
-  EXPECT_EQ(w.flight(id).battery, 0);
+  EXPECT_EQ(w.part<FlightControl>(id)->state().battery, 0);
   EXPECT_LT(w.position(id).z(), 0.02);
 }
 
@@ -173,7 +173,7 @@ TEST(Flight, SameStepsSameFlight) {
   const auto fly = [] {
     World w(hall());
     const BodyId id = w.addRobot(eyeBot(), {1, 1, 0.3});
-    w.setFlightTarget(id, flyTo({4, 5, 1.2}, 2.0));
+    w.part<FlightControl>(id)->setTarget(flyTo({4, 5, 1.2}, 2.0));
     stepFor(w, 12);
     return std::make_pair(w.position(id), w.orientation(id).coeffs().eval());
   };
@@ -192,7 +192,7 @@ TEST(Flight, ARobotOnTheFloorSeesAFlyingBodyOnlyWhenItIsLow) {
   double distance = 0;
   w.rimRayDistances(footbot, 0.05, ahead, 0.5, candidates, {&distance, 1});
   EXPECT_NEAR(distance, 0.5 - 0.058 - 0.25, 0.01);  // standing on the floor
-  w.setFlightTarget(eyebot, flyTo({3, 3, 1}));
+  w.part<FlightControl>(eyebot)->setTarget(flyTo({3, 3, 1}));
   stepFor(w, 8);
   w.rimRayDistances(footbot, 0.05, ahead, 0.5, candidates, {&distance, 1});
   EXPECT_EQ(distance, 0.5);

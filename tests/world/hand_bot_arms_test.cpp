@@ -53,20 +53,20 @@ TEST(HandBotArms, JointsGoToTheirTargetsAtTheirSpeed) {
   World w(testing::squareArena(4));
   const BodyId id = w.addRobot(handBot(), {kRobotX, 2, 0});
   w.step();
-  EXPECT_NEAR(w.arms(id).arms[0].reach, 0.2, 0.002);  // retracted
+  EXPECT_NEAR(w.part<ArmsControl>(id)->state().arms[0].reach, 0.2, 0.002);  // retracted
   ArmsCommand c = reach(0.35, 0.3, false, 0.5);
   c.arms[0].hand = 1.0;
-  w.setArms(id, c);
+  w.part<ArmsControl>(id)->command(c);
   w.step();  // 0.2 s at 0.1 m/s: 2 cm of the 15
-  EXPECT_NEAR(w.arms(id).arms[0].reach, 0.22, 0.005);
+  EXPECT_NEAR(w.part<ArmsControl>(id)->state().arms[0].reach, 0.22, 0.005);
   stepFor(w, 2);
-  const ArmsState s = w.arms(id);
+  const ArmsState s = w.part<ArmsControl>(id)->state();
   EXPECT_NEAR(s.nose, 0.5, 0.01);
   EXPECT_NEAR(s.arms[0].reach, 0.35, 0.003);
   EXPECT_NEAR(s.arms[1].reach, 0.3, 0.003);
   EXPECT_NEAR(s.arms[0].hand, 1.0, 0.02);
   // The left hand is 0.35 m ahead, turned up by the nose about the forward axis.
-  const Vec3 left = w.handPosition(id, 0);
+  const Vec3 left = w.part<ArmsControl>(id)->hand(0).position;
   EXPECT_NEAR(left.x(), kRobotX + 0.35, 0.005);
   EXPECT_NEAR(left.y(), 2 + 0.1 * std::cos(0.5), 0.005);
   EXPECT_NEAR(left.z(), 0.27 + 0.1 * std::sin(0.5), 0.005);
@@ -75,13 +75,13 @@ TEST(HandBotArms, JointsGoToTheirTargetsAtTheirSpeed) {
 // Extends the left hand onto the cube (or short of it), closes the claw,
 // then winds the rope to lift the robot 30 cm; returns how far the cube rose.
 double liftTheCube(World& w, BodyId id, double left_reach) {
-  w.setRope(id, {.launched = true, .length = INFINITY});
-  w.setArms(id, reach(left_reach, 0.2));
+  w.part<RopeControl>(id)->command({.launched = true, .length = INFINITY});
+  w.part<ArmsControl>(id)->command(reach(left_reach, 0.2));
   stepFor(w, 1.5);
-  w.setArms(id, reach(left_reach, 0.2, /*left_claw=*/true));
+  w.part<ArmsControl>(id)->command(reach(left_reach, 0.2, /*left_claw=*/true));
   w.step();
   const double before = w.obstaclePosition(0).z();
-  w.setRope(id, {.launched = true, .length = w.rope(id).length - 0.3 - 0.006});  // and its stretch
+  w.part<RopeControl>(id)->command({.launched = true, .length = w.part<RopeControl>(id)->state().length - 0.3 - 0.006});  // and its stretch
   stepFor(w, 4);
   return w.obstaclePosition(0).z() - before;
 }
@@ -97,7 +97,7 @@ TEST(HandBotArms, AClawClosedOnAnObjectLiftsIt) {
   World w(hall(0.2));
   const BodyId id = w.addRobot(handBot(), {kRobotX, 2, 0});
   const double risen = liftTheCube(w, id, 0.2505);  // the hand's face on the cube's
-  EXPECT_TRUE(w.arms(id).arms[0].gripping);
+  EXPECT_TRUE(w.part<ArmsControl>(id)->state().arms[0].gripping);
   EXPECT_NEAR(w.position(id).z(), 0.3, 0.02);
   // Off the step, though less than the robot: hanging from the rope at its
   // axis, it pitches forward under its hands' and the cube's weight ahead.
@@ -108,8 +108,8 @@ TEST(HandBotArms, AClawClosedOnAirLiftsNothing) {
   World w(hall(0.2));
   const BodyId id = w.addRobot(handBot(), {kRobotX, 2, 0});
   const double risen = liftTheCube(w, id, 0.22);  // 3 cm short of the cube
-  EXPECT_FALSE(w.arms(id).arms[0].gripping);
-  EXPECT_TRUE(w.arms(id).arms[0].claw_closed);
+  EXPECT_FALSE(w.part<ArmsControl>(id)->state().arms[0].gripping);
+  EXPECT_TRUE(w.part<ArmsControl>(id)->state().arms[0].claw_closed);
   EXPECT_NEAR(w.position(id).z(), 0.3, 0.02);
   EXPECT_NEAR(risen, 0, 0.001);
 }
@@ -118,14 +118,14 @@ TEST(HandBotArms, AClawClosedOnAirLiftsNothing) {
 TEST(HandBotArms, AClosedClawShutsOnWhatTheHandMeets) {
   World w(hall(0.2));
   const BodyId id = w.addRobot(handBot(), {kRobotX, 2, 0});
-  w.setArms(id, reach(0.2, 0.2, /*left_claw=*/true));
+  w.part<ArmsControl>(id)->command(reach(0.2, 0.2, /*left_claw=*/true));
   stepFor(w, 1);
-  EXPECT_FALSE(w.arms(id).arms[0].gripping);
-  EXPECT_FALSE(w.arms(id).arms[0].touching);
-  w.setArms(id, reach(0.2505, 0.2, true));
+  EXPECT_FALSE(w.part<ArmsControl>(id)->state().arms[0].gripping);
+  EXPECT_FALSE(w.part<ArmsControl>(id)->state().arms[0].touching);
+  w.part<ArmsControl>(id)->command(reach(0.2505, 0.2, true));
   stepFor(w, 1.5);
-  EXPECT_TRUE(w.arms(id).arms[0].gripping);
-  EXPECT_TRUE(w.arms(id).arms[0].touching);
+  EXPECT_TRUE(w.part<ArmsControl>(id)->state().arms[0].gripping);
+  EXPECT_TRUE(w.part<ArmsControl>(id)->state().arms[0].touching);
 }
 
 TEST(HandBotArms, AHoldPulledHarderThanTheClawBreaks) {
@@ -133,20 +133,20 @@ TEST(HandBotArms, AHoldPulledHarderThanTheClawBreaks) {
   BodySpec weak = handBot();
   weak.climbing.arms.claw_force = 5;
   const BodyId id = w.addRobot(weak, {kRobotX, 2, 0});
-  w.setRope(id, {.launched = true, .length = INFINITY});
-  w.setArms(id, reach(0.2505, 0.2));
+  w.part<RopeControl>(id)->command({.launched = true, .length = INFINITY});
+  w.part<ArmsControl>(id)->command(reach(0.2505, 0.2));
   stepFor(w, 1.5);
-  w.setArms(id, reach(0.2505, 0.2, true));
+  w.part<ArmsControl>(id)->command(reach(0.2505, 0.2, true));
   w.step();
-  ASSERT_TRUE(w.arms(id).arms[0].gripping);
-  w.setRope(id, {.launched = true, .length = w.rope(id).length - 0.1});
+  ASSERT_TRUE(w.part<ArmsControl>(id)->state().arms[0].gripping);
+  w.part<RopeControl>(id)->command({.launched = true, .length = w.part<RopeControl>(id)->state().length - 0.1});
   bool broke = false;
   for (int i = 0; i < 10 && !broke; ++i) {
     w.step();
-    broke = w.arms(id).arms[0].claw_broke;
+    broke = w.part<ArmsControl>(id)->state().arms[0].claw_broke;
   }
   EXPECT_TRUE(broke);
-  EXPECT_FALSE(w.arms(id).arms[0].gripping);
+  EXPECT_FALSE(w.part<ArmsControl>(id)->state().arms[0].gripping);
   stepFor(w, 1);
   EXPECT_NEAR(w.obstaclePosition(0).z(), 0.2 + 0.05, 0.005);  // still on the step
 }

@@ -89,8 +89,8 @@ TEST(RoughTerrain, ASingleRobotCannotCrossTheTroughsAGrippedPairCan) {
   const BodyId front = paired.addRobot(testing::footBot(), {0.6 + kPairSpacing, 0.5, 0});
   const BodyId back = paired.addRobot(testing::footBot(), {0.6, 0.5, 0});
   paired.step();
-  paired.setGripper(back, true);
-  ASSERT_TRUE(paired.gripper(back).gripping);
+  paired.part<GripperControl>(back)->setClosed(true);
+  ASSERT_TRUE(paired.part<GripperControl>(back)->state().gripping);
   for (BodyId id : {front, back}) paired.setWheelSpeeds(id, 0.1, 0.1);
   double seconds = 0;
   while (paired.position(back).x() < kBeyondStrip && seconds < 60) {
@@ -98,7 +98,7 @@ TEST(RoughTerrain, ASingleRobotCannotCrossTheTroughsAGrippedPairCan) {
     seconds = paired.time();
   }
   EXPECT_GT(paired.position(back).x(), kBeyondStrip);
-  EXPECT_TRUE(paired.gripper(back).gripping);
+  EXPECT_TRUE(paired.part<GripperControl>(back)->state().gripping);
   EXPECT_LT(seconds, 25);  // 1.4 m at 0.1 m/s is 14 s on flat ground
 }
 
@@ -205,7 +205,7 @@ TEST(RoughTerrain, TheTorqueSensorsReadTheLoadOfASlope) {
   const int n = steps(w, 2);
   for (int i = 0; i < n; ++i) {
     w.step();
-    sum += w.driveForces(id).left_torque + w.driveForces(id).right_torque;
+    sum += w.part<DriveSensors>(id)->forces().left_torque + w.part<DriveSensors>(id)->forces().right_torque;
   }
   const double load = s.mass * kGravity * std::sin(20 * M_PI / 180) * s.wheel_radius;
   EXPECT_NEAR(sum / n, load, 0.1 * load);
@@ -247,32 +247,32 @@ TEST_F(Grippers, AGripperClosedAwayFromAnyRingGripsNothing) {
   const BodyId a = world_.addRobot(testing::footBot(), {1.0, 1.5, 0});
   world_.addRobot(testing::footBot(), {1.0 + kPairSpacing + 0.03, 1.5, 0});  // 3 cm out of reach
   world_.step();
-  world_.setGripper(a, true);
-  EXPECT_TRUE(world_.gripper(a).closed);
-  EXPECT_FALSE(world_.gripper(a).gripping);
-  EXPECT_FALSE(world_.grippedBody(a).has_value());
+  world_.part<GripperControl>(a)->setClosed(true);
+  EXPECT_TRUE(world_.part<GripperControl>(a)->state().closed);
+  EXPECT_FALSE(world_.part<GripperControl>(a)->state().gripping);
+  EXPECT_FALSE(world_.part<GripperControl>(a)->held().has_value());
 }
 
 TEST_F(Grippers, AGripClosedOnARingHoldsAndOpeningReleasesIt) {
   const BodyId a = world_.addRobot(testing::footBot(), {1.0, 1.5, 0});
   const BodyId b = world_.addRobot(testing::footBot(), {1.0 + kPairSpacing, 1.5, 0});
   world_.step();
-  world_.setGripper(a, true);
-  ASSERT_TRUE(world_.gripper(a).gripping);
-  EXPECT_EQ(world_.grippedBody(a), b);
-  EXPECT_EQ(world_.gripper(b).gripped_by, 1);
+  world_.part<GripperControl>(a)->setClosed(true);
+  ASSERT_TRUE(world_.part<GripperControl>(a)->state().gripping);
+  EXPECT_EQ(world_.part<GripperControl>(a)->held(), b);
+  EXPECT_EQ(world_.grippedBy(b), 1);
   // The held robot drives backwards: it drags the gripper along, the pair
   // keeps its spacing, and both feel the pull.
   world_.setWheelSpeeds(b, -0.1, -0.1);
   for (int i = 0; i < 25; ++i) world_.step();
-  EXPECT_TRUE(world_.gripper(a).gripping);
+  EXPECT_TRUE(world_.part<GripperControl>(a)->state().gripping);
   EXPECT_NEAR((world_.position(a) - world_.position(b)).norm(), kPairSpacing, 0.005);
   EXPECT_LT(world_.position(a).x(), 1.0 - 0.1);
-  EXPECT_LT(world_.driveForces(a).traction.x(), -1.0);  // pulled towards its front (b is ahead)... backwards
-  world_.setGripper(a, false);
+  EXPECT_LT(world_.part<DriveSensors>(a)->forces().traction.x(), -1.0);  // pulled towards its front (b is ahead)... backwards
+  world_.part<GripperControl>(a)->setClosed(false);
   world_.step();
-  EXPECT_FALSE(world_.gripper(a).gripping);
-  EXPECT_EQ(world_.gripper(b).gripped_by, 0);
+  EXPECT_FALSE(world_.part<GripperControl>(a)->state().gripping);
+  EXPECT_EQ(world_.grippedBy(b), 0);
   const double x = world_.position(a).x();
   for (int i = 0; i < 10; ++i) world_.step();
   EXPECT_NEAR(world_.position(a).x(), x, 0.01);  // no longer dragged
@@ -284,30 +284,30 @@ TEST_F(Grippers, APullAboveTheLimitBreaksTheGripAndTheBreakIsReported) {
   const BodyId a = world_.addRobot(fragile, {1.0, 1.5, 0});
   const BodyId b = world_.addRobot(testing::footBot(), {1.0 + kPairSpacing, 1.5, 0});
   world_.step();
-  world_.setGripper(a, true);
-  ASSERT_TRUE(world_.gripper(a).gripping);
+  world_.part<GripperControl>(a)->setClosed(true);
+  ASSERT_TRUE(world_.part<GripperControl>(a)->state().gripping);
   world_.setWheelSpeeds(b, 0.1, 0.1);  // pulls away; a's wheels hold still
   bool broke = false;
   for (int i = 0; i < 25 && !broke; ++i) {
     world_.step();
-    broke = world_.gripper(a).broke;
+    broke = world_.part<GripperControl>(a)->state().broke;
   }
   EXPECT_TRUE(broke);
-  EXPECT_FALSE(world_.gripper(a).gripping);
-  EXPECT_TRUE(world_.gripper(a).closed);
+  EXPECT_FALSE(world_.part<GripperControl>(a)->state().gripping);
+  EXPECT_TRUE(world_.part<GripperControl>(a)->state().closed);
   world_.step();
-  EXPECT_FALSE(world_.gripper(a).broke);  // reported for one control step
+  EXPECT_FALSE(world_.part<GripperControl>(a)->state().broke);  // reported for one control step
 }
 
 TEST_F(Grippers, AFreeTurretLetsTheHeldRobotSwingRound) {
   const BodyId a = world_.addRobot(testing::footBot(), {1.5, 1.5, 0});
   const BodyId b = world_.addRobot(testing::footBot(), {1.5 + kPairSpacing, 1.5, 0});
   world_.step();
-  world_.setGripper(a, true);
-  ASSERT_TRUE(world_.gripper(a).gripping);
-  world_.setTurret(a, TurretMode::speed, 0.5);
+  world_.part<GripperControl>(a)->setClosed(true);
+  ASSERT_TRUE(world_.part<GripperControl>(a)->state().gripping);
+  world_.part<GripperControl>(a)->setTurret(TurretMode::speed, 0.5);
   for (int i = 0; i < 10; ++i) world_.step();  // 2 s at 0.5 rad/s
-  EXPECT_NEAR(world_.gripper(a).turret_angle, 1.0, 0.15) << world_.pose(a).yaw << " " << world_.pose(b).x << "," << world_.pose(b).y;
+  EXPECT_NEAR(world_.part<GripperControl>(a)->state().turret_angle, 1.0, 0.15) << world_.pose(a).yaw << " " << world_.pose(b).x << "," << world_.pose(b).y;
   const Vec3 offset = world_.position(b) - world_.position(a);
   EXPECT_NEAR(std::atan2(offset.y(), offset.x()) - world_.pose(a).yaw, 1.0, 0.15);
 }
@@ -321,19 +321,19 @@ TEST_F(Grippers, AHeldRobotWithAFreeTurretTurnsUnderItsRing) {
     const BodyId a = world.addRobot(testing::footBot(), {1.5, 1.5, 0});
     const BodyId b = world.addRobot(testing::footBot(), {1.5 + kPairSpacing, 1.5, 0});
     world.step();
-    world.setGripper(a, true);
-    ASSERT_TRUE(world.gripper(a).gripping);
-    world.setTurret(b, mode);
+    world.part<GripperControl>(a)->setClosed(true);
+    ASSERT_TRUE(world.part<GripperControl>(a)->state().gripping);
+    world.part<GripperControl>(b)->setTurret(mode, 0);
     world.setWheelSpeeds(b, -0.05, 0.05);
     for (int i = 0; i < 8; ++i) world.step();  // 1.6 s, about 1.6 rad free
     const double turned = world.pose(b).yaw;
     const double moved = (world.position(a) - Vec3(1.5, 1.5, world.position(a).z())).norm();
-    EXPECT_TRUE(world.gripper(a).gripping);
+    EXPECT_TRUE(world.part<GripperControl>(a)->state().gripping);
     EXPECT_NEAR((world.position(a) - world.position(b)).norm(), kPairSpacing, 0.005);
     if (mode == TurretMode::free) {
       EXPECT_GT(turned, 1.0);
       EXPECT_LT(moved, 0.01);
-      EXPECT_NEAR(std::remainder(world.gripper(b).turret_angle + turned, 2 * M_PI), 0, 0.05);
+      EXPECT_NEAR(std::remainder(world.part<GripperControl>(b)->state().turret_angle + turned, 2 * M_PI), 0, 0.05);
     } else {
       EXPECT_LT(std::abs(turned), 0.3);
     }
