@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "behaviours/switching_rule.h"
+#include "common/overloaded.h"
 
 namespace swarmsim::model {
 
@@ -232,22 +233,37 @@ class MeanField {
   // An event that removes, disables or adds robots; false for others. A
   // random draw removes the same share of every state in expectation.
   bool change(const scenario::EventDefinition& event) {
-    using Action = scenario::EventDefinition::Action;
-    if (event.action == Action::set) return false;
-    if (event.action == Action::add) {
-      place(static_cast<double>(event.count), event.placement);
-      robots_ += static_cast<double>(event.count);
-    } else {
-      const double leaving = static_cast<double>(event.robots.empty() ? event.count
-                                                                      : static_cast<long>(event.robots.size()));
+    const auto leave = [&](const scenario::StruckRobots& struck) {
+      const double leaving =
+          static_cast<double>(struck.robots.empty() ? struck.count : static_cast<long>(struck.robots.size()));
       const double factor = robots_ > 0 ? std::max(0.0, robots_ - leaving) / robots_ : 0.0;
       for (Journey* journey : {&to_zone_, &to_nest_, &back_to_zone_}) journey->scale(factor);
       offering_.scale(factor);
       seeking_.scale(factor);
       robots_ *= factor;
-    }
-    if (robots_ > 0) onset_.setRobots(robots_);
-    return true;
+    };
+    const bool changed = std::visit(
+        Overloaded{
+            [&](const scenario::AddAction& add) {
+              place(static_cast<double>(add.count), add.placement);
+              robots_ += static_cast<double>(add.count);
+              return true;
+            },
+            [&](const scenario::RemoveAction& remove) {
+              leave(remove);
+              return true;
+            },
+            [&](const scenario::DisableAction& disable) {
+              leave(disable);
+              return true;
+            },
+            // Parameter changes are not modelled; robots pushed or broken still work.
+            [](const scenario::SetAction&) { return false; },
+            [](const scenario::BodyAction auto&) { return false; },
+        },
+        event.action);
+    if (changed && robots_ > 0) onset_.setRobots(robots_);
+    return changed;
   }
 
   void step() {

@@ -32,7 +32,7 @@ struct AllocationDynamics {
   std::optional<double> convergence_time;  // s, by convergence_rule from the start
   // From the start and from each event that removes, disables or adds robots.
   std::vector<SettledAllocation::Segment> segments;
-  long events_ignored = 0;  // `set` events: parameter changes are not modelled
+  long events_ignored = 0;  // not modelled: parameter changes (`set`), pushes, faults
 };
 
 // Needs a scenario predictFlow accepts, whose robots switch by the sigmoid

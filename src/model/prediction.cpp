@@ -91,7 +91,7 @@ std::string describe(const ModelPrediction& prediction, const scenario::Scenario
            rule.tolerance, rule.window);
   }
   if (d.events_ignored > 0)
-    append(out, "  %ld parameter change(s) not modelled: the rule stays as it starts\n",
+    append(out, "  %ld event(s) not modelled (parameter changes, pushes, faults): the rule and the swarm go on as before\n",
            d.events_ignored);
   return out;
 }
@@ -130,7 +130,7 @@ std::string predictionJson(const ModelPrediction& prediction,
       out << (k ? ", " : "") << "{\"from\": " << number(d->segments[k].from)
           << ", \"time\": " << orNull(d->segments[k].convergence_time) << "}";
     out << "],\n";
-    // Parameter changes (`set` events) are not modelled.
+    // Parameter changes, pushes and faults are not modelled.
     out << "  \"events_ignored\": " << d->events_ignored;
   }
   out << "\n}\n";

@@ -149,7 +149,7 @@ void forEachRobot(const simulation::Simulation& simulation, F&& f) {
   };
   for (const auto& group : groups) cast(group, group.definition->count);
   for (const auto& event : simulation.scenario().definition.events)
-    if (event.action == scenario::EventDefinition::Action::add) cast(groups[event.group], event.count);
+    cast(groups[event.group], event.robotsAdded());
 }
 
 }  // namespace

@@ -10,9 +10,13 @@ long ScenarioDefinition::robotCount() const {
 
 long ScenarioDefinition::robotCapacity() const {
   long total = robotCount();
-  for (const auto& event : events)
-    if (event.action == EventDefinition::Action::add) total += event.count;
+  for (const auto& event : events) total += event.robotsAdded();
   return total;
+}
+
+long EventDefinition::robotsAdded() const {
+  const auto* add = std::get_if<AddAction>(&action);
+  return add ? add->count : 0;
 }
 
 }  // namespace swarmsim::scenario

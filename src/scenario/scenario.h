@@ -10,6 +10,7 @@
 
 #include "common/diagnostic.h"
 #include "control/params.h"
+#include "scenario/events.h"
 #include "tasks/task_graph.h"
 #include "world/world.h"
 #include "world/world_definition.h"
@@ -94,48 +95,6 @@ struct OutputsDefinition {
   std::optional<VideoDefinition> video;
 };
 
-// A part of a robot that fails (docs/scenario.md, "Faults"): what the
-// robot's controller sees or can do changes, and nothing else.
-struct FaultDefinition {
-  enum class Kind {
-    sensor,   // a sensor type sticks, gets noisy or goes silent
-    wheels,   // the wheel motors give a share of the speed commanded
-    gripper,  // the gripper no longer closes
-    battery,  // an eye-bot's battery is empty
-  };
-  enum class Mode { stuck, noisy, silent };
-  Kind kind = Kind::sensor;
-  std::string sensor;  // sensor: its device type, as the model declares it
-  Mode mode = Mode::stuck;  // sensor
-  double noise = 0.5;       // sensor, noisy: relative uniform noise from then on
-  double strength = 1;      // wheels: the share of the commanded speed, [0, 1]
-};
-
-// Something that happens to a group at a given time of the run: robots leave,
-// break down or join, or their controllers' parameters change
-// (docs/scenario.md, "Events").
-struct EventDefinition {
-  enum class Action {
-    remove,   // robots leave the arena
-    disable,  // robots stop where they are: still obstacles, no longer working
-    add,      // new robots join, placed at random in `placement`
-    set,      // controller parameters change
-    push,     // robots get an impulse (a test of the physics watchdog)
-    fault,    // a part of the robots fails
-  };
-  Action action = Action::remove;
-  double at = 0;           // s of simulated time
-  long step = 0;           // fires before this control step (at / control_step, rounded)
-  std::size_t group = 0;   // index into ScenarioDefinition::groups
-  long count = 0;          // remove, disable, push, fault (drawn at random), add
-  std::vector<long> robots;  // remove, disable, push, fault: these robot ids instead of a draw
-  world::Polygon placement;  // add
-  std::vector<ParamEntry> params;  // set: the group's whole parameter list from now on
-  world::Vec3 impulse{0, 0, 0};    // push: N s, at each robot's centre of mass
-  FaultDefinition fault;           // fault
-  SourceLocation where;
-};
-
 // How much of the world a run simulates (docs/tiers.md); the controller
 // interface and the result files are the same in each.
 enum class Tier {
@@ -146,8 +105,8 @@ enum class Tier {
 // What the physics watchdog does with a robot whose motion the physics has
 // lost (docs/physics.md, "The watchdog").
 enum class OnPhysicsFault {
-  stop,     // the run ends with an error, and writes no metrics.json
-  disable,  // the robot leaves the world, and the run goes on
+  stop,    // the run ends with an error, and writes no metrics.json
+  remove,  // the robot leaves the world (as a remove event's does), and the run goes on
 };
 
 // An observer of the run (its `observers` list, docs/scenario.md).

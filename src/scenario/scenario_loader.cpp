@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -11,6 +10,7 @@
 #include "common/install_paths.h"
 #include "scenario/cameras.h"
 #include "scenario/ceiling_reader.h"
+#include "scenario/event_reader.h"
 #include "scenario/parameters.h"
 #include "scenario/regions.h"
 #include "scenario/shelf_reader.h"
@@ -175,20 +175,10 @@ void readModel(Reader& r, const Field& f, const GroupContext& context,
   r.error(f, "model '" + model + "' not found; tried " + joinNames(tried, ", "));
 }
 
-void readControllerParams(Reader& r, const Field& f, ControllerDefinition& controller) {
-  if (!r.map(f)) return;
-  for (const auto& [key, value] : f.entries()) {
-    const auto text = r.scalar(value, "a number, string or boolean");
-    if (!key.node.IsScalar() || !text) continue;
-    controller.params.push_back({key.node.Scalar(), *text});
-    controller.params_where.push_back(r.where(key));
-  }
-}
-
 void readController(Reader& r, const Field& f, const ControllerRegistry& registry,
                     bool plugins_missing, ControllerDefinition& controller) {
   if (!r.map(f, {"name", "params"}, {"name"})) return;
-  readControllerParams(r, f["params"], controller);
+  readParamEntries(r, f["params"], controller.params, controller.params_where);
   if (!r.read(f["name"], controller.name)) return;
   controller.where = r.where(f["name"]);
   const auto* type = registry.find(controller.name);
@@ -235,242 +225,6 @@ void readGroups(Reader& r, const Field& f, const GroupContext& context,
     }
     readController(r, item["controller"], context.controllers, context.plugins_missing, group.controller);
     groups.push_back(std::move(group));
-  }
-}
-
-// The robots of each group as events change them, in firing order, so that
-// an event that asks for more robots than there are is refused here.
-struct Roster {
-  std::vector<long> working;     // per group: present, not disabled
-  std::vector<std::size_t> owner;  // per robot id so far: its group
-  std::set<long> named;          // ids already removed or disabled by name
-  // Per group: whether an earlier event drew its robots at random. Robots
-  // named after that might have been drawn already.
-  std::vector<bool> drawn;
-};
-
-// remove: 3 (a seeded draw among the group's working robots) or remove: [0, 4]
-// (ids); `verb` is the event's key. Removed and disabled robots stop working.
-void readAffectedRobots(Reader& r, const Field& f, const std::string& verb,
-                        const ScenarioDefinition& s, Roster& roster, EventDefinition& event) {
-  const bool stops = event.action == EventDefinition::Action::remove ||
-                     event.action == EventDefinition::Action::disable;
-  const auto mixed = [&](std::size_t group) {
-    return "robots of group '" + s.groups[group].name +
-           "' were drawn at random by an earlier event, which may have taken this one; name "
-           "robots by id before drawing any";
-  };
-  if (f.node.IsSequence()) {
-    for (const auto& item : f.items()) {
-      long id = 0;
-      if (!r.read(item, id, Range::atLeast(0))) continue;
-      if (id >= static_cast<long>(roster.owner.size())) {
-        r.error(item, "no robot " + std::to_string(id) + " at " + formatNumber(event.at) + " s" +
-                          (roster.owner.empty() ? " (there are none)"
-                                                : " (ids 0 to " +
-                                                      std::to_string(roster.owner.size() - 1) + ")"));
-      } else if (const auto group = roster.owner[static_cast<std::size_t>(id)];
-                 roster.drawn[group]) {
-        r.error(item, mixed(group));
-      } else if (stops ? !roster.named.insert(id).second : roster.named.contains(id)) {
-        r.error(item, "robot " + std::to_string(id) + " is already removed or disabled by then");
-      } else {
-        event.robots.push_back(id);
-        if (stops) --roster.working[roster.owner[static_cast<std::size_t>(id)]];
-      }
-    }
-    return;
-  }
-  if (!r.read(f, event.count, Range::atLeast(0))) return;
-  if (event.count == 0) return;
-  if (stops) roster.drawn[event.group] = true;
-  long& working = roster.working[event.group];
-  if (event.count > working)
-    return r.error(f, "cannot " + verb + " " + std::to_string(event.count) + " robots: group '" +
-                          s.groups[event.group].name + "' has " + std::to_string(working) +
-                          " working at " + formatNumber(event.at) + " s");
-  if (stops) working -= event.count;
-}
-
-// The group's parameters with the event's written over them; returns where
-// each of them was written.
-std::vector<SourceLocation> readParameterChange(Reader& r, const Field& f,
-                                                std::vector<ParamEntry>& current,
-                                                EventDefinition& event) {
-  ControllerDefinition change;
-  readControllerParams(r, f, change);
-  event.params = current;
-  std::vector<SourceLocation> where(current.size(), event.where);
-  for (std::size_t i = 0; i < change.params.size(); ++i) {
-    const auto same = std::find_if(event.params.begin(), event.params.end(),
-                                   [&](const ParamEntry& e) { return e.key == change.params[i].key; });
-    if (same != event.params.end()) {
-      same->text = change.params[i].text;
-      where[static_cast<std::size_t>(same - event.params.begin())] = change.params_where[i];
-    } else {
-      event.params.push_back(change.params[i]);
-      where.push_back(change.params_where[i]);
-    }
-  }
-  current = event.params;
-  return where;
-}
-
-// What a fault event breaks: exactly one of sensor (with its mode), wheels,
-// gripper or battery.
-void readFault(Reader& r, const Field& item, FaultDefinition& fault) {
-  using Kind = FaultDefinition::Kind;
-  using Mode = FaultDefinition::Mode;
-  const auto part = r.oneOf(item, {"sensor", "wheels", "gripper", "battery"});
-  if (!part) return;
-  if (*part == "sensor") {
-    fault.kind = Kind::sensor;
-    r.read(item["sensor"], fault.sensor);
-    if (!item["mode"].present()) r.error(item, "a sensor fault needs a 'mode': stuck, noisy or silent");
-    r.choice(item["mode"], fault.mode,
-             {{"stuck", Mode::stuck}, {"noisy", Mode::noisy}, {"silent", Mode::silent}});
-    if (item["noise"].present() && fault.mode != Mode::noisy)
-      r.error(item["noise"], "only a noisy sensor has a 'noise'");
-    r.read(item["noise"], fault.noise, {0, 10});
-    return;
-  }
-  for (const char* key : {"mode", "noise"})
-    if (item[key].present()) r.error(item[key], std::string("only a sensor fault has a '") + key + "'");
-  bool value = true;  // the one value gripper and battery take
-  if (*part == "wheels") {
-    fault.kind = Kind::wheels;
-    r.read(item["wheels"], fault.strength, {0, 1});
-  } else if (*part == "gripper") {
-    fault.kind = Kind::gripper;
-    r.choice(item["gripper"], value, {{"jammed", true}});
-  } else {
-    fault.kind = Kind::battery;
-    r.choice(item["battery"], value, {{"empty", true}});
-  }
-}
-
-void readEvents(Reader& r, const Field& f, const GroupContext& context, ScenarioDefinition& s) {
-  using Action = EventDefinition::Action;
-  if (!f.present() || !r.list(f)) return;
-  const double control_step = s.world.physics.control_step;
-  const double length = static_cast<double>(s.control_steps) * control_step;
-  std::vector<std::pair<EventDefinition, Field>> read;
-  for (const auto& item : f.items()) {
-    if (!r.map(item, {"at", "remove", "disable", "add", "set", "push", "fault", "group", "placement",
-                      "impulse", "sensor", "mode", "noise", "wheels", "gripper", "battery"},
-               {"at"}))
-      continue;
-    EventDefinition event;
-    event.where = r.where(item);
-    r.read(item["at"], event.at, Range::atLeast(0));
-    // Clamped: a time far past any run must not wrap round to step 0.
-    event.step = std::lround(std::min(event.at / control_step, 1e15));
-    const auto action = r.oneOf(item, {"remove", "disable", "add", "set", "push", "fault"});
-    if (!action) continue;
-    event.action = *action == "remove"    ? Action::remove
-                   : *action == "disable" ? Action::disable
-                   : *action == "add"     ? Action::add
-                   : *action == "push"    ? Action::push
-                   : *action == "fault"   ? Action::fault
-                                          : Action::set;
-    if (item["placement"].present() && event.action != Action::add)
-      r.error(item["placement"], "only an 'add' event places robots");
-    if (event.action == Action::push) {
-      if (!item["impulse"].present()) r.error(item, "a 'push' event needs an 'impulse' [x, y, z] in N s");
-      r.read(item["impulse"], event.impulse, {-1e6, 1e6});
-    } else if (item["impulse"].present()) {
-      r.error(item["impulse"], "only a 'push' event has an impulse");
-    }
-    if (event.action == Action::fault) {
-      readFault(r, item, event.fault);
-    } else {
-      for (const char* key : {"sensor", "mode", "noise", "wheels", "gripper", "battery"})
-        if (item[key].present())
-          r.error(item[key], std::string("only a 'fault' event has a '") + key + "'");
-    }
-    read.emplace_back(std::move(event), item);
-  }
-  // Events fire in time order; events at the same time, in file order. The
-  // order is sorted, not the items: assigning a Field rebinds its YAML node
-  // inside the document.
-  std::vector<std::size_t> order(read.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return read[a].first.step < read[b].first.step;
-  });
-  Roster roster;
-  std::vector<std::vector<ParamEntry>> params;
-  for (std::size_t g = 0; g < s.groups.size(); ++g) {
-    roster.working.push_back(s.groups[g].count);
-    roster.drawn.push_back(false);
-    roster.owner.insert(roster.owner.end(), static_cast<std::size_t>(s.groups[g].count), g);
-    params.push_back(s.groups[g].controller.params);
-  }
-  for (const std::size_t k : order) {
-    auto& [event, item] = read[k];
-    const bool by_id = item["remove"].node.IsSequence() || item["disable"].node.IsSequence() ||
-                       item["push"].node.IsSequence() || item["fault"].node.IsSequence();
-    if (item["group"].present()) {
-      std::string name;
-      if (!r.read(item["group"], name)) continue;
-      const auto found = std::find_if(s.groups.begin(), s.groups.end(),
-                                      [&](const auto& g) { return g.name == name; });
-      if (found == s.groups.end()) {
-        r.error(item["group"], "no robot group '" + name + "'");
-        continue;
-      }
-      event.group = static_cast<std::size_t>(found - s.groups.begin());
-      if (by_id) r.error(item["group"], "robots named by id need no group");
-    } else if (s.groups.size() != 1 && !by_id) {
-      r.error(item, "say which 'group' (the scenario has several)");
-      continue;
-    }
-    if (s.groups.empty()) continue;
-    const auto& group = s.groups[event.group];
-    switch (event.action) {
-      case Action::remove:
-        readAffectedRobots(r, item["remove"], "remove", s, roster, event);
-        break;
-      case Action::disable:
-        readAffectedRobots(r, item["disable"], "disable", s, roster, event);
-        break;
-      case Action::push:
-        readAffectedRobots(r, item["push"], "push", s, roster, event);
-        break;
-      case Action::fault:
-        readAffectedRobots(r, item["fault"], "fault", s, roster, event);
-        break;
-      case Action::add:
-        if (!r.read(item["add"], event.count, {0, 100000})) break;
-        event.placement = group.placement;
-        if (item["placement"].present() && r.map(item["placement"], regionKeys(), {}))
-          if (auto placement = readRegion(r, item["placement"], context.arena))
-            event.placement = *placement;
-        roster.working[event.group] += event.count;
-        roster.owner.insert(roster.owner.end(), static_cast<std::size_t>(event.count), event.group);
-        break;
-      case Action::set: {
-        const auto* type = context.controllers.find(group.controller.name);
-        if (!type) break;  // reported with the group
-        if (!type->reconfigure) {
-          r.error(item["set"], "controller '" + group.controller.name +
-                                   "' cannot change its parameters during a run");
-          break;
-        }
-        const auto where = readParameterChange(r, item["set"], params[event.group], event);
-        for (const auto& e : type->check(event.params)) r.report({where[e.entry], e.message});
-        break;
-      }
-    }
-    // Zero robots (a parameter's default) is no event at all.
-    const bool nobody = event.action != Action::set && event.robots.empty() && event.count == 0;
-    if (nobody) continue;
-    // An event fires before a control step; the run's last is at length - step.
-    if (event.step >= s.control_steps)
-      r.error(item["at"], "must come before the run ends at " + formatNumber(length) +
-                              " s (the last control step starts at " +
-                              formatNumber(length - control_step) + " s)");
-    s.events.push_back(std::move(event));
   }
 }
 
@@ -707,13 +461,7 @@ void readObservers(Reader& r, const Field& f, const ObserverRegistry& registry, 
         r.error(item, "its default name '" + observer.name + "' is already taken by " + first->second +
                           "; give it a name");
     }
-    if (r.map(item["params"]))
-      for (const auto& [key, value] : item["params"].entries()) {
-        const auto text = r.scalar(value, "a number, string or boolean");
-        if (!key.node.IsScalar() || !text) continue;
-        observer.params.push_back({key.node.Scalar(), *text});
-        observer.params_where.push_back(r.where(key));
-      }
+    readParamEntries(r, item["params"], observer.params, observer.params_where);
     for (const auto& e : type->check(observer.params))
       r.report({observer.params_where[e.entry], e.message});
     out.push_back(std::move(observer));
@@ -728,8 +476,13 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
   r.read(doc["control_steps"], s.control_steps, Range::atLeast(1));
   r.read(doc["sensor_noise"], s.sensor_noise, {0, 1});
   readPhysics(r, doc["physics"], s.world.physics);
-  r.choice(doc["physics"]["on_fault"], s.on_physics_fault,
-           {{"stop", OnPhysicsFault::stop}, {"disable", OnPhysicsFault::disable}});
+  // Renamed: a disabled robot stays in the world (events), this one leaves it.
+  const Field on_fault = doc["physics"]["on_fault"];
+  if (on_fault.node.IsScalar() && on_fault.node.Scalar() == "disable")
+    r.error(on_fault, "'disable' is now called 'remove' (the robot leaves the world)");
+  else
+    r.choice(on_fault, s.on_physics_fault,
+             {{"stop", OnPhysicsFault::stop}, {"remove", OnPhysicsFault::remove}});
   if (r.map(doc["prey"], {"handover_distance"}, {}))
     r.read(doc["prey"]["handover_distance"], s.handover_distance, {0, 0.5});
   readArena(r, doc["arena"], s.world.arena);
@@ -746,7 +499,7 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
   const std::size_t shelf_parts = s.world.obstacles.size();
   readObstacles(r, doc["obstacles"], s.world, obstacle_names);
   readGroups(r, doc["robots"], context, s.groups);
-  readEvents(r, doc["events"], context, s);
+  readEvents(r, doc["events"], context.controllers, s);
   const bool sound = !r.failed();
   readTasks(r, doc["tasks"], s.world.obstacles, s.tasks);
   if (sound && !r.failed() && !s.tasks.empty()) checkRoles(r, s.tasks, s.groups, context.controllers);
@@ -757,12 +510,7 @@ void readScenario(Reader& r, const Field& doc, const LoadOptions& options, Scena
                          {"shelves", !s.world.shelves.empty()},
                          {"obstacles", s.world.obstacles.size() > shelf_parts}});
   checkTierForWheelTorque(r, doc, s);
-  if (s.tier == Tier::abstract)
-    for (const auto& event : s.events)
-      if (event.action == EventDefinition::Action::push || event.action == EventDefinition::Action::fault)
-        r.report({event.where, std::string("a '") +
-                                   (event.action == EventDefinition::Action::push ? "push" : "fault") +
-                                   "' event needs tier: physics (the abstract tier has no bodies)"});
+  checkEventsForTier(r, s);
   readObservers(r, doc["observers"], catalogue.observers(), context.plugins_missing, s.observers);
   if (s.tier == Tier::abstract && !s.observers.empty())
     r.error(doc["observers"], "observers need tier: physics (the abstract tier has no bodies to observe)");

@@ -147,4 +147,15 @@ bool readName(Reader& r, const Field& f, std::string& out, TakenNames& taken) {
   return true;
 }
 
+void readParamEntries(Reader& r, const Field& f, std::vector<ParamEntry>& entries,
+                      std::vector<SourceLocation>& where) {
+  if (!r.map(f)) return;
+  for (const auto& [key, value] : f.entries()) {
+    const auto text = r.scalar(value, "a number, string or boolean");
+    if (!key.node.IsScalar() || !text) continue;
+    entries.push_back({key.node.Scalar(), *text});
+    where.push_back(r.where(key));
+  }
+}
+
 }  // namespace swarmsim::scenario

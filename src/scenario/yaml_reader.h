@@ -98,6 +98,11 @@ class Reader {
   Diagnostics diagnostics_;
 };
 
+// Reads mapping f of parameter names to scalars (a controller's or an
+// observer's `params`) as written, each with where its key is.
+void readParamEntries(Reader& r, const Field& f, std::vector<ParamEntry>& entries,
+                      std::vector<SourceLocation>& where);
+
 // Names given so far, each with the key path of the entry that took it first.
 using TakenNames = std::map<std::string, std::string>;
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <bit>
-#include <cassert>
 #include <cmath>
 
+#include "common/overloaded.h"
 #include "model/flow_model.h"
 #include "simulation/streams.h"
 
@@ -216,44 +216,48 @@ void AbstractSimulation::exchange() {
 }
 
 void AbstractSimulation::fire(const scenario::EventDefinition& event) {
-  using Action = scenario::EventDefinition::Action;
-  if (event.action == Action::set) {
-    behaviours::HarvesterStorerParams p;
-    behaviours::HarvesterStorerParams::schema().apply(event.params, p);
-    const bool new_rule = behaviours::switchingRuleChanges(params_[event.group], p);
-    params_[event.group] = p;
-    for (Agent& agent : agents_)
-      if (agent.group == event.group && new_rule)
-        agent.rule = behaviours::makeSwitchingRule(p, agent.random, agent.rule.get());
-    return;
-  }
-  // The loader refuses these: no bodies to push or break.
-  assert(event.action != Action::push && event.action != Action::fault);
-  metrics_.populationChanged(time());
-  if (event.action == Action::add) {
-    RandomStream placement = additionPlacement(scenario_->definition, event);
-    for (long k = 0; k < event.count; ++k) addAgent(event.group, event.placement, placement);
-    return;
-  }
-  std::vector<long> chosen = event.robots;
-  if (chosen.empty()) {
-    for (std::size_t id = 0; id < agents_.size(); ++id)
-      if (agents_[id].group == event.group && agents_[id].working)
-        chosen.push_back(static_cast<long>(id));
-    chosen = drawWithoutReplacement(std::move(chosen), static_cast<std::size_t>(event.count),
-                                    event_random_);
-  }
   // Without a body, a robot that broke down is as gone as one that left;
   // it leaves the exchange zone's queues when they next ask it to wait.
-  for (long id : chosen) {
-    Agent& agent = agents_[static_cast<std::size_t>(id)];
-    if (!agent.working) continue;
-    metrics_.robotStopped(id, steps_, event.action == Action::remove ? RobotFate::removed
-                                                                    : RobotFate::disabled);
-    count(agent, -1);
-    agent.working = false;
-    --working_;
-  }
+  const auto stop = [&](const scenario::StruckRobots& struck, RobotFate fate) {
+    metrics_.populationChanged(time());
+    std::vector<long> chosen = struck.robots;
+    if (chosen.empty()) {
+      for (std::size_t id = 0; id < agents_.size(); ++id)
+        if (agents_[id].group == event.group && agents_[id].working)
+          chosen.push_back(static_cast<long>(id));
+      chosen = drawWithoutReplacement(std::move(chosen), static_cast<std::size_t>(struck.count),
+                                      event_random_);
+    }
+    for (long id : chosen) {
+      Agent& agent = agents_[static_cast<std::size_t>(id)];
+      if (!agent.working) continue;
+      metrics_.robotStopped(id, steps_, fate);
+      count(agent, -1);
+      agent.working = false;
+      --working_;
+    }
+  };
+  std::visit(Overloaded{
+                 [&](const scenario::SetAction& set) {
+                   behaviours::HarvesterStorerParams p;
+                   behaviours::HarvesterStorerParams::schema().apply(set.params, p);
+                   const bool new_rule = behaviours::switchingRuleChanges(params_[event.group], p);
+                   params_[event.group] = p;
+                   for (Agent& agent : agents_)
+                     if (agent.group == event.group && new_rule)
+                       agent.rule = behaviours::makeSwitchingRule(p, agent.random, agent.rule.get());
+                 },
+                 [&](const scenario::AddAction& add) {
+                   metrics_.populationChanged(time());
+                   RandomStream placement = additionPlacement(scenario_->definition, event);
+                   for (long k = 0; k < add.count; ++k) addAgent(event.group, add.placement, placement);
+                 },
+                 [&](const scenario::RemoveAction& remove) { stop(remove, RobotFate::removed); },
+                 [&](const scenario::DisableAction& disable) { stop(disable, RobotFate::disabled); },
+                 // The loader refuses these: no bodies to push or break.
+                 [](const scenario::BodyAction auto&) {},
+             },
+             event.action);
 }
 
 void AbstractSimulation::step() {

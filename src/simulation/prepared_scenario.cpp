@@ -154,19 +154,18 @@ std::optional<std::string> faultMisfit(const scenario::FaultDefinition& fault,
 // group it draws from. Robot ids number the groups' robots, then those
 // that add events bring, in firing order.
 void reportFaultMisfits(const PreparedScenario& p, Diagnostics& errors) {
-  using Action = scenario::EventDefinition::Action;
   std::vector<std::size_t> owner;
   for (std::size_t g = 0; g < p.definition.groups.size(); ++g)
     owner.insert(owner.end(), static_cast<std::size_t>(p.definition.groups[g].count), g);
   for (const auto& event : p.definition.events) {
-    if (event.action == Action::add)
-      owner.insert(owner.end(), static_cast<std::size_t>(event.count), event.group);
-    if (event.action != Action::fault) continue;
+    owner.insert(owner.end(), static_cast<std::size_t>(event.robotsAdded()), event.group);
+    const auto* fault = std::get_if<scenario::FaultAction>(&event.action);
+    if (!fault) continue;
     std::vector<std::size_t> groups;
-    for (long id : event.robots) groups.push_back(owner.at(static_cast<std::size_t>(id)));
-    if (event.robots.empty()) groups.push_back(event.group);
+    for (long id : fault->robots) groups.push_back(owner.at(static_cast<std::size_t>(id)));
+    if (fault->robots.empty()) groups.push_back(event.group);
     for (std::size_t g : groups)
-      if (auto misfit = faultMisfit(event.fault, p.groups[g])) {
+      if (auto misfit = faultMisfit(fault->fault, p.groups[g])) {
         errors.push_back({event.where, *misfit});
         break;
       }

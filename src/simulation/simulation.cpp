@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/overloaded.h"
 #include "simulation/crash_guard.h"
 #include "simulation/prey_handling.h"
 #include "simulation/streams.h"
@@ -169,68 +170,78 @@ void Simulation::fireEvents() {
 }
 
 void Simulation::fire(const scenario::EventDefinition& event) {
-  using Action = scenario::EventDefinition::Action;
   const PreparedGroup& group = scenario_->groups[event.group];
-  if (event.action == Action::set) {
-    group_params_[event.group] = event.params;
-    for (Robot& robot : robots_) {
-      if (robot.group != &group || robot.presence == Presence::removed) continue;
-      if (const auto thrown = userCall(robot.label, steps_, scenario_->definition.world.physics.control_step,
-                                       [&] { group.controller->reconfigure(*robot.controller, event.params); }))
-        return fail(robot.label + " threw when an event gave it new parameters", duringStep(), *thrown);
-      const auto id = static_cast<std::size_t>(&robot - robots_.data());
-      if (recorder_ && id < recorded_.size() && recorded_[id])
-        recorder_->reconfigured(static_cast<long>(id), steps_, event.params);
+  // The robots the event names, or a draw among the group's working ones;
+  // not those that left the world since (drawn earlier, or the watchdog's).
+  const auto strike = [&](const scenario::StruckRobots& struck) {
+    std::vector<Robot*> chosen;
+    for (long id : struck.robots) chosen.push_back(&robots_[static_cast<std::size_t>(id)]);
+    if (struck.robots.empty()) {
+      for (Robot& robot : robots_)
+        if (robot.group == &group && robot.presence == Presence::working) chosen.push_back(&robot);
+      chosen = drawWithoutReplacement(std::move(chosen), static_cast<std::size_t>(struck.count),
+                                      event_random_);
     }
-    return;
-  }
-  // Robots pushed or broken still work: the population is the same.
-  if (event.action != Action::push && event.action != Action::fault)
-    metrics_.populationChanged(world_.time());
-  if (event.action == Action::add) {
-    RandomStream placement = additionPlacement(scenario_->definition, event);
-    for (long k = 0; k < event.count; ++k)
-      if (auto added = addRobot(group, event.placement, {event.where, k, event.count}, placement);
-          !added) {
-        failure_ = added.errors().front();
-        return;
-      }
-    return;
-  }
-  std::vector<Robot*> chosen;
-  for (long id : event.robots) chosen.push_back(&robots_[static_cast<std::size_t>(id)]);
-  if (event.robots.empty()) {
-    for (Robot& robot : robots_)
-      if (robot.group == &group && robot.presence == Presence::working) chosen.push_back(&robot);
-    chosen = drawWithoutReplacement(std::move(chosen), static_cast<std::size_t>(event.count),
-                                    event_random_);
-  }
-  for (Robot* robot : chosen) {
-    if (robot->presence == Presence::removed) continue;  // drawn earlier: nothing left to do
-    if (event.action == Action::push) {
-      world_.push(robot->body, event.impulse);
-      continue;
-    }
-    if (event.action == Action::fault) {
-      breakPart(*robot, event.fault);
-      continue;
-    }
-    robots::Signals& signals = signals_[robot->body];
-    const auto id = static_cast<long>(robot - robots_.data());
-    if (event.action == Action::remove) {
-      metrics_.robotStopped(id, steps_, RobotFate::removed);
-      robot->presence = Presence::removed;
-      world_.removeBody(robot->body);
-      signals = {};
-    } else if (robot->presence == Presence::working) {
-      metrics_.robotStopped(id, steps_, RobotFate::disabled);
-      robot->presence = Presence::disabled;
-      world_.setWheelSpeeds(robot->body, 0, 0);
-      signals.leds = colours::off;
-      signals.prey_intent = PreyIntent::hold;
-      signals.broadcasting = false;
-    }
-  }
+    std::erase_if(chosen, [](const Robot* robot) { return robot->presence == Presence::removed; });
+    return chosen;
+  };
+  std::visit(
+      Overloaded{
+          [&](const scenario::SetAction& set) {
+            group_params_[event.group] = set.params;
+            for (Robot& robot : robots_) {
+              if (robot.group != &group || robot.presence == Presence::removed) continue;
+              if (const auto thrown = userCall(robot.label, steps_, scenario_->definition.world.physics.control_step,
+                                               [&] { group.controller->reconfigure(*robot.controller, set.params); }))
+                return fail(robot.label + " threw when an event gave it new parameters", duringStep(), *thrown);
+              const auto id = static_cast<std::size_t>(&robot - robots_.data());
+              if (recorder_ && id < recorded_.size() && recorded_[id])
+                recorder_->reconfigured(static_cast<long>(id), steps_, set.params);
+            }
+          },
+          [&](const scenario::AddAction& add) {
+            metrics_.populationChanged(world_.time());
+            RandomStream placement = additionPlacement(scenario_->definition, event);
+            for (long k = 0; k < add.count; ++k)
+              if (auto added = addRobot(group, add.placement, {event.where, k, add.count}, placement);
+                  !added) {
+                failure_ = added.errors().front();
+                return;
+              }
+          },
+          [&](const scenario::RemoveAction& remove) {
+            metrics_.populationChanged(world_.time());
+            for (Robot* robot : strike(remove)) removeRobot(*robot, RobotFate::removed);
+          },
+          [&](const scenario::DisableAction& disable) {
+            metrics_.populationChanged(world_.time());
+            for (Robot* robot : strike(disable)) {
+              if (robot->presence != Presence::working) continue;  // disabled already
+              metrics_.robotStopped(static_cast<long>(robot - robots_.data()), steps_, RobotFate::disabled);
+              robot->presence = Presence::disabled;
+              world_.setWheelSpeeds(robot->body, 0, 0);
+              robots::Signals& signals = signals_[robot->body];
+              signals.leds = colours::off;
+              signals.prey_intent = PreyIntent::hold;
+              signals.broadcasting = false;
+            }
+          },
+          // Robots pushed or broken still work: the population is the same.
+          [&](const scenario::PushAction& push) {
+            for (Robot* robot : strike(push)) world_.push(robot->body, push.impulse);
+          },
+          [&](const scenario::FaultAction& fault) {
+            for (Robot* robot : strike(fault)) breakPart(*robot, fault.fault);
+          },
+      },
+      event.action);
+}
+
+void Simulation::removeRobot(Robot& robot, RobotFate fate) {
+  metrics_.robotStopped(static_cast<long>(&robot - robots_.data()), steps_, fate);
+  robot.presence = Presence::removed;
+  world_.removeBody(robot.body);
+  signals_[robot.body] = {};
 }
 
 void Simulation::sense() {
@@ -501,10 +512,7 @@ void Simulation::watch() {
       failure_ = fileError(scenario_->definition.file, "the physics broke down: " + describe(fault));
       return;
     }
-    metrics_.robotStopped(static_cast<long>(id), steps_, RobotFate::faulted);
-    robot.presence = Presence::removed;
-    world_.removeBody(robot.body);
-    signals_[robot.body] = {};
+    removeRobot(robot, RobotFate::faulted);
   }
 }
 

@@ -114,6 +114,8 @@ class Simulation final : public SwarmRun {
                         const Placing& placing, RandomStream& placement);
   void fireEvents();
   void fire(const scenario::EventDefinition& event);
+  // `robot` leaves the world: a remove event's, or one the watchdog lost.
+  void removeRobot(Robot& robot, RobotFate fate);
   void sense();
   void decide();
   void act();

@@ -138,10 +138,8 @@ TEST(AllocationDynamics, RemovingRobotsShrinksEveryStateAlikeAndStartsASegment) 
 TEST(AllocationDynamics, AddedRobotsJoinAsHarvesters) {
   auto s = e2("symmetric");
   scenario::EventDefinition add;
-  add.action = scenario::EventDefinition::Action::add;
+  add.action = scenario::AddAction{10, s.groups[0].placement};
   add.step = 9000;
-  add.count = 10;
-  add.placement = s.groups[0].placement;
   s.events.push_back(add);
   const auto d = dynamicsOf(s);
   ASSERT_EQ(d.segments.size(), 2u);
@@ -150,6 +148,22 @@ TEST(AllocationDynamics, AddedRobotsJoinAsHarvesters) {
   EXPECT_NEAR(after.harvesters + after.storers, 20, 1e-9);
   EXPECT_GT(after.harvesters, 14);  // the ten newcomers among them
   EXPECT_NEAR(d.settled_share, 0.5, 0.05);
+}
+
+// Robots pushed or broken still work: the swarm stays as it was.
+TEST(AllocationDynamics, IgnorePushesAndFaults) {
+  auto s = e2("symmetric");
+  const auto whole = dynamicsOf(s);
+  scenario::EventDefinition push, fault;
+  push.action = scenario::PushAction{{3, {}}, world::Vec3(1, 0, 0)};
+  push.step = 9000;
+  fault.action = scenario::FaultAction{{2, {}}, {}};
+  fault.step = 9000;
+  s.events = {push, fault};
+  const auto d = dynamicsOf(s);
+  EXPECT_EQ(d.events_ignored, 2);
+  EXPECT_EQ(d.segments.size(), whole.segments.size());
+  EXPECT_DOUBLE_EQ(d.prey, whole.prey);
 }
 
 TEST(AllocationDynamics, CoverTheSigmoidRuleOnly) {

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <tuple>
+#include <variant>
 #include <vector>
 
+#include "common/overloaded.h"
 #include "scenario/scenario_test_support.h"
 
 namespace swarmsim::scenario {
@@ -18,7 +20,25 @@ using testing::kMinimal;
 using testing::kScenarioFile;
 using testing::load;
 using testing::loadValid;
-using Action = EventDefinition::Action;
+
+// What an event does, by the key that names its action.
+std::string actionOf(const EventDefinition& e) {
+  return std::visit(Overloaded{[](const RemoveAction&) { return "remove"; },
+                               [](const DisableAction&) { return "disable"; },
+                               [](const AddAction&) { return "add"; },
+                               [](const SetAction&) { return "set"; },
+                               [](const PushAction&) { return "push"; },
+                               [](const FaultAction&) { return "fault"; }},
+                    e.action);
+}
+
+// How many robots it draws or adds.
+long countOf(const EventDefinition& e) {
+  return std::visit(Overloaded{[](const StruckRobots& struck) { return struck.count; },
+                               [](const AddAction& add) { return add.count; },
+                               [](const SetAction&) { return 0L; }},
+                    e.action);
+}
 
 const std::string kRun = "control_steps: 100\nphysics: {control_step: 0.2}\nevents:\n";
 
@@ -63,14 +83,14 @@ TEST(EventErrors, APushNeedsAnImpulseAndOnlyAPushHasOne) {
   EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, push: [1]}\n")), 13, 5, "events[0]",
                        "a 'push' event needs an 'impulse' [x, y, z] in N s"));
   EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, remove: 1, impulse: [1, 0, 0]}\n")), 13, 33,
-                       "events[0].impulse", "only a 'push' event has an impulse"));
+                       "events[0].impulse", "only a 'push' event has an 'impulse'"));
   EXPECT_TRUE(hasError(load(withEvents("  - {at: 5, push: [1], impulse: [1, 0]}\n")), 13, 33,
                        "events[0].impulse", ""));
   const auto pushed = load(withEvents("  - {at: 5, push: 2, impulse: [0, 0, 3]}\n"));
   ASSERT_TRUE(pushed.ok()) << formatAll(pushed.errors());
-  EXPECT_EQ(pushed->events[0].action, Action::push);
-  EXPECT_EQ(pushed->events[0].count, 2);
-  EXPECT_EQ(pushed->events[0].impulse, world::Vec3(0, 0, 3));
+  const auto& push = std::get<PushAction>(pushed->events[0].action);
+  EXPECT_EQ(push.count, 2);
+  EXPECT_EQ(push.impulse, world::Vec3(0, 0, 3));
 }
 
 // A pushed robot goes on working: it can be pushed again, or removed.
@@ -103,21 +123,26 @@ TEST(EventErrors, AFaultBreaksExactlyOnePart) {
                        "events[0].battery", "only a 'fault' event has a 'battery'"));
   const auto noisy = load(withEvents("  - {at: 5, fault: 2, sensor: light_ring, mode: noisy, noise: 0.3}\n"));
   ASSERT_TRUE(noisy.ok()) << formatAll(noisy.errors());
-  const FaultDefinition& fault = noisy->events[0].fault;
+  const FaultDefinition& fault = std::get<FaultAction>(noisy->events[0].action).fault;
   EXPECT_EQ(fault.kind, FaultDefinition::Kind::sensor);
   EXPECT_EQ(fault.sensor, "light_ring");
   EXPECT_EQ(fault.mode, FaultDefinition::Mode::noisy);
   EXPECT_EQ(fault.noise, 0.3);
-  EXPECT_EQ(noisy->events[0].count, 2);
+  EXPECT_EQ(countOf(noisy->events[0]), 2);
 }
 
-TEST(EventErrors, TheWatchdogsChoiceIsStopOrDisable) {
-  const auto chosen = load(kMinimal + "physics: {on_fault: disable}\n");
+TEST(EventErrors, TheWatchdogsChoiceIsStopOrRemove) {
+  const auto chosen = load(kMinimal + "physics: {on_fault: remove}\n");
   ASSERT_TRUE(chosen.ok()) << formatAll(chosen.errors());
-  EXPECT_EQ(chosen->on_physics_fault, OnPhysicsFault::disable);
+  EXPECT_EQ(chosen->on_physics_fault, OnPhysicsFault::remove);
   EXPECT_EQ(load(kMinimal)->on_physics_fault, OnPhysicsFault::stop);
   EXPECT_TRUE(hasError(load(kMinimal + "physics: {on_fault: ignore}\n"), 10, 21,
-                       "physics.on_fault", "unknown value 'ignore'; valid: stop, disable"));
+                       "physics.on_fault", "unknown value 'ignore'; valid: stop, remove"));
+  // The old spelling: a disabled robot stays in the world, this one leaves it.
+  const auto old = load(kMinimal + "physics: {on_fault: disable}\n");
+  ASSERT_FALSE(old);
+  EXPECT_EQ(old.errors()[0].format(),
+            kScenarioFile + ":10:21: physics.on_fault: 'disable' is now called 'remove' (the robot leaves the world)");
 }
 
 TEST(EventErrors, AnEventAfterTheEndOfTheRunIsLocatedAtItsTime) {
@@ -169,9 +194,9 @@ TEST(EventErrors, EventsWrittenOutOfOrderAreCountedInTimeOrder) {
                                       "  - {at: 5, add: 2}\n"));
   ASSERT_TRUE(joined.ok()) << formatAll(joined.errors());
   ASSERT_EQ(joined->events.size(), 2u);
-  EXPECT_EQ(joined->events[0].action, Action::add);
-  EXPECT_EQ(joined->events[1].action, Action::remove);
-  EXPECT_EQ(joined->events[1].count, 5);
+  EXPECT_EQ(actionOf(joined->events[0]), "add");
+  EXPECT_EQ(actionOf(joined->events[1]), "remove");
+  EXPECT_EQ(countOf(joined->events[1]), 5);
 }
 
 TEST(EventErrors, RobotIdsMustExistByThen) {
@@ -220,8 +245,8 @@ TEST(EventErrors, SeveralGroupsNeedTheGroupNamed) {
                                      "  - {at: 1, remove: [0, 1]}\n"));
   ASSERT_EQ(s.events.size(), 2u);
   EXPECT_EQ(s.events[0].group, 1u);
-  EXPECT_EQ(s.events[0].count, 2);
-  EXPECT_EQ(s.events[1].robots, (std::vector<long>{0, 1}));
+  EXPECT_EQ(countOf(s.events[0]), 2);
+  EXPECT_EQ(std::get<RemoveAction>(s.events[1].action).robots, (std::vector<long>{0, 1}));
   // Runners were drawn: naming one after that could name one already gone.
   EXPECT_TRUE(hasError(load(twoGroups("  - {at: 1, remove: 1, group: runners}\n"
                                       "  - {at: 2, remove: [4]}\n")),
@@ -237,7 +262,7 @@ TEST(EventErrors, SeveralGroupsNeedTheGroupNamed) {
 
 TEST(EventErrors, PlacementBelongsToAddEventsOnly) {
   EXPECT_TRUE(hasError(load(withEvents("  - {at: 1, remove: 1, placement: {stripe: [0, 1]}}\n")),
-                       13, 35, "events[0].placement", "only an 'add' event places robots"));
+                       13, 35, "events[0].placement", "only an 'add' event has a 'placement'"));
   EXPECT_TRUE(hasError(load(withEvents("  - {at: 1, add: 1, placement: {stripe: [3, 4]}}\n")), 13,
                        41, "events[0].placement.stripe", "does not overlap the arena"));
 }
@@ -280,23 +305,21 @@ TEST(EventLists, AValidListLoadsWithStepsAndWhatEachDoes) {
                                       "  - {at: 12, remove: 1}\n"));
   ASSERT_EQ(s.events.size(), 5u);
   // step = round(at / 0.2): 6.25 -> 6, 6.75 -> 7.
-  const std::vector<std::pair<Action, long>> expected{{Action::remove, 6},
-                                                      {Action::disable, 7},
-                                                      {Action::add, 60},
-                                                      {Action::disable, 60},
-                                                      {Action::remove, 60}};
+  const std::vector<std::pair<std::string, long>> expected{
+      {"remove", 6}, {"disable", 7}, {"add", 60}, {"disable", 60}, {"remove", 60}};
   for (std::size_t k = 0; k < expected.size(); ++k) {
-    EXPECT_EQ(s.events[k].action, expected[k].first) << k;
+    EXPECT_EQ(actionOf(s.events[k]), expected[k].first) << k;
     EXPECT_EQ(s.events[k].step, expected[k].second) << k;
     EXPECT_EQ(s.events[k].where.line, static_cast<int>(13 + k)) << k;
   }
   EXPECT_DOUBLE_EQ(s.events[0].at, 1.25);
-  EXPECT_EQ(s.events[0].count, 1);
-  EXPECT_TRUE(s.events[0].robots.empty());
-  EXPECT_EQ(s.events[2].count, 2);
-  EXPECT_TRUE(s.events[2].placement.contains({1.5, 0.5}));
-  EXPECT_FALSE(s.events[2].placement.contains({0.25, 0.5}));
-  EXPECT_EQ(s.events[3].count, 1);
+  EXPECT_EQ(countOf(s.events[0]), 1);
+  EXPECT_TRUE(std::get<RemoveAction>(s.events[0].action).robots.empty());
+  EXPECT_EQ(countOf(s.events[2]), 2);
+  const auto& placement = std::get<AddAction>(s.events[2].action).placement;
+  EXPECT_TRUE(placement.contains({1.5, 0.5}));
+  EXPECT_FALSE(placement.contains({0.25, 0.5}));
+  EXPECT_EQ(countOf(s.events[3]), 1);
   EXPECT_EQ(s.robotCount(), 3);
   EXPECT_EQ(s.robotCapacity(), 5);
 }
@@ -309,18 +332,15 @@ TEST(EventLists, EventsWrittenOutOfOrderComeSortedByStep) {
                                       "  - {at: 12, remove: 1}\n"));
   ASSERT_EQ(s.events.size(), 5u);
   // By step; at the same step, in file order; each keeps where it was written.
-  const std::vector<std::tuple<Action, long, int>> expected{{Action::remove, 6, 14},
-                                                            {Action::disable, 7, 16},
-                                                            {Action::add, 60, 13},
-                                                            {Action::disable, 60, 15},
-                                                            {Action::remove, 60, 17}};
+  const std::vector<std::tuple<std::string, long, int>> expected{
+      {"remove", 6, 14}, {"disable", 7, 16}, {"add", 60, 13}, {"disable", 60, 15}, {"remove", 60, 17}};
   for (std::size_t k = 0; k < expected.size(); ++k) {
-    EXPECT_EQ(s.events[k].action, std::get<0>(expected[k])) << k;
+    EXPECT_EQ(actionOf(s.events[k]), std::get<0>(expected[k])) << k;
     EXPECT_EQ(s.events[k].step, std::get<1>(expected[k])) << k;
     EXPECT_EQ(s.events[k].where.line, std::get<2>(expected[k])) << k;
   }
-  EXPECT_EQ(s.events[2].count, 2);
-  EXPECT_EQ(s.events[3].count, 1);
+  EXPECT_EQ(countOf(s.events[2]), 2);
+  EXPECT_EQ(countOf(s.events[3]), 1);
   // The document as written, not rewritten by the sort.
   EXPECT_EQ(s.resolved_yaml.find('&'), std::string::npos) << s.resolved_yaml;
   EXPECT_NE(s.resolved_yaml.find("{at: 12, add: 2"), std::string::npos) << s.resolved_yaml;
@@ -332,7 +352,8 @@ TEST(EventLists, EventsWrittenOutOfOrderComeSortedByStep) {
   EXPECT_EQ(set->events[0].step, 5);
   EXPECT_EQ(set->events[1].step, 10);
   bool slower = false;
-  for (const auto& p : set->events[1].params) slower |= p.key == "speed" && p.text == "0.05";
+  for (const auto& p : std::get<SetAction>(set->events[1].action).params)
+    slower |= p.key == "speed" && p.text == "0.05";
   EXPECT_TRUE(slower);
 }
 
@@ -341,20 +362,21 @@ TEST(EventLists, ThreeEventsInTimeOrderAllLoad) {
                                       "  - {at: 2, add: 2}\n"
                                       "  - {at: 3, disable: 1}\n"));
   ASSERT_EQ(s.events.size(), 3u);
-  EXPECT_EQ(s.events[0].action, Action::remove);
-  EXPECT_EQ(s.events[0].count, 1);
-  EXPECT_EQ(s.events[1].action, Action::add);
-  EXPECT_EQ(s.events[1].count, 2);
-  EXPECT_EQ(s.events[2].action, Action::disable);
-  EXPECT_EQ(s.events[2].count, 1);
+  EXPECT_EQ(actionOf(s.events[0]), "remove");
+  EXPECT_EQ(countOf(s.events[0]), 1);
+  EXPECT_EQ(actionOf(s.events[1]), "add");
+  EXPECT_EQ(countOf(s.events[1]), 2);
+  EXPECT_EQ(actionOf(s.events[2]), "disable");
+  EXPECT_EQ(countOf(s.events[2]), 1);
   EXPECT_EQ(s.resolved_yaml.find('&'), std::string::npos) << s.resolved_yaml;
 }
 
 TEST(EventLists, AnAddEventWithoutPlacementUsesTheGroupsPlacement) {
   const auto s = loadValid(withEvents("  - {at: 1, add: 2}\n"));
   ASSERT_EQ(s.events.size(), 1u);
-  EXPECT_TRUE(s.events[0].placement.contains({0.25, 0.5}));
-  EXPECT_FALSE(s.events[0].placement.contains({1.0, 0.5}));
+  const auto& placement = std::get<AddAction>(s.events[0].action).placement;
+  EXPECT_TRUE(placement.contains({0.25, 0.5}));
+  EXPECT_FALSE(placement.contains({1.0, 0.5}));
   EXPECT_EQ(s.events[0].group, 0u);
 }
 
@@ -374,7 +396,7 @@ TEST(EventLists, ParameterSubstitutionReachesEvents) {
                            "parameters: {when: 4, gone: 2}\n");
   ASSERT_EQ(s.events.size(), 1u);
   EXPECT_EQ(s.events[0].step, 20);
-  EXPECT_EQ(s.events[0].count, 2);
+  EXPECT_EQ(countOf(s.events[0]), 2);
 }
 
 TEST(EventLists, SetEventsCarryTheGroupsWholeParameterList) {
@@ -384,7 +406,7 @@ TEST(EventLists, SetEventsCarryTheGroupsWholeParameterList) {
   const auto& events = result->events;
   ASSERT_EQ(events.size(), 2u);
   const auto value = [](const EventDefinition& e, const std::string& key) -> std::string {
-    for (const auto& p : e.params)
+    for (const auto& p : std::get<SetAction>(e.action).params)
       if (p.key == key) return p.text;
     return "(absent)";
   };

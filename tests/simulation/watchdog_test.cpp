@@ -79,7 +79,7 @@ TEST(Watchdog, ARobotGivenAnAbsurdImpulseStopsTheRunWithItsIdTimeAndCause) {
 }
 
 TEST(Watchdog, OrTakesThatRobotOutOfTheWorldAndRecordsIt) {
-  const auto run = testing::runToEnd(unstable("disable"));
+  const auto run = testing::runToEnd(unstable("remove"));
   ASSERT_TRUE(run);
   EXPECT_FALSE(run->failure());
   EXPECT_EQ(run->stepsDone(), 50);
