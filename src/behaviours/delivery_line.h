@@ -17,6 +17,7 @@
 #include "behaviours/handbot_climb.h"
 #include "behaviours/shelf_marker.h"
 #include "control/controller.h"
+#include "control/device_types.h"
 #include "control/params.h"
 #include "control/surroundings.h"
 
@@ -55,9 +56,10 @@ struct HandbotCollectorParams {
 
 class HandbotCollector final : public Controller {
  public:
-  static constexpr std::array<std::string_view, 7> kDevices{"rope_launcher", "rope", "arms",
-                                                            "arm_encoders", "grippable_ring",
-                                                            "led_ring", "range_and_bearing"};
+  static constexpr std::array<std::string_view, 7> kDevices{
+      device_types::kRopeLauncher,   device_types::kRope,          device_types::kArms,
+      device_types::kArmEncoders,    device_types::kGrippableRing, device_types::kLedRing,
+      device_types::kRangeAndBearing};
   static constexpr std::array<std::string_view, 6> kSubtasks{
       "collect", "wait_for_porters", "ride", "done", "collect_blue", "collect_red"};
   HandbotCollector(const HandbotCollectorParams& params, const ControllerContext& context);
@@ -107,8 +109,9 @@ struct HandbotPorterParams {
 class HandbotPorter final : public Controller {
  public:
   static constexpr std::array<std::string_view, 6> kDevices{
-      "gripper",  "differential_drive", "light_ring", "omnidirectional_camera", "ground_sensors",
-      "traction"};
+      device_types::kGripper,       device_types::kDifferentialDrive,
+      device_types::kLightRing,     device_types::kOmnidirectionalCamera,
+      device_types::kGroundSensors, device_types::kTraction};
   // Its phases; with `find_line`, a porter of a line reports the line's
   // transport subtask instead, and find_line until it has one.
   static constexpr std::array<std::string_view, 11> kSubtasks{

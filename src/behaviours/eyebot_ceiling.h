@@ -7,6 +7,7 @@
 
 #include "behaviours/flight.h"
 #include "control/controller.h"
+#include "control/device_types.h"
 #include "control/surroundings.h"
 
 namespace swarmsim::behaviours {
@@ -24,8 +25,9 @@ struct EyebotCeilingParams {
 
 class EyebotCeiling final : public Controller {
  public:
-  static constexpr std::array<std::string_view, 4> kDevices{"flight", "optical_flow", "altimeter",
-                                                            "ceiling_magnet"};
+  static constexpr std::array<std::string_view, 4> kDevices{
+      device_types::kFlight, device_types::kOpticalFlow, device_types::kAltimeter,
+      device_types::kCeilingMagnet};
   // Its flight plan's manoeuvres (flight.h), then how the plan ended.
   static constexpr std::array<std::string_view, 8> kSubtasks{
       "take_off", "go_to_point", "attach_to_ceiling", "hang_from_ceiling", "detach_from_ceiling",

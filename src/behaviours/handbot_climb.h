@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "control/controller.h"
+#include "control/device_types.h"
 #include "control/params.h"
 #include "control/surroundings.h"
 
@@ -30,8 +31,9 @@ struct HandbotClimbParams {
 
 class HandbotClimb final : public Controller {
  public:
-  static constexpr std::array<std::string_view, 4> kDevices{"rope_launcher", "rope", "arms",
-                                                            "arm_encoders"};
+  static constexpr std::array<std::string_view, 4> kDevices{
+      device_types::kRopeLauncher, device_types::kRope, device_types::kArms,
+      device_types::kArmEncoders};
   enum class Phase { launch, climb, settle, reach, raise, push_off, descend, put_down, done, failed };
   // Its phases, in Phase's order: the subtask it reports.
   static constexpr std::array<std::string_view, 10> kSubtasks{

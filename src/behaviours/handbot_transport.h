@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "control/controller.h"
+#include "control/device_types.h"
 #include "control/params.h"
 
 namespace swarmsim::behaviours {
@@ -33,8 +34,9 @@ struct HandbotCarrierParams {
 
 class HandbotCarrier final : public Controller {
  public:
-  static constexpr std::array<std::string_view, 4> kDevices{"gripper", "differential_drive",
-                                                            "light_ring", "traction"};
+  static constexpr std::array<std::string_view, 4> kDevices{
+      device_types::kGripper, device_types::kDifferentialDrive, device_types::kLightRing,
+      device_types::kTraction};
   // Its phases, in order.
   static constexpr std::array<std::string_view, 4> kSubtasks{"grip", "align", "carry", "done"};
   HandbotCarrier(const HandbotCarrierParams& params, const ControllerContext& context);

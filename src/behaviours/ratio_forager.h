@@ -14,6 +14,7 @@
 #include "behaviours/avoidance.h"
 #include "behaviours/ground_zones.h"
 #include "control/controller.h"
+#include "control/device_types.h"
 #include "control/params.h"
 #include "control/surroundings.h"
 
@@ -52,7 +53,8 @@ class RatioForager final : public Controller {
  public:
   static constexpr std::array<std::string_view, 2> kSubtasks{kBlue, kRed};
   static constexpr std::array<std::string_view, 5> kDevices{
-      "differential_drive", "light_ring", "ground_sensors", "omnidirectional_camera", "prey_holder"};
+      device_types::kDifferentialDrive, device_types::kLightRing, device_types::kGroundSensors,
+      device_types::kOmnidirectionalCamera, device_types::kPreyHolder};
   RatioForager(const RatioForagerParams& params, const ControllerContext& context);
   // Messages need a range-and-bearing device.
   static std::vector<MisfitParam> misfits(const RatioForagerParams& params, const Surroundings& around);

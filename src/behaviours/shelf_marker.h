@@ -18,6 +18,7 @@
 
 #include "behaviours/flight.h"
 #include "control/controller.h"
+#include "control/device_types.h"
 #include "control/surroundings.h"
 
 namespace swarmsim::behaviours {
@@ -62,8 +63,9 @@ struct EyebotShelfMarkerParams {
 class EyebotShelfMarker final : public Controller {
  public:
   static constexpr std::array<std::string_view, 7> kDevices{
-      "flight", "optical_flow", "altimeter", "ceiling_magnet", "downward_camera",
-      "distance_scanner", "range_and_bearing"};
+      device_types::kFlight,         device_types::kOpticalFlow,    device_types::kAltimeter,
+      device_types::kCeilingMagnet,  device_types::kDownwardCamera, device_types::kDistanceScanner,
+      device_types::kRangeAndBearing};
   static constexpr std::array<std::string_view, 7> kSubtasks{"take_off", "choose_shelf", "go_to_shelf",
                                                              "attach", "mark", "rest", "failed"};
   EyebotShelfMarker(const EyebotShelfMarkerParams& params, const ControllerContext& context);

@@ -41,7 +41,7 @@ class Altimeter : public Sensor {
 
 void registerAltimeter(SensorRegistry& registry) {
   registry.add<Altimeter, AltimeterParams>(
-      "altimeter",
+      std::string(device_types::kAltimeter),
       "range finder to the ground below (m, capped at range) and barometer (Pa)",
       ParamSchema<AltimeterParams>().number(
           "range", &AltimeterParams::range,

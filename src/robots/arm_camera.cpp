@@ -95,7 +95,7 @@ class ArmCamera : public Sensor {
 void registerArmCamera(SensorRegistry& registry) {
   using P = ArmCameraParams;
   registry.add<ArmCamera, P>(
-      "arm_camera",
+      std::string(device_types::kArmCamera),
       "hand-bot camera in the nose or a hand's palm: lit robots, objects and shelf parts ahead, "
       "their colour, image position and apparent size; walls and shelves hide",
       ParamSchema<P>()

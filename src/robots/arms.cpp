@@ -78,12 +78,12 @@ world::ArmsCommand armsCommand(const ArmsCommand& command) {
 
 void registerArms(SensorRegistry& sensors, ActuatorRegistry& actuators) {
   actuators.add<Arms, ArmsParams>(
-      "arms",
+      std::string(device_types::kArms),
       "nose, two arms, hands and claws: Commands::arms, joint targets reached at the joints' "
       "speed and force limits; a closing claw grips what its hand touches",
       armsSchema());
   sensors.add<ArmEncoders, ArmEncodersParams>(
-      "arm_encoders",
+      std::string(device_types::kArmEncoders),
       "the arms' joints (nose angle, reach and angle of each hand), their force and torque "
       "sensors, and the claws: closed, gripping, a hold broke",
       ParamSchema<ArmEncodersParams>());

@@ -26,8 +26,9 @@ class Battery : public Sensor {
 }  // namespace
 
 void registerBattery(SensorRegistry& registry) {
-  registry.add<Battery, BatteryParams>("battery", "charge left, from 0 (empty) to 1 (full)",
-                                       ParamSchema<BatteryParams>());
+  registry.add<Battery, BatteryParams>(
+      std::string(device_types::kBattery), "charge left, from 0 (empty) to 1 (full)",
+      ParamSchema<BatteryParams>());
 }
 
 }  // namespace swarmsim::robots

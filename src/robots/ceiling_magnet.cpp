@@ -44,11 +44,12 @@ void ceilingMagnet(const std::vector<ParamEntry>& params, world::FlightSpec& fli
 
 void registerCeilingMagnet(SensorRegistry& sensors, ActuatorRegistry& actuators) {
   actuators.add<CeilingMagnet, world::FlightSpec>(
-      "ceiling_magnet",
+      std::string(device_types::kCeilingMagnet),
       "ceiling magnet: Commands::magnet_on holds the robot to a ferromagnetic ceiling it touches",
       magnetSchema());
   sensors.add<MagnetSensor, MagnetSensorParams>(
-      "ceiling_magnet", "whether the ceiling magnet holds the robot to the ceiling",
+      std::string(device_types::kCeilingMagnet),
+      "whether the ceiling magnet holds the robot to the ceiling",
       ParamSchema<MagnetSensorParams>());
 }
 

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "control/device_types.h"
 #include "control/random.h"
 #include "control/readings.h"
 #include "control/registry.h"

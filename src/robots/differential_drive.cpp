@@ -25,7 +25,8 @@ class DifferentialDrive : public Actuator {
 void registerDifferentialDrive(ActuatorRegistry& registry) {
   using P = DifferentialDriveParams;
   registry.add<DifferentialDrive, P>(
-      "differential_drive", "two driven wheels: Commands left/right rim speeds, capped at max_speed",
+      std::string(device_types::kDifferentialDrive),
+      "two driven wheels: Commands left/right rim speeds, capped at max_speed",
       ParamSchema<P>()
           .text("left_joint", &P::left_joint, "URDF joint of the left wheel")
           .text("right_joint", &P::right_joint, "URDF joint of the right wheel")

@@ -67,7 +67,7 @@ class DistanceScanner : public Sensor {
 void registerDistanceScanner(SensorRegistry& registry) {
   using P = DistanceScannerParams;
   registry.add<DistanceScanner, P>(
-      "distance_scanner",
+      std::string(device_types::kDistanceScanner),
       "rotating distance scanner: the distance from the rim to the first wall, robot or obstacle "
       "at the angles swept in the last control step",
       ParamSchema<P>()

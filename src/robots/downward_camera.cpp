@@ -131,7 +131,7 @@ class PanTilt : public Actuator {
 void registerDownwardCamera(SensorRegistry& sensors, ActuatorRegistry& actuators) {
   using P = DownwardCameraParams;
   sensors.add<DownwardCamera, P>(
-      "downward_camera",
+      std::string(device_types::kDownwardCamera),
       "fish-eye camera looking down: lit robots, objects and shelves' boards below, their colour, "
       "image position and ground offset; walls and shelves hide",
       ParamSchema<P>()
@@ -143,7 +143,7 @@ void registerDownwardCamera(SensorRegistry& sensors, ActuatorRegistry& actuators
           .number("height", &P::height, "the lens above the body's bottom (m)", 0, 3));
   using Q = PanTiltParams;
   actuators.add<PanTilt, Q>(
-      "camera_pan_tilt",
+      std::string(device_types::kCameraPanTilt),
       "the downward camera's pan-and-tilt head: Commands::camera_pan and camera_tilt, within its "
       "limits, at its speed",
       ParamSchema<Q>()

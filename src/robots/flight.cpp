@@ -76,7 +76,7 @@ world::FlightTarget flightTarget(const FlightCommand& command, const world::Pose
 
 void registerFlight(ActuatorRegistry& registry) {
   registry.add<Flight, world::FlightSpec>(
-      "flight",
+      std::string(device_types::kFlight),
       "main rotor and four steering fans under an on-board flight controller: "
       "Commands::flight (odometry frame), capped at max_speed and max_climb",
       flightSchema());

@@ -35,7 +35,8 @@ world::GrippableRing grippableRing(const std::vector<ParamEntry>& params) {
 
 void registerGrippableRing(SensorRegistry& registry) {
   registry.add<GrippableRingSensor, world::GrippableRing>(
-      "grippable_ring", "the ring others' grippers hold; reads how many grippers hold it",
+      std::string(device_types::kGrippableRing),
+      "the ring others' grippers hold; reads how many grippers hold it",
       ringSchema());
 }
 

@@ -54,12 +54,13 @@ world::GripperSpec gripperSpec(const std::vector<ParamEntry>& params) {
 
 void registerGripper(SensorRegistry& sensors, ActuatorRegistry& actuators) {
   actuators.add<Gripper, world::GripperSpec>(
-      "gripper",
+      std::string(device_types::kGripper),
       "gripper on a rotating turret: Commands::gripper_closed grips a touching ring; "
       "Commands::turret locks, frees or turns the turret (dynamic level of detail)",
       gripperSchema());
   sensors.add<GripperSensor, GripperSensorParams>(
-      "gripper", "the gripper's state: turret angle, closed, gripping, a grip broke",
+      std::string(device_types::kGripper),
+      "the gripper's state: turret angle, closed, gripping, a grip broke",
       ParamSchema<GripperSensorParams>());
 }
 

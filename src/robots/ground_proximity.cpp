@@ -46,7 +46,7 @@ class GroundProximity : public Sensor {
 void registerGroundProximity(SensorRegistry& registry) {
   using P = GroundProximityParams;
   registry.add<GroundProximity, P>(
-      "ground_proximity",
+      std::string(device_types::kGroundProximity),
       "IR sensors at the rim looking down: 1 over ground at the wheels' level, 0 over a hole "
       "at least `range` deep",
       ParamSchema<P>()

@@ -41,7 +41,8 @@ class GroundSensors : public Sensor {
 void registerGroundSensors(SensorRegistry& registry) {
   using P = GroundSensorsParams;
   registry.add<GroundSensors, P>(
-      "ground_sensors", "ground sensors under the base: grey level of the floor (0 black, 1 white)",
+      std::string(device_types::kGroundSensors),
+      "ground sensors under the base: grey level of the floor (0 black, 1 white)",
       ParamSchema<P>()
           .integer("count", &P::count, "number of sensors, evenly spaced from 45 deg left", 1, 16)
           .number("offset", &P::offset, "distance from the body centre (m)", 0, 1));

@@ -21,7 +21,7 @@ class LedRing : public Actuator {
 
 void registerLedRing(ActuatorRegistry& registry) {
   registry.add<LedRing, LedRingParams>(
-      "led_ring", "colour LED ring, all LEDs one colour (Commands::leds)",
+      std::string(device_types::kLedRing), "colour LED ring, all LEDs one colour (Commands::leds)",
       ParamSchema<LedRingParams>().integer("count", &LedRingParams::count, "number of LEDs", 1, 64));
 }
 

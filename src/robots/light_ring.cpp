@@ -56,7 +56,7 @@ class LightRing : public Sensor {
 void registerLightRing(SensorRegistry& registry) {
   using P = LightRingParams;
   registry.add<LightRing, P>(
-      "light_ring",
+      std::string(device_types::kLightRing),
       "ambient light ring: sum over lights of intensity * cos(incidence) / (1 + d^2), within range",
       ParamSchema<P>()
           .integer("count", &P::count, "number of sensors, evenly spaced from the front", 1, 64)

@@ -36,7 +36,7 @@ class OmnidirectionalCamera : public Sensor {
 void registerOmnidirectionalCamera(SensorRegistry& registry) {
   using P = OmnidirectionalCameraParams;
   registry.add<OmnidirectionalCamera, P>(
-      "omnidirectional_camera",
+      std::string(device_types::kOmnidirectionalCamera),
       "omnidirectional camera: LED colour, angle and distance of lit robots in range, walls block",
       ParamSchema<P>()
           .number("range", &P::range, "how far LEDs are seen, centre to centre (m)", 0.01, 20)

@@ -36,7 +36,7 @@ class OpticalFlow : public Sensor {
 
 void registerOpticalFlow(SensorRegistry& registry) {
   registry.add<OpticalFlow, OpticalFlowParams>(
-      "optical_flow",
+      std::string(device_types::kOpticalFlow),
       "ground speed forward and left (m/s) and the odometry pose (m, rad) in the frame the robot "
       "started in",
       ParamSchema<OpticalFlowParams>());

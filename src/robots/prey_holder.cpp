@@ -20,7 +20,7 @@ class PreyHolder : public Actuator {
 
 void registerPreyHolder(ActuatorRegistry& registry) {
   registry.add<PreyHolder, PreyHolderParams>(
-      "prey_holder", "carries one prey: Commands::prey grab/release/hold",
+      std::string(device_types::kPreyHolder), "carries one prey: Commands::prey grab/release/hold",
       ParamSchema<PreyHolderParams>());
 }
 

@@ -43,7 +43,7 @@ class ProximityRing : public Sensor {
 void registerProximityRing(SensorRegistry& registry) {
   using P = ProximityRingParams;
   registry.add<ProximityRing, P>(
-      "proximity_ring",
+      std::string(device_types::kProximityRing),
       "IR proximity ring: value 1 - d/range for the nearest wall or body within range, else 0",
       ParamSchema<P>()
           .integer("count", &P::count, "number of sensors, evenly spaced", 1, 256)

@@ -66,7 +66,7 @@ class RangeAndBearingEmitter : public Actuator {
 
 void registerRangeAndBearing(SensorRegistry& sensors, ActuatorRegistry& actuators) {
   sensors.add<RangeAndBearingReceiver, ReceiverParams>(
-      "range_and_bearing",
+      std::string(device_types::kRangeAndBearing),
       "range-and-bearing receiver: range, bearing, elevation and message of emitters in line of "
       "sight (walls and shelves block)",
       ParamSchema<ReceiverParams>()
@@ -75,7 +75,7 @@ void registerRangeAndBearing(SensorRegistry& sensors, ActuatorRegistry& actuator
           .number("height", &ReceiverParams::height, "the receiver above the body's bottom (m)", 0,
                   3));
   actuators.add<RangeAndBearingEmitter, EmitterParams>(
-      "range_and_bearing",
+      std::string(device_types::kRangeAndBearing),
       "range-and-bearing emitter: makes the robot visible and sends Commands::message",
       ParamSchema<EmitterParams>().number("height", &EmitterParams::height,
                                           "the emitter above the body's bottom (m)", 0, 3));

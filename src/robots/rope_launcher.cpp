@@ -76,15 +76,17 @@ void climbingFans(const std::vector<ParamEntry>& params, world::ClimbingSpec& cl
 
 void registerRopeLauncher(SensorRegistry& sensors, ActuatorRegistry& actuators) {
   actuators.add<RopeLauncher, world::ClimbingSpec>(
-      "rope_launcher",
+      std::string(device_types::kRopeLauncher),
       "rope launcher and winch: Commands::rope_launched shoots the rope straight up to a "
       "ferromagnetic ceiling, Commands::rope_length is the winch's target",
       launcherSchema());
   actuators.add<Fans, world::ClimbingSpec>(
-      "fans", "fans that turn the robot about its rope: Commands::fans, -1 to 1 (CCW from above)",
+      std::string(device_types::kFans),
+      "fans that turn the robot about its rope: Commands::fans, -1 to 1 (CCW from above)",
       fansSchema());
   sensors.add<RopeSensor, RopeSensorParams>(
-      "rope", "the rope: attached to the ceiling, the last launch missed, length paid out, tension",
+      std::string(device_types::kRope),
+      "the rope: attached to the ceiling, the last launch missed, length paid out, tension",
       ParamSchema<RopeSensorParams>());
 }
 

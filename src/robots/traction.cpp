@@ -24,7 +24,7 @@ class Traction : public Sensor {
 
 void registerTraction(SensorRegistry& registry) {
   registry.add<Traction, TractionParams>(
-      "traction",
+      std::string(device_types::kTraction),
       "torque and traction sensors: wheel motor torques, the grips' pull on the body, turret "
       "torque (dynamic level of detail; zero otherwise)",
       ParamSchema<TractionParams>());

@@ -55,7 +55,7 @@ class UpwardCamera : public Sensor {
 void registerUpwardCamera(SensorRegistry& registry) {
   using P = UpwardCameraParams;
   registry.add<UpwardCamera, P>(
-      "upward_camera",
+      std::string(device_types::kUpwardCamera),
       "camera on top looking up: LED colour, bearing and elevation of robots above in range; walls "
       "and shelves hide",
       ParamSchema<P>()
