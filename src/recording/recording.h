@@ -48,15 +48,13 @@ class RecordingWriter : public FrameSink {
     std::uint64_t offset;
   };
 
-  RecordingWriter(std::string path, std::FILE* file, std::vector<std::size_t> moving_links,
-                  std::size_t obstacles);
+  RecordingWriter(std::string path, std::FILE* file, Frame blank);
   Result<bool> write(std::span<const std::uint8_t> bytes);
   Diagnostic error(const std::string& message) const;
 
   std::string path_;
   std::FILE* file_;
-  std::vector<std::size_t> moving_links_;  // each robot's count, by id
-  std::size_t obstacles_;
+  Frame blank_;  // the scene's blank frame: every frame's shape, keyframes' origin
   std::uint64_t offset_ = 0;  // bytes written so far
   std::uint64_t checksum_;    // FNV-1a 64 state over those bytes
   long frames_ = 0;
