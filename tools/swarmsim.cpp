@@ -3,15 +3,20 @@
 // (command line, scenario, model).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "common/install_paths.h"
@@ -40,23 +45,8 @@ using namespace swarmsim;
 
 constexpr int kOk = 0, kRunFailed = 1, kBadInput = 2;
 
-const std::string kUsage = R"(usage: swarmsim COMMAND [ARGS]
-
-commands:
-  run SCENARIO       run a scenario headless and write its results (and videos)
-  render RECORDING   render a recorded run again: video or stills
-  sweep SWEEP        run a sweep file's runs in parallel (resumable), or emit
-                     them as jobs for GNU parallel or Slurm
-  collect SWEEP DIR...  merge sweep folders from several machines
-  report DIR         statistics and figures of a sweep folder
-  model SCENARIO     the flow-balance prediction of a sequential-task scenario
-  validate SCENARIO  check a scenario (and its models) without running it
-  graph SCENARIO     a scenario's task graph: its rank, and Graphviz DOT
-  list               robot models, sensors, actuators, controllers and observers
-  host               run one controller with no world, readings in and commands
-                     out as JSON lines (a robot's driver, a trace replayed)
-  help [COMMAND]     this text, or a command's
-
+// The overview's end; its list of commands comes from the table below.
+const char* kOverviewEnd = R"(
 swarmsim COMMAND --help gives a command's options. Every command that reads
 scenarios takes --plugin LIBRARY (repeatable) to load a plugin's controllers
 and observers; SWARMSIM_PLUGIN_PATH (colon-separated libraries or folders)
@@ -204,7 +194,6 @@ description; a plugin's types under the library they come from.
 )") + kPluginOption;
 
 struct Arguments {
-  std::string command;
   std::string scenario;
   std::map<std::string, std::string> parameters;
   std::optional<std::uint64_t> seed;
@@ -225,189 +214,12 @@ struct Arguments {
   simulation::ResourceLimits limits;  // run
   bool quiet = false;
   bool help = false;
+  std::vector<std::string> words;  // host: its arguments, as given
 };
 
 [[noreturn]] void badUsage(const std::string& message, const std::string& usage) {
   std::cerr << "swarmsim: " << message << "\n\n" << usage;
   std::exit(kBadInput);
-}
-
-const std::string& usageOf(const std::string& command) {
-  if (command == "run") return kRunUsage;
-  if (command == "render") return kRenderUsage;
-  if (command == "sweep") return kSweepUsage;
-  if (command == "report") return kReportUsage;
-  if (command == "collect") return kCollectUsage;
-  if (command == "model") return kModelUsage;
-  if (command == "validate") return kValidateUsage;
-  if (command == "list") return kListUsage;
-  if (command == "graph") return kGraphUsage;
-  if (command == "host") {
-    static const std::string usage = trace::kHostUsage;
-    return usage;
-  }
-  return kUsage;
-}
-
-double numberOption(const std::string& option, const std::string& text, const std::string& usage) {
-  const auto number = parseNumber(text);
-  if (!number) badUsage(option + " expects a number, got '" + text + "'", usage);
-  return *number;
-}
-
-// The options `run` and `render` share; false when `arg` is none of them.
-template <class Value>
-bool parseMediaOption(const std::string& arg, Value&& value, rendering::MediaChoices& media,
-                      const std::string& usage) {
-  if (arg == "--video") {
-    media.video = value();
-  } else if (arg == "--camera") {
-    media.camera = value();
-  } else if (arg == "--size") {
-    const std::string text = value();
-    const auto x = text.find('x');
-    const auto w = x == std::string::npos ? std::nullopt : parseInteger(text.substr(0, x));
-    const auto h = x == std::string::npos ? std::nullopt : parseInteger(text.substr(x + 1));
-    if (!w || !h || *w <= 0 || *h <= 0 || *w > 100000 || *h > 100000)
-      badUsage("--size expects WIDTHxHEIGHT in pixels, e.g. 1280x720, got '" + text + "'", usage);
-    media.width = static_cast<int>(*w);
-    media.height = static_cast<int>(*h);
-  } else if (arg == "--fps") {
-    media.fps = numberOption(arg, value(), usage);
-  } else if (arg == "--speed") {
-    media.speed = numberOption(arg, value(), usage);
-  } else if (arg == "--from") {
-    media.from = numberOption(arg, value(), usage);
-  } else if (arg == "--to") {
-    media.to = numberOption(arg, value(), usage);
-  } else if (arg == "--snapshot") {
-    const std::string text = value();
-    const auto colon = text.find(':');
-    const auto time = colon == std::string::npos ? std::nullopt : parseNumber(text.substr(0, colon));
-    if (!time || colon + 1 >= text.size())
-      badUsage("--snapshot expects TIME:FILE, e.g. 600:still.png, got '" + text + "'", usage);
-    media.snapshots.push_back({*time, text.substr(colon + 1)});
-  } else {
-    return false;
-  }
-  return true;
-}
-
-Arguments parseArguments(int argc, char** argv) {
-  Arguments a;
-  if (argc < 2) badUsage("no command given", kUsage);
-  a.command = argv[1];
-  if (a.command == "--help" || a.command == "-h" || a.command == "help") {
-    a.help = true;
-    a.command = argc > 2 ? argv[2] : "";
-    return a;
-  }
-  if (a.command == "--version") return a;
-  if (a.command != "run" && a.command != "render" && a.command != "sweep" &&
-      a.command != "report" && a.command != "collect" && a.command != "model" &&
-      a.command != "validate" && a.command != "list" && a.command != "graph")
-    badUsage("unknown command '" + a.command + "'", kUsage);
-  const std::string& usage = usageOf(a.command);
-  const bool takes_scenario =
-      a.command == "run" || a.command == "validate" || a.command == "model" || a.command == "graph";
-  const bool makes_media = a.command == "run" || a.command == "render";
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) badUsage(arg + " needs a value", usage);
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      a.help = true;
-    } else if (takes_scenario && arg == "--param") {
-      const std::string pair = value();
-      const auto equals = pair.find('=');
-      if (equals == std::string::npos || equals == 0)
-        badUsage("--param expects NAME=VALUE, got '" + pair + "'", usage);
-      a.parameters[pair.substr(0, equals)] = pair.substr(equals + 1);
-    } else if ((takes_scenario || a.command == "sweep" || a.command == "list") && arg == "--plugin") {
-      a.plugins.push_back(value());
-    } else if (takes_scenario && arg == "--seed") {
-      const std::string text = value();
-      const auto seed = parseInteger(text);
-      if (!seed || *seed < 0) badUsage("--seed expects a non-negative integer, got '" + text + "'", usage);
-      a.seed = static_cast<std::uint64_t>(*seed);
-    } else if (a.command == "sweep" && arg == "--jobs") {
-      const std::string text = value();
-      const auto jobs = parseInteger(text);
-      if (!jobs || *jobs < 1 || *jobs > 4096) badUsage("--jobs expects 1 to 4096, got '" + text + "'", usage);
-      a.jobs = static_cast<int>(*jobs);
-    } else if (a.command == "report" && arg == "--map") {
-      const std::string pair = value();
-      const auto equals = pair.find('=');
-      if (equals == std::string::npos || equals == 0)
-        badUsage("--map expects PARAMETER=VALUE, got '" + pair + "'", usage);
-      a.map_parameter = pair.substr(0, equals);
-      a.map_value = pair.substr(equals + 1);
-    } else if (a.command == "report" && arg == "--timeseries") {
-      const std::string text = value();
-      const auto limit = parseInteger(text);
-      if (!limit || *limit < 0) badUsage("--timeseries expects a count >= 0, got '" + text + "'", usage);
-      a.timeseries_limit = *limit;
-    } else if (a.command == "report" && arg == "--no-figures") {
-      a.figures = false;
-    } else if (a.command == "sweep" && arg == "--emit-jobs") {
-      a.emit_jobs = value();
-    } else if (a.command == "sweep" && arg == "--emit-slurm") {
-      a.emit_slurm = value();
-    } else if (a.command == "sweep" && arg == "--extend") {
-      a.extend = true;
-    } else if (a.command == "sweep" && arg == "--retry-failed") {
-      a.retry_failed = true;
-    } else if (a.command == "sweep" && arg == "--redo-changed") {
-      a.redo_changed = true;
-    } else if ((a.command == "run" || a.command == "sweep" || a.command == "collect") &&
-               arg == "--out") {
-      a.out = value();
-    } else if (a.command == "model" && arg == "--json") {
-      a.json = true;
-    } else if (a.command == "model" && arg == "--timeseries") {
-      a.timeseries = value();
-    } else if (a.command == "run" && arg == "--record") {
-      a.record = value();
-    } else if (a.command == "run" && arg == "--trace") {
-      const std::string ids = value();
-      a.trace = {ids, value()};
-    } else if (a.command == "run" && arg == "--no-video") {
-      a.media.no_video = true;
-    } else if (a.command == "run" && arg == "--time-limit") {
-      const std::string text = value();
-      const auto seconds = parseNumber(text);
-      if (!seconds || !(*seconds > 0)) badUsage("--time-limit expects seconds > 0, got '" + text + "'", usage);
-      a.limits.wall_seconds = *seconds;
-    } else if (a.command == "run" && arg == "--memory-limit") {
-      const std::string text = value();
-      const auto mb = parseInteger(text);
-      if (!mb || *mb < 1) badUsage("--memory-limit expects megabytes >= 1, got '" + text + "'", usage);
-      a.limits.memory_mb = *mb;
-    } else if ((makes_media || a.command == "sweep") && arg == "--quiet") {
-      a.quiet = true;
-    } else if (a.command == "collect" && !arg.starts_with("-") && !a.scenario.empty()) {
-      a.sources.push_back(arg);
-    } else if ((takes_scenario || a.command == "render" || a.command == "sweep" ||
-                a.command == "report" || a.command == "collect") && !arg.starts_with("-") &&
-               a.scenario.empty()) {
-      a.scenario = arg;
-    } else if (!makes_media || !parseMediaOption(arg, value, a.media, usage)) {
-      badUsage("unexpected argument '" + arg + "'", usage);
-    }
-  }
-  if (a.command == "render" && a.scenario.empty() && !a.help)
-    badUsage("no recording file given", usage);
-  if (a.command == "render" && !a.help && !a.media.video && a.media.snapshots.empty())
-    badUsage("nothing to render: give --video FILE or --snapshot TIME:FILE", usage);
-  if (takes_scenario && a.scenario.empty() && !a.help) badUsage("no scenario file given", usage);
-  if (a.command == "sweep" && a.scenario.empty() && !a.help) badUsage("no sweep file given", usage);
-  if (a.command == "report" && a.scenario.empty() && !a.help) badUsage("no sweep folder given", usage);
-  if (a.command == "collect" && !a.help && (a.scenario.empty() || a.out.empty() || a.sources.empty()))
-    badUsage("collect needs the sweep file, --out DIR and at least one source folder", usage);
-  if (a.emit_jobs && a.emit_slurm) badUsage("--emit-jobs and --emit-slurm exclude each other", usage);
-  return a;
 }
 
 // Loads, checks and builds the run (models, controllers, robot placement):
@@ -821,7 +633,7 @@ void listTypes(const std::string& heading, const R& registry, const std::string&
   }
 }
 
-int list() {
+int list(const Arguments&) {
   std::cout << "robot models:\n";
   auto dirs = scenario::modelPathFromEnvironment();
   dirs.push_back((dataDirectory() / "models" / "urdf").string());
@@ -856,28 +668,288 @@ bool loadPlugins(const Arguments& a) {
   return loaded.ok();
 }
 
+// --- the command line --------------------------------------------------------
+
+// The words an option was given; its checks refuse them with the command's
+// usage, naming the option.
+struct OptionValues {
+  std::string_view option;
+  std::vector<std::string> words;
+  const std::string& usage;
+
+  const std::string& text() const { return words.front(); }
+  [[noreturn]] void refuse(const std::string& expected) const {
+    badUsage(std::string(option) + " expects " + expected + ", got '" + text() + "'", usage);
+  }
+  double number(const std::string& expected = "a number") const {
+    const auto number = parseNumber(text());
+    if (!number) refuse(expected);
+    return *number;
+  }
+  long integer(long min, long max, const std::string& expected) const {
+    const auto integer = parseInteger(text());
+    if (!integer || *integer < min || *integer > max) refuse(expected);
+    return *integer;
+  }
+  std::pair<std::string, std::string> pair(const std::string& expected) const {
+    const auto equals = text().find('=');
+    if (equals == std::string::npos || equals == 0) refuse(expected);
+    return {text().substr(0, equals), text().substr(equals + 1)};
+  }
+};
+
+// An option: its name, how many words follow it, what it sets.
+struct Option {
+  std::string_view name;
+  int values = 0;
+  void (*read)(Arguments&, const OptionValues&);
+};
+using Options = std::vector<Option>;
+
+constexpr long kUnbounded = std::numeric_limits<long>::max();
+
+const Option kPlugin{"--plugin", 1, [](Arguments& a, const OptionValues& v) { a.plugins.push_back(v.text()); }};
+const Option kOut{"--out", 1, [](Arguments& a, const OptionValues& v) { a.out = v.text(); }};
+const Option kQuiet{"--quiet", 0, [](Arguments& a, const OptionValues&) { a.quiet = true; }};
+
+// The commands that read a scenario.
+const Options kScenarioOptions{
+    {"--param", 1, [](Arguments& a, const OptionValues& v) {
+       const auto [name, value] = v.pair("NAME=VALUE");
+       a.parameters[name] = value;
+     }},
+    kPlugin,
+    {"--seed", 1, [](Arguments& a, const OptionValues& v) {
+       a.seed = static_cast<std::uint64_t>(v.integer(0, kUnbounded, "a non-negative integer"));
+     }},
+};
+
+// `run` and `render`.
+const Options kMediaOptions{
+    {"--video", 1, [](Arguments& a, const OptionValues& v) { a.media.video = v.text(); }},
+    {"--camera", 1, [](Arguments& a, const OptionValues& v) { a.media.camera = v.text(); }},
+    {"--size", 1, [](Arguments& a, const OptionValues& v) {
+       const std::string& text = v.text();
+       const auto x = text.find('x');
+       const auto w = x == std::string::npos ? std::nullopt : parseInteger(text.substr(0, x));
+       const auto h = x == std::string::npos ? std::nullopt : parseInteger(text.substr(x + 1));
+       if (!w || !h || *w <= 0 || *h <= 0 || *w > 100000 || *h > 100000)
+         v.refuse("WIDTHxHEIGHT in pixels, e.g. 1280x720");
+       a.media.width = static_cast<int>(*w);
+       a.media.height = static_cast<int>(*h);
+     }},
+    {"--fps", 1, [](Arguments& a, const OptionValues& v) { a.media.fps = v.number(); }},
+    {"--speed", 1, [](Arguments& a, const OptionValues& v) { a.media.speed = v.number(); }},
+    {"--from", 1, [](Arguments& a, const OptionValues& v) { a.media.from = v.number(); }},
+    {"--to", 1, [](Arguments& a, const OptionValues& v) { a.media.to = v.number(); }},
+    {"--snapshot", 1, [](Arguments& a, const OptionValues& v) {
+       const std::string& text = v.text();
+       const auto colon = text.find(':');
+       const auto time = colon == std::string::npos ? std::nullopt : parseNumber(text.substr(0, colon));
+       if (!time || colon + 1 >= text.size()) v.refuse("TIME:FILE, e.g. 600:still.png");
+       a.media.snapshots.push_back({*time, text.substr(colon + 1)});
+     }},
+};
+
+const Options kRunOptions{
+    kOut,
+    {"--record", 1, [](Arguments& a, const OptionValues& v) { a.record = v.text(); }},
+    {"--trace", 2, [](Arguments& a, const OptionValues& v) { a.trace = {v.words[0], v.words[1]}; }},
+    {"--no-video", 0, [](Arguments& a, const OptionValues&) { a.media.no_video = true; }},
+    {"--time-limit", 1, [](Arguments& a, const OptionValues& v) {
+       const double seconds = v.number("seconds > 0");
+       if (!(seconds > 0)) v.refuse("seconds > 0");
+       a.limits.wall_seconds = seconds;
+     }},
+    {"--memory-limit", 1, [](Arguments& a, const OptionValues& v) {
+       a.limits.memory_mb = v.integer(1, kUnbounded, "megabytes >= 1");
+     }},
+    kQuiet,
+};
+
+const Options kSweepOptions{
+    kPlugin,
+    {"--jobs", 1, [](Arguments& a, const OptionValues& v) { a.jobs = static_cast<int>(v.integer(1, 4096, "1 to 4096")); }},
+    {"--emit-jobs", 1, [](Arguments& a, const OptionValues& v) { a.emit_jobs = v.text(); }},
+    {"--emit-slurm", 1, [](Arguments& a, const OptionValues& v) { a.emit_slurm = v.text(); }},
+    {"--extend", 0, [](Arguments& a, const OptionValues&) { a.extend = true; }},
+    {"--retry-failed", 0, [](Arguments& a, const OptionValues&) { a.retry_failed = true; }},
+    {"--redo-changed", 0, [](Arguments& a, const OptionValues&) { a.redo_changed = true; }},
+    kOut,
+    kQuiet,
+};
+
+const Options kReportOptions{
+    {"--map", 1, [](Arguments& a, const OptionValues& v) {
+       std::tie(a.map_parameter, a.map_value) = v.pair("PARAMETER=VALUE");
+     }},
+    {"--timeseries", 1, [](Arguments& a, const OptionValues& v) {
+       a.timeseries_limit = v.integer(0, kUnbounded, "a count >= 0");
+     }},
+    {"--no-figures", 0, [](Arguments& a, const OptionValues&) { a.figures = false; }},
+};
+
+const Options kModelOptions{
+    {"--json", 0, [](Arguments& a, const OptionValues&) { a.json = true; }},
+    {"--timeseries", 1, [](Arguments& a, const OptionValues& v) { a.timeseries = v.text(); }},
+};
+
+Options join(std::initializer_list<Options> lists) {
+  Options all;
+  for (const Options& list : lists) all.insert(all.end(), list.begin(), list.end());
+  return all;
+}
+
+// What a command's words that are not options are: its file or folder,
+// then (collect) source folders.
+enum class Operands { none, one, one_then_more };
+
+using Check = std::function<void(const Arguments&, const std::string& usage)>;
+
+// A command's file or folder, without which it refuses to start.
+Check needs(std::string missing) {
+  return [missing](const Arguments& a, const std::string& usage) {
+    if (a.scenario.empty()) badUsage(missing, usage);
+  };
+}
+
+struct Command {
+  std::string_view name;
+  std::string_view synopsis;  // its line in the overview
+  std::string_view summary;   // what it does, there
+  std::string usage;          // its --help
+  Options options;
+  Operands operands = Operands::one;
+  Check check;  // what it needs besides its options' own checks; not with --help
+  int (*run)(const Arguments&);
+  bool loads_plugins = true;  // SWARMSIM_PLUGIN_PATH's, the installed ones and --plugin
+  bool parses = true;         // false: the command reads its words itself
+};
+
+int hostCommand(const Arguments& a) { return trace::hostMain(a.words, std::cin, std::cout, std::cerr); }
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table{
+      {"run", "run SCENARIO", "run a scenario headless and write its results (and videos)", kRunUsage,
+       join({kScenarioOptions, kRunOptions, kMediaOptions}), Operands::one,
+       needs("no scenario file given"), run},
+      {"render", "render RECORDING", "render a recorded run again: video or stills", kRenderUsage,
+       join({kMediaOptions, {kQuiet}}), Operands::one,
+       [](const Arguments& a, const std::string& usage) {
+         needs("no recording file given")(a, usage);
+         if (!a.media.video && a.media.snapshots.empty())
+           badUsage("nothing to render: give --video FILE or --snapshot TIME:FILE", usage);
+       },
+       render, false},
+      {"sweep", "sweep SWEEP",
+       "run a sweep file's runs in parallel (resumable), or emit\nthem as jobs for GNU parallel or Slurm",
+       kSweepUsage, kSweepOptions, Operands::one,
+       [](const Arguments& a, const std::string& usage) {
+         needs("no sweep file given")(a, usage);
+         if (a.emit_jobs && a.emit_slurm) badUsage("--emit-jobs and --emit-slurm exclude each other", usage);
+       },
+       sweep},
+      {"collect", "collect SWEEP DIR...", "merge sweep folders from several machines", kCollectUsage,
+       {kOut}, Operands::one_then_more,
+       [](const Arguments& a, const std::string& usage) {
+         if (a.scenario.empty() || a.out.empty() || a.sources.empty())
+           badUsage("collect needs the sweep file, --out DIR and at least one source folder", usage);
+       },
+       collect},
+      {"report", "report DIR", "statistics and figures of a sweep folder", kReportUsage, kReportOptions,
+       Operands::one, needs("no sweep folder given"), report, false},
+      {"model", "model SCENARIO", "the flow-balance prediction of a sequential-task scenario", kModelUsage,
+       join({kScenarioOptions, kModelOptions}), Operands::one, needs("no scenario file given"), predict},
+      {"validate", "validate SCENARIO", "check a scenario (and its models) without running it",
+       kValidateUsage, kScenarioOptions, Operands::one, needs("no scenario file given"), validate},
+      {"graph", "graph SCENARIO", "a scenario's task graph: its rank, and Graphviz DOT", kGraphUsage,
+       kScenarioOptions, Operands::one, needs("no scenario file given"), graph},
+      {"list", "list", "robot models, sensors, actuators, controllers and observers", kListUsage,
+       {kPlugin}, Operands::none, {}, list},
+      {"host", "host",
+       "run one controller with no world, readings in and commands\nout as JSON lines (a robot's driver, a "
+       "trace replayed)",
+       trace::kHostUsage, {}, Operands::none, {}, hostCommand, false, false},
+  };
+  return table;
+}
+
+const Command* findCommand(std::string_view name) {
+  for (const Command& command : commands())
+    if (command.name == name) return &command;
+  return nullptr;
+}
+
+// The commands and what each does, in the table's order.
+std::string overview() {
+  std::string text = "usage: swarmsim COMMAND [ARGS]\n\ncommands:\n";
+  const auto line = [&](std::string_view synopsis, std::string_view summary) {
+    constexpr std::size_t kColumn = 21;
+    std::string start = "  " + std::string(synopsis);
+    start.resize(std::max(start.size() + 2, kColumn), ' ');
+    text += start;
+    for (const char c : summary) text += c == '\n' ? "\n" + std::string(kColumn, ' ') : std::string(1, c);
+    text += '\n';
+  };
+  for (const Command& command : commands()) line(command.synopsis, command.summary);
+  line("help [COMMAND]", "this text, or a command's");
+  return text + kOverviewEnd;
+}
+
+Arguments parseArguments(const Command& command, const std::vector<std::string>& words) {
+  Arguments a;
+  if (!command.parses) {
+    a.words.assign(words.begin() + 1, words.end());
+    return a;
+  }
+  const std::string& usage = command.usage;
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    const std::string& word = words[i];
+    const auto option = std::find_if(command.options.begin(), command.options.end(),
+                                     [&](const Option& o) { return o.name == word; });
+    if (word == "--help" || word == "-h") {
+      a.help = true;
+    } else if (option != command.options.end()) {
+      OptionValues values{option->name, {}, usage};
+      for (int k = 0; k < option->values; ++k) {
+        if (++i >= words.size()) badUsage(word + " needs a value", usage);
+        values.words.push_back(words[i]);
+      }
+      option->read(a, values);
+    } else if (command.operands != Operands::none && !word.starts_with("-") && a.scenario.empty()) {
+      a.scenario = word;
+    } else if (command.operands == Operands::one_then_more && !word.starts_with("-")) {
+      a.sources.push_back(word);
+    } else {
+      badUsage("unexpected argument '" + word + "'", usage);
+    }
+  }
+  if (!a.help && command.check) command.check(a, usage);
+  return a;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::string(argv[1]) == "host")
-    return trace::hostMain(std::vector<std::string>(argv + 2, argv + argc), std::cin, std::cout, std::cerr);
-  const Arguments a = parseArguments(argc, argv);
-  if (a.command == "--version") {
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  if (words.empty()) badUsage("no command given", overview());
+  const std::string& name = words[0];
+  if (name == "--version") {
     std::cout << "swarmsim " << kVersion << "\n";
     return kOk;
   }
-  if (a.help) {
-    std::cout << usageOf(a.command);
+  if (name == "--help" || name == "-h" || name == "help") {
+    const Command* command = words.size() > 1 ? findCommand(words[1]) : nullptr;
+    std::cout << (command ? command->usage : overview());
     return kOk;
   }
-  if (a.command != "render" && a.command != "report" && !loadPlugins(a)) return kBadInput;
-  if (a.command == "run") return run(a);
-  if (a.command == "render") return render(a);
-  if (a.command == "sweep") return sweep(a);
-  if (a.command == "report") return report(a);
-  if (a.command == "collect") return collect(a);
-  if (a.command == "model") return predict(a);
-  if (a.command == "validate") return validate(a);
-  if (a.command == "graph") return graph(a);
-  return list();
+  const Command* command = findCommand(name);
+  if (!command) badUsage("unknown command '" + name + "'", overview());
+  const Arguments a = parseArguments(*command, words);
+  if (a.help) {
+    std::cout << command->usage;
+    return kOk;
+  }
+  if (command->loads_plugins && !loadPlugins(a)) return kBadInput;
+  return command->run(a);
 }

@@ -53,6 +53,43 @@ TEST(Cli, BadCommandLinesAreRefusedWithUsage) {
   EXPECT_NE(help.output.find("--param NAME=VALUE"), std::string::npos);
 }
 
+// Each command takes its own options only; a refusal names the word and
+// shows the command's usage.
+TEST(Cli, ARefusedWordIsNamedWithTheCommandsUsage) {
+  const auto starts = [](const Outcome& o, const std::string& text) {
+    return o.status == 2 && o.output.rfind(text, 0) == 0;
+  };
+  EXPECT_TRUE(starts(swarmsim("fly"), "swarmsim: unknown command 'fly'\n\nusage: swarmsim COMMAND [ARGS]\n"));
+  const auto bogus = swarmsim("run " + kNarrow + " --bogus");
+  EXPECT_TRUE(starts(bogus, "swarmsim: unexpected argument '--bogus'\n\nusage: swarmsim run SCENARIO")) << bogus.output;
+  EXPECT_TRUE(starts(swarmsim("report results --jobs 3"), "swarmsim: unexpected argument '--jobs'\n\nusage: swarmsim report DIR"));
+  EXPECT_TRUE(starts(swarmsim("run " + kNarrow + " --seed minus-one"),
+                     "swarmsim: --seed expects a non-negative integer, got 'minus-one'\n"));
+  EXPECT_TRUE(starts(swarmsim("run " + kNarrow + " --out"), "swarmsim: --out needs a value\n"));
+  EXPECT_TRUE(starts(swarmsim("run " + kNarrow + " --trace 1"), "swarmsim: --trace needs a value\n"));
+  EXPECT_TRUE(starts(swarmsim("validate " + kNarrow + " --param robots"),
+                     "swarmsim: --param expects NAME=VALUE, got 'robots'\n"));
+  EXPECT_TRUE(starts(swarmsim("list extra"), "swarmsim: unexpected argument 'extra'\n"));
+  EXPECT_TRUE(starts(swarmsim("collect sweep.yaml a b"),
+                     "swarmsim: collect needs the sweep file, --out DIR and at least one source folder\n"));
+}
+
+TEST(Cli, TheOverviewListsEveryCommandWithWhatItDoes) {
+  const auto help = swarmsim("help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* line :
+       {"usage: swarmsim COMMAND [ARGS]\n\ncommands:\n  run SCENARIO       run a scenario headless",
+        "\n  sweep SWEEP        run a sweep file's runs in parallel (resumable), or emit\n"
+        "                     them as jobs for GNU parallel or Slurm\n",
+        "\n  collect SWEEP DIR...  merge sweep folders from several machines\n",
+        "\n  list               robot models, sensors, actuators, controllers and observers\n",
+        "\n  host               run one controller with no world",
+        "\n  help [COMMAND]     this text, or a command's\n\nswarmsim COMMAND --help gives"})
+    EXPECT_NE(help.output.find(line), std::string::npos) << line << "\n" << help.output;
+  EXPECT_EQ(swarmsim("help render").output, swarmsim("render --help").output);
+  EXPECT_EQ(swarmsim("--help fly").output, help.output);
+}
+
 TEST(Cli, GraphPrintsTheTaskGraphAsDotWithItsRank) {
   const auto result = swarmsim("graph " + kNarrow);
   EXPECT_EQ(result.status, 0) << result.output;
