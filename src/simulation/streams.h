@@ -25,8 +25,6 @@ inline std::uint64_t streamSeed(std::uint64_t run_seed, Stream purpose, std::uin
   return runStreamSeed(run_seed, static_cast<std::uint64_t>(purpose), robot);
 }
 
-// `count` of `candidates` (or all of them, if fewer), by a partial
-// Fisher-Yates shuffle: the same draw for the same stream in every tier.
 // Where the robots an event adds are placed: a stream of its own per event,
 // so that placing them (which takes more draws in some tiers) leaves the
 // draws of robots to remove the same in every tier.
@@ -51,6 +49,8 @@ std::optional<world::Vec2> drawPoint(const world::Polygon& region, RandomStream&
   return std::nullopt;
 }
 
+// `count` of `candidates` (or all of them, if fewer), by a partial
+// Fisher-Yates shuffle: the same draw for the same stream in every tier.
 template <class T>
 std::vector<T> drawWithoutReplacement(std::vector<T> candidates, std::size_t count,
                                       RandomStream& random) {
