@@ -4,8 +4,12 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <fstream>
+#include <functional>
+#include <iterator>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <tuple>
 
 namespace swarmsim::robots {
@@ -41,6 +45,28 @@ Result<std::shared_ptr<const Mesh>> importMesh(const fs::path& path, const Vec3&
   return std::shared_ptr<const Mesh>(std::move(mesh));
 }
 
+// A mesh file as it is on disk now. The content is compared too: a file
+// rewritten within the clock's tick keeps its modification time.
+struct FileState {
+  std::uintmax_t size;
+  fs::file_time_type modified;
+  std::size_t content;  // hash of the bytes
+  friend bool operator==(const FileState&, const FileState&) = default;
+};
+
+// Nothing when the file cannot be read (the import then says why).
+std::optional<FileState> stateOf(const fs::path& path) {
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(path, error);
+  if (error) return std::nullopt;
+  const fs::file_time_type modified = fs::last_write_time(path, error);
+  if (error) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return FileState{size, modified, std::hash<std::string>{}(bytes)};
+}
+
 }  // namespace
 
 Result<fs::path> resolveMeshUri(const std::string& uri, const fs::path& urdf_dir,
@@ -71,14 +97,21 @@ Result<fs::path> resolveMeshUri(const std::string& uri, const fs::path& urdf_dir
 // Shared because assimp's OBJ import alone costs about 40 ms.
 Result<std::shared_ptr<const Mesh>> loadMesh(const fs::path& path, const Vec3& scale,
                                              const SourceLocation& where) {
+  struct Cached {
+    FileState state;  // of the file it was read from
+    std::shared_ptr<const Mesh> mesh;
+  };
   static std::mutex mutex;
-  static std::map<std::tuple<std::string, double, double, double>, std::shared_ptr<const Mesh>>
-      cache;
+  static std::map<std::tuple<std::string, double, double, double>, Cached> cache;
   const std::lock_guard lock(mutex);
   const auto key = std::make_tuple(path.string(), scale.x(), scale.y(), scale.z());
-  if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  // Read before the import: a file that changes while assimp reads it is
+  // read again next time.
+  const std::optional<FileState> state = stateOf(path);
+  const auto it = cache.find(key);
+  if (state && it != cache.end() && it->second.state == *state) return it->second.mesh;
   auto mesh = importMesh(path, scale, where);
-  if (mesh) cache.emplace(key, *mesh);
+  if (mesh && state) cache.insert_or_assign(key, Cached{*state, *mesh});
   return mesh;
 }
 

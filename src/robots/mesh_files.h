@@ -19,7 +19,9 @@ Result<std::filesystem::path> resolveMeshUri(const std::string& uri,
                                              const SourceLocation& where);
 
 // The triangles of the mesh file at `path`, times `scale`. Every model and
-// run shares one copy of each file at each scale.
+// run shares one copy of each file at each scale, read again once the file
+// changes (its size, modification time or content): a long-lived process
+// that reloads its models sees the meshes as they are now.
 Result<std::shared_ptr<const Mesh>> loadMesh(const std::filesystem::path& path, const Vec3& scale,
                                              const SourceLocation& where);
 

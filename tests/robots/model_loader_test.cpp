@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -464,6 +465,51 @@ TEST(Meshes, LoadingTwiceSharesTheCachedMesh) {
   EXPECT_EQ(first->links[0].visuals[0].shape.mesh, second->links[0].visuals[0].shape.mesh);
   EXPECT_NE(first->links[0].visuals[0].shape.mesh, first->links[0].collisions[0].shape.mesh)
       << "another scale is another mesh";
+}
+
+// One triangle, (0 0 0) (X 0 0) (0 1 0), as an ASCII STL.
+std::string triangleStl(const std::string& x) {
+  return "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex " + x +
+         " 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+}
+
+// A long-lived process (a Python interpreter, a viewer) reloads its models:
+// they must not keep a mesh file's old triangles.
+TEST_F(InlineModel, AMeshFileRewrittenIsReadAgainWhenTheModelIsReloaded) {
+  const std::string urdf = R"(<robot name="r"><link name="base"><visual><geometry>
+    <mesh filename="triangle.stl"/></geometry></visual></link></robot>)";
+  const fs::path mesh = fs::path(path()).parent_path() / "triangle.stl";
+  const auto xOf = [](const Result<RobotModel>& model) {
+    const auto& vertices = model->links[0].visuals[0].shape.mesh->vertices;
+    float x = 0;
+    for (const auto& v : vertices) x = std::max(x, v.x());
+    return x;
+  };
+  fs::create_directories(mesh.parent_path());
+  std::ofstream(mesh) << triangleStl("1");
+  const auto first = load(urdf);
+  ASSERT_TRUE(first.ok()) << formatAll(first.errors());
+  EXPECT_EQ(xOf(first), 1.0f);
+  EXPECT_EQ(load(urdf)->links[0].visuals[0].shape.mesh, first->links[0].visuals[0].shape.mesh)
+      << "unchanged, the file is shared";
+
+  // The same size, and perhaps the same modification time: the content differs.
+  std::ofstream(mesh) << triangleStl("2");
+  const auto rewritten = load(urdf);
+  ASSERT_TRUE(rewritten.ok()) << formatAll(rewritten.errors());
+  EXPECT_EQ(xOf(rewritten), 2.0f);
+  EXPECT_EQ(xOf(first), 1.0f) << "a model loaded before keeps the mesh it was loaded with";
+
+  std::ofstream(mesh) << triangleStl("3.5");
+  const auto longer = load(urdf);
+  ASSERT_TRUE(longer.ok()) << formatAll(longer.errors());
+  EXPECT_EQ(xOf(longer), 3.5f);
+
+  std::ofstream(mesh) << "solid t\nendsolid t\n";
+  const auto emptied = onlyError(load(urdf));
+  EXPECT_EQ(emptied.where.line, 2);
+  EXPECT_TRUE(emptied.message.starts_with("cannot load mesh " + mesh.string() + ": "))
+      << emptied.message;
 }
 
 TEST_F(InlineModel, FileUriTakesAnAbsolutePath) {
