@@ -257,6 +257,13 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
     if (!uses(type->origin, observer.where, "observer '" + type->name + "'")) continue;
     prepared->observers.push_back({&observer, type});
   }
+  // Every robot, those that events add too, is of one of the groups.
+  prepared->definition.world.physics.two_friction_directions =
+      std::any_of(prepared->groups.begin(), prepared->groups.end(), [](const PreparedGroup& group) {
+        const world::BodySpec& body = group.body;
+        return body.level_of_detail == world::LevelOfDetail::dynamic && !body.flight.present &&
+               !body.climbing.present;
+      });
   if (auto problem = mapProblem(prepared->definition)) errors.push_back(*problem);
   if (errors.empty()) reportFaultMisfits(*prepared, errors);  // groups line up with the definition's
   if (!errors.empty()) return errors;

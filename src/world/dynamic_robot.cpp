@@ -164,13 +164,8 @@ DynamicWheeledRobot::DynamicWheeledRobot(const BodyContext& context, const BodyS
   wheel_shape_.setMargin(spec.wheel_width / 2);
   addWheel(left_, 1, kMovingGroup);
   addWheel(right_, -1, kMovingGroup);
-
-  // With one friction direction per contact (Bullet's default) a wheel's
-  // single contact point holds only along its current slip; at rest the
-  // robot creeps and yaws. Two directions hold it. Caching lets a track's
-  // contacts keep the belt directions prepareContacts gives them (only
-  // points flagged so are affected). Idempotent.
-  world_.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
+  // Its wheels and tracks need the solver's two friction directions (world.cpp).
+  assert(world_.getSolverInfo().m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS);
 }
 
 // A wheel at body y = side * separation / 2, its axle along body y. Wheels

@@ -17,8 +17,8 @@ class DynamicWheeledRobot final : public Body, public DriveSensors {
  public:
   // Adds the bodies and constraints to `context.bullet`, the robot
   // standing on the ground at `start`. The chassis gets `id` as its user
-  // index; every other part gets user index -1. Also sets the world's
-  // solver modes the robot needs (see the .cpp).
+  // index; every other part gets user index -1. The world's solver has
+  // two friction directions (PhysicsSettings).
   DynamicWheeledRobot(const BodyContext& context, const BodySpec& spec, const Pose2& start, BodyId id);
   ~DynamicWheeledRobot() override;  // removes everything it added
 

@@ -231,6 +231,13 @@ struct World::Impl {
 
   explicit Impl(const WorldDefinition& d) : definition(d) {
     bullet.setGravity(btVector3(0, 0, -definition.physics.gravity));
+    // With one friction direction per contact (Bullet's default) a wheel's
+    // single contact point holds only along its current slip; at rest the
+    // robot creeps and yaws. Two directions hold it. Caching lets a track's
+    // contacts keep the belt directions DynamicWheeledRobot::prepareContacts
+    // gives them (only points flagged so are affected).
+    if (definition.physics.two_friction_directions)
+      bullet.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
     buildWalls();
     buildFloor();
     buildObstacles();

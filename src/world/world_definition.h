@@ -145,6 +145,11 @@ struct PhysicsSettings {
   double control_step = 0.2;  // s
   int substeps = 20;          // physics steps per control step (dynamic bodies)
   double gravity = 9.81;      // m/s^2
+  // Two friction directions per contact, kept from step to step, as the
+  // wheels and tracks of dynamic wheeled bodies need (world.cpp); off,
+  // Bullet's one. Not read from a scenario: preparing one sets it when a
+  // group is dynamic wheeled.
+  bool two_friction_directions = true;
 };
 
 struct WorldDefinition {

@@ -24,6 +24,7 @@ WorldDefinition hall(bool ferromagnetic = true) {
   d.ceiling.height = kCeiling;
   d.ceiling.all_ferromagnetic = false;
   if (ferromagnetic) d.ceiling.ferromagnetic.push_back(Polygon::rectangle({0, 0}, {6, 6}));
+  d.physics.two_friction_directions = false;  // no dynamic wheeled bodies: as a scenario prepares it
   return d;
 }
 
