@@ -3,6 +3,7 @@
 // a probability that grows with how many it sees; a stopped robot leaves
 // with a probability that falls with how many it sees. Clusters grow, and
 // large ones hold. An observer counts the clusters.
+#include <swarmsim/control/device_types.h>
 #include <swarmsim/control/plugin.h>
 
 #include <algorithm>
@@ -38,8 +39,8 @@ struct AggregationParams {
 
 class Aggregation : public Controller {
  public:
-  static constexpr std::array<std::string_view, 3> kDevices{"proximity_ring", "omnidirectional_camera",
-                                                            "differential_drive"};
+  static constexpr std::array kDevices{device_types::kProximityRing, device_types::kOmnidirectionalCamera,
+                                        device_types::kDifferentialDrive};
   static constexpr std::array<std::string_view, 2> kSubtasks{"walk", "stay"};
 
   Aggregation(const AggregationParams& p, const ControllerContext& context)

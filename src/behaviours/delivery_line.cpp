@@ -184,7 +184,8 @@ HandbotPorter::HandbotPorter(const HandbotPorterParams& params, const Controller
 
 std::vector<MisfitParam> HandbotPorter::misfits(const HandbotPorterParams& params,
                                                 const Surroundings& around) {
-  if (!params.find_line || std::count(around.devices.begin(), around.devices.end(), "range_and_bearing") == 2)
+  if (!params.find_line ||
+      std::count(around.devices.begin(), around.devices.end(), device_types::kRangeAndBearing) == 2)
     return {};
   return {{"find_line", "the eye-bots' beacons need the model to declare a range_and_bearing sensor "
                         "and actuator; this one does not"}};

@@ -45,7 +45,7 @@ ParamSchema<RatioForagerParams> RatioForagerParams::schema() {
 std::vector<MisfitParam> RatioForager::misfits(const RatioForagerParams& params,
                                                const Surroundings& around) {
   if (params.consensus_rate <= 0 ||
-      std::count(around.devices.begin(), around.devices.end(), "range_and_bearing") == 2)
+      std::count(around.devices.begin(), around.devices.end(), device_types::kRangeAndBearing) == 2)
     return {};
   return {{"consensus_rate", "messages need the model to declare a range_and_bearing sensor and "
                              "actuator; this one does not"}};
