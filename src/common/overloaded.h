@@ -7,5 +7,8 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+// C++20 deduces this for aggregates, but clang before 17 does not.
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 }  // namespace swarmsim
