@@ -1,8 +1,10 @@
 # One test program per library, mirroring src/: tests/<lib>/*.cpp.
+add_library(swarmsim_test_main STATIC test_main.cpp)
+target_link_libraries(swarmsim_test_main PUBLIC GTest::gtest PRIVATE swarmsim_plugins swarmsim_behaviours)
 function(swarmsim_test dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_executable(${dir}_tests ${sources})
-  target_link_libraries(${dir}_tests PRIVATE ${ARGN} GTest::gtest_main)
+  target_link_libraries(${dir}_tests PRIVATE ${ARGN} swarmsim_test_main)
   target_include_directories(${dir}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${dir}_tests PRIVATE
     SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -28,7 +30,7 @@ swarmsim_test(model swarmsim_model)
 swarmsim_test(simulation swarmsim_simulation)
 swarmsim_test(experiment swarmsim_experiment)
 swarmsim_test(recording swarmsim_recording)
-swarmsim_test(rendering swarmsim_rendering)
+swarmsim_test(rendering swarmsim_rendering swarmsim_simulation)  # renderer_test draws captured runs
 
 # Plugin libraries as users build them (tests/plugins/libraries), good and
 # bad; the plugin tests load them by the paths given as TEST_PLUGIN_... .
@@ -88,14 +90,15 @@ while(fuzz_targets)
   list(POP_FRONT fuzz_targets target library)
   set(source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${target}.cpp)
   add_executable(replay_${target} ${source} fuzz/replay_main.cpp)
-  target_link_libraries(replay_${target} PRIVATE ${library})
+  # The loaders' catalogues hold the built-in controllers.
+  target_link_libraries(replay_${target} PRIVATE ${library} swarmsim_behaviours)
   target_compile_definitions(replay_${target} PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME fuzz_replay_${target}
            COMMAND replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
                    ${fuzz_inputs_${target}})
   if(SWARMSIM_FUZZ)
     add_executable(fuzz_${target} ${source})
-    target_link_libraries(fuzz_${target} PRIVATE ${library})
+    target_link_libraries(fuzz_${target} PRIVATE ${library} swarmsim_behaviours)
     target_compile_definitions(fuzz_${target} PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endif()

@@ -475,6 +475,7 @@ double mean(const std::vector<double>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  plugins::setProcessBuiltins(behaviours::builtinControllers());
   // --only TEXT: the cases whose "arena detail robots" line contains TEXT.
   std::vector<std::string> only;
   std::vector<char*> rest;

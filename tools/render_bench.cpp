@@ -15,8 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "behaviours/builtin_controllers.h"
 #include "bench_options.h"
-#include "recording/capture.h"
+#include "plugins/catalogue.h"
+#include "simulation/capture.h"
 #include "recording/recording.h"
 #include "rendering/frame_outputs.h"
 #include "scenario/cameras.h"
@@ -43,10 +45,10 @@ std::unique_ptr<simulation::Simulation> e1WithFortyRobots(const std::string& fil
 double timeRun(const std::string& file, long steps, const std::string& recording) {
   auto sim = e1WithFortyRobots(file, steps);
   std::unique_ptr<recording::RecordingWriter> writer;
-  std::unique_ptr<recording::CaptureObserver> capture;
+  std::unique_ptr<simulation::CaptureObserver> capture;
   if (!recording.empty()) {
-    writer = orExit(recording::RecordingWriter::create(recording, recording::captureScene(*sim)));
-    capture = std::make_unique<recording::CaptureObserver>(
+    writer = orExit(recording::RecordingWriter::create(recording, simulation::captureScene(*sim)));
+    capture = std::make_unique<simulation::CaptureObserver>(
         *sim, std::vector<recording::FrameSink*>{writer.get()});
   }
   const auto start = Clock::now();
@@ -91,6 +93,7 @@ double drawRate(const recording::Scene& scene, const scenario::CameraDefinition&
 }  // namespace
 
 int main(int argc, char** argv) {
+  plugins::setProcessBuiltins(behaviours::builtinControllers());
   const auto [file, runs, quick] = bench::parseOptions(argc, argv, "swarmsim_render_bench");
   const long steps = quick ? 20 : 250;  // and one frame more: the start
   const long run_steps = quick ? 500 : 18000;
@@ -100,11 +103,11 @@ int main(int argc, char** argv) {
 
   // The frames of the first steps, taken once.
   auto sim = e1WithFortyRobots(file, steps);
-  const auto scene = recording::captureScene(*sim);
+  const auto scene = simulation::captureScene(*sim);
   std::vector<recording::Frame> captured;
   recording::Frame frame;
   for (;;) {
-    recording::captureFrame(*sim, frame);
+    simulation::captureFrame(*sim, frame);
     captured.push_back(frame);
     if (sim->finished()) break;
     sim->step();

@@ -19,6 +19,7 @@
 #include <tuple>
 #include <vector>
 
+#include "behaviours/builtin_controllers.h"
 #include "common/install_paths.h"
 #include "plugins/catalogue.h"
 #include "robots/device.h"
@@ -27,7 +28,7 @@
 #include "model/prediction.h"
 #include "experiment/report.h"
 #include "experiment/sweep_runner.h"
-#include "recording/capture.h"
+#include "simulation/capture.h"
 #include "recording/recording.h"
 #include "rendering/frame_outputs.h"
 #include "rendering/media_request.h"
@@ -268,7 +269,7 @@ class Progress {
 struct RunMedia {
   std::unique_ptr<rendering::FrameOutputs> frames;
   std::unique_ptr<recording::RecordingWriter> recording;
-  std::unique_ptr<recording::CaptureObserver> capture;
+  std::unique_ptr<simulation::CaptureObserver> capture;
   std::vector<std::string> files;  // what it writes
 };
 
@@ -284,7 +285,7 @@ std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulatio
   };
   RunMedia media;
   std::vector<recording::FrameSink*> sinks;
-  const auto scene = recording::captureScene(simulation);
+  const auto scene = simulation::captureScene(simulation);
   const double length = definition.control_steps * definition.world.physics.control_step;
   auto request = rendering::resolveMedia(scene, definition.outputs.video, out, a.media, 0, length);
   if (!request) return fail(request.errors());
@@ -315,7 +316,7 @@ std::optional<RunMedia> runMedia(const Arguments& a, const simulation::Simulatio
     media.recording = std::move(writer.value());
     sinks.push_back(media.recording.get());
   }
-  if (!sinks.empty()) media.capture = std::make_unique<recording::CaptureObserver>(simulation, sinks);
+  if (!sinks.empty()) media.capture = std::make_unique<simulation::CaptureObserver>(simulation, sinks);
   for (const auto& [option, path] : files) media.files.push_back(path);
   return media;
 }
@@ -931,6 +932,7 @@ Arguments parseArguments(const Command& command, const std::vector<std::string>&
 }  // namespace
 
 int main(int argc, char** argv) {
+  plugins::setProcessBuiltins(behaviours::builtinControllers());
   const std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty()) badUsage("no command given", overview());
   const std::string& name = words[0];

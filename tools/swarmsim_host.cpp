@@ -4,9 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "behaviours/builtin_controllers.h"
+#include "plugins/catalogue.h"
 #include "trace/host.h"
 
 int main(int argc, char** argv) {
+  swarmsim::plugins::setProcessBuiltins(swarmsim::behaviours::builtinControllers());
   return swarmsim::trace::hostMain(std::vector<std::string>(argv + 1, argv + argc), std::cin, std::cout,
                                    std::cerr);
 }

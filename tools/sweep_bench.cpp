@@ -11,7 +11,9 @@
 #include <filesystem>
 #include <string>
 
+#include "behaviours/builtin_controllers.h"
 #include "bench_options.h"
+#include "plugins/catalogue.h"
 #include "experiment/sweep_runner.h"
 
 namespace {
@@ -37,6 +39,7 @@ double seconds(const experiment::SweepDefinition& sweep, int jobs, const std::st
 }  // namespace
 
 int main(int argc, char** argv) {
+  plugins::setProcessBuiltins(behaviours::builtinControllers());
   auto options = bench::parseOptions(argc, argv, "swarmsim_sweep_bench");
   if (options.scenario.ends_with("narrow_nest.yaml"))
     options.scenario = SWARMSIM_SOURCE_DIR "/scenarios/interference/sweep.yaml";

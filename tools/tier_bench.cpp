@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "behaviours/builtin_controllers.h"
 #include "bench_options.h"
+#include "plugins/catalogue.h"
 #include "model/prediction.h"
 #include "scenario/scenario_loader.h"
 #include "simulation/prepared_scenario.h"
@@ -48,6 +50,7 @@ double timeModel(const std::string& file, long robots, long steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  plugins::setProcessBuiltins(behaviours::builtinControllers());
   auto options = bench::parseOptions(argc, argv, "swarmsim_tier_bench");
   if (options.scenario.find("interference") != std::string::npos)
     options.scenario = SWARMSIM_SOURCE_DIR "/scenarios/abstract/asymmetric.yaml";

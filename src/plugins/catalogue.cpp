@@ -5,14 +5,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
-#include "behaviours/builtin_controllers.h"
 #include "common/files.h"
 #include "common/fnv1a.h"
 #include "common/install_paths.h"
@@ -95,8 +96,6 @@ Result<void*> open(const std::string& path, const SourceLocation& where) {
 }
 
 }  // namespace
-
-Catalogue::Catalogue() : Catalogue(behaviours::builtinControllers()) {}
 
 Catalogue::Catalogue(const ControllerRegistry& controllers, const ObserverRegistry& observers)
     : controllers_(controllers), observers_(observers) {}
@@ -256,9 +255,32 @@ std::optional<std::string> plainNameProblem(std::string_view name) {
   return std::nullopt;
 }
 
-Catalogue& processCatalogue() {
-  static Catalogue catalogue;
+namespace {
+
+std::optional<Catalogue>& process() {
+  static std::optional<Catalogue> catalogue;
   return catalogue;
+}
+
+[[noreturn]] void misuse(const char* why) {
+  std::fprintf(stderr, "swarmsim: %s\n", why);
+  std::abort();
+}
+
+}  // namespace
+
+void setProcessBuiltins(const ControllerRegistry& controllers, const ObserverRegistry& observers) {
+  std::optional<Catalogue>& catalogue = process();
+  if (catalogue) misuse("plugins::setProcessBuiltins() called twice");
+  catalogue.emplace(controllers, observers);
+}
+
+Catalogue& processCatalogue() {
+  std::optional<Catalogue>& catalogue = process();
+  if (!catalogue)
+    misuse("plugins::processCatalogue() used before the program gave it its built-in types "
+           "(plugins::setProcessBuiltins(behaviours::builtinControllers()))");
+  return *catalogue;
 }
 
 std::string describe(const LoadedPlugin& plugin) {

@@ -29,9 +29,8 @@ struct LoadedPlugin {
 
 class Catalogue {
  public:
-  // swarmsim's own controllers; no observers.
-  Catalogue();
-  // `controllers` and `observers` in place of swarmsim's own (tests).
+  // The built-in types: what the program assembling swarmsim gives, e.g.
+  // behaviours::builtinControllers(); this library knows no controller.
   explicit Catalogue(const ControllerRegistry& controllers,
                      const ObserverRegistry& observers = ObserverRegistry{});
   Catalogue(const Catalogue&) = delete;
@@ -76,7 +75,12 @@ class Catalogue {
 
 // The catalogue of the running program: what the swarmsim program loads
 // its --plugin options and SWARMSIM_PLUGIN_PATH into, and what loads that
-// name no catalogue use.
+// name no catalogue use. Its built-in types are those the program gives
+// setProcessBuiltins() once, before the first processCatalogue(); a
+// second setProcessBuiltins() or a processCatalogue() before it is a
+// programming error and aborts, saying so.
+void setProcessBuiltins(const ControllerRegistry& controllers,
+                        const ObserverRegistry& observers = ObserverRegistry{});
 Catalogue& processCatalogue();
 
 // Why `name` cannot name a controller or observer type, or an observer's

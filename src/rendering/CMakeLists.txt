@@ -5,5 +5,5 @@ add_library(swarmsim_rendering ${sources})
 target_include_directories(swarmsim_rendering PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swarmsim_rendering
   PUBLIC swarmsim_recording
-  PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG)
+  PRIVATE swarmsim_world_geometry PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG)
 swarmsim_precompile(swarmsim_rendering <Eigen/Geometry>)

@@ -12,7 +12,7 @@
 #include "control/params.h"
 #include "scenario/events.h"
 #include "tasks/task_graph.h"
-#include "world/world.h"
+#include "world/body_spec.h"
 #include "world/world_definition.h"
 
 namespace swarmsim::scenario {

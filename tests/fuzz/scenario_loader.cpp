@@ -4,11 +4,12 @@
 #include <cstdint>
 #include <string>
 
+#include "behaviours/builtin_controllers.h"
 #include "scenario/scenario_loader.h"
 
 // Plugins are refused: an input must not make the fuzzer load a library.
 swarmsim::plugins::Catalogue& noPlugins() {
-  static swarmsim::plugins::Catalogue catalogue;
+  static swarmsim::plugins::Catalogue catalogue{swarmsim::behaviours::builtinControllers()};
   catalogue.refuseLoading();
   return catalogue;
 }

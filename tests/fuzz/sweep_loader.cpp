@@ -4,11 +4,12 @@
 #include <cstdint>
 #include <string>
 
+#include "behaviours/builtin_controllers.h"
 #include "experiment/sweep.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // Plugins are refused: an input must not make the fuzzer load a library.
-  static swarmsim::plugins::Catalogue catalogue;
+  static swarmsim::plugins::Catalogue catalogue{swarmsim::behaviours::builtinControllers()};
   catalogue.refuseLoading();
   (void)swarmsim::experiment::loadSweepText(std::string(reinterpret_cast<const char*>(data), size),
                                             SWARMSIM_SOURCE_DIR "/scenarios/fuzz_sweep.yaml", &catalogue);

@@ -36,7 +36,7 @@ Diagnostic refusal(Catalogue& catalogue, const std::string& path) {
 }
 
 TEST(Catalogue, APluginAddsItsControllersAndObserversWithItsOrigin) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const auto loaded = catalogue.load(TEST_PLUGIN_GOOD, kWhere);
   ASSERT_TRUE(loaded.ok()) << formatAll(loaded.errors());
   const LoadedPlugin& plugin = **loaded;
@@ -59,8 +59,15 @@ TEST(Catalogue, APluginAddsItsControllersAndObserversWithItsOrigin) {
   EXPECT_EQ(catalogue.plugin(""), nullptr);
 }
 
+// The program gives the process catalogue its built-in types once (here
+// the test main did); a second time is a programming error, said aloud.
+TEST(ProcessCatalogueDeathTest, BuiltInTypesAreGivenOnce) {
+  EXPECT_NE(processCatalogue().controllers().find("harvester_storer"), nullptr);
+  EXPECT_DEATH(setProcessBuiltins(behaviours::builtinControllers()), "setProcessBuiltins\\(\\) called twice");
+}
+
 TEST(Catalogue, APluginLoadedTwiceIsLoadedOnce) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const auto first = catalogue.load(TEST_PLUGIN_GOOD, kWhere);
   ASSERT_TRUE(first.ok());
   const auto again = catalogue.load(fs::path(TEST_PLUGIN_GOOD).parent_path().string() + "/./" +
@@ -72,7 +79,7 @@ TEST(Catalogue, APluginLoadedTwiceIsLoadedOnce) {
 }
 
 TEST(Catalogue, AMissingFileIsNamedWithWhereItWasLookedFor) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const auto error = refusal(catalogue, "no/such/libplugin.so");
   EXPECT_EQ(error.message, "plugin 'no/such/libplugin.so' not found (looked for " +
                                (fs::current_path() / "no/such/libplugin.so").string() + ")");
@@ -81,7 +88,7 @@ TEST(Catalogue, AMissingFileIsNamedWithWhereItWasLookedFor) {
 TEST(Catalogue, AFileThatIsNotALibraryIsRefused) {
   const TempFolder folder("not-a-library");
   const std::string text = folder.write("libnotes.so", "a plugin, honestly\n");
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   EXPECT_EQ(refusal(catalogue, text).message,
             "plugin '" + text + "' is not a shared library (not an ELF file)");
   EXPECT_EQ(refusal(catalogue, folder.path().string()).message,
@@ -89,7 +96,7 @@ TEST(Catalogue, AFileThatIsNotALibraryIsRefused) {
 }
 
 TEST(Catalogue, ALibraryWithoutTheEntryPointIsRefused) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   EXPECT_EQ(refusal(catalogue, TEST_PLUGIN_NO_ENTRY_POINT).message,
             std::string("plugin '") + TEST_PLUGIN_NO_ENTRY_POINT +
                 "' has no swarmsim entry point (swarmsim_plugin_stamp): a plugin registers its "
@@ -98,7 +105,7 @@ TEST(Catalogue, ALibraryWithoutTheEntryPointIsRefused) {
 }
 
 TEST(Catalogue, APluginBuiltAgainstAnotherApiVersionNamesBothVersions) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const std::string theirs = std::to_string(kVersionMajor) + "." + std::to_string(kVersionMinor + 1) + ".0";
   const std::string ours = std::to_string(kVersionMajor) + "." + std::to_string(kVersionMinor) + ".";
   const auto error = refusal(catalogue, TEST_PLUGIN_OTHER_VERSION);
@@ -113,7 +120,7 @@ TEST(Catalogue, APluginBuiltAgainstAnotherApiVersionNamesBothVersions) {
 }
 
 TEST(Catalogue, APluginBuiltWithOtherStandardLibraryLayoutsIsRefused) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   EXPECT_NE(refusal(catalogue, TEST_PLUGIN_OLD_STRING_ABI).message.find(
                 "it was built with _GLIBCXX_USE_CXX11_ABI=0 and swarmsim with 1"),
             std::string::npos);
@@ -123,7 +130,7 @@ TEST(Catalogue, APluginBuiltWithOtherStandardLibraryLayoutsIsRefused) {
 }
 
 TEST(Catalogue, ANameTakenByABuiltInOrAnotherPluginIsAClash) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   EXPECT_EQ(refusal(catalogue, TEST_PLUGIN_CLASH_BUILTIN).message,
             "plugin '" + fs::canonical(TEST_PLUGIN_CLASH_BUILTIN).string() +
                 "': its controller 'harvester_storer' clashes with swarmsim's own; rename one of them");
@@ -135,21 +142,21 @@ TEST(Catalogue, ANameTakenByABuiltInOrAnotherPluginIsAClash) {
 }
 
 TEST(Catalogue, ATypeNameThatIsNotPlainIsRefused) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   EXPECT_EQ(refusal(catalogue, TEST_PLUGIN_BAD_NAME).message,
             "plugin '" + fs::canonical(TEST_PLUGIN_BAD_NAME).string() +
                 "': its controller 'my,controller' is not a plain name (letters, digits, '_', '-' and '.' only)");
 }
 
 TEST(Catalogue, ARegistrationThatThrowsIsRefusedWithItsMessage) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   EXPECT_EQ(refusal(catalogue, TEST_PLUGIN_BAD_REGISTRATION).message,
             std::string("plugin '") + TEST_PLUGIN_BAD_REGISTRATION +
                 "' failed to register its types: no licence for this controller");
 }
 
 TEST(Catalogue, AnUndefinedSymbolIsNamedAsCppNotMangled) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const auto error = refusal(catalogue, TEST_PLUGIN_UNDEFINED_SYMBOL);
   EXPECT_EQ(error.message.rfind(std::string("plugin '") + TEST_PLUGIN_UNDEFINED_SYMBOL + "' cannot be loaded: ", 0),
             0u);
@@ -173,7 +180,7 @@ TEST(Catalogue, ThePluginPathLoadsFilesAndEveryLibraryInAFolder) {
   folder.write("README", "not a library: left alone\n");
   {
     const PluginPath path(folder.path().string());
-    Catalogue catalogue;
+    Catalogue catalogue{behaviours::builtinControllers()};
     const auto loaded = catalogue.loadForEveryScenario();
     ASSERT_TRUE(loaded.ok()) << formatAll(loaded.errors());
     ASSERT_EQ(catalogue.plugins().size(), 2u);
@@ -181,7 +188,7 @@ TEST(Catalogue, ThePluginPathLoadsFilesAndEveryLibraryInAFolder) {
     EXPECT_NE(catalogue.controllers().find("test_wanderer"), nullptr);
   }
   const PluginPath path(std::string(TEST_PLUGIN_CHECKED_CONTAINERS) + "::/no/such/plugin.so");
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const auto loaded = catalogue.loadForEveryScenario();
   ASSERT_FALSE(loaded.ok());
   ASSERT_EQ(loaded.errors().size(), 2u) << formatAll(loaded.errors());

@@ -60,7 +60,7 @@ TEST(PluginRuns, AScenarioLoadsItsPluginRelativeToItselfAndRecordsIt) {
   const std::string plugin = besideScenario(folder, TEST_PLUGIN_GOOD);
   const std::string file = folder.write(
       "scenario/run.yaml", footbots("../" + plugin, "{name: test_wanderer, params: {speed: 0.1}}", kSpread));
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   ASSERT_TRUE(runOrFail(catalogue, file, folder));
   ASSERT_EQ(catalogue.plugins().size(), 1u);
   const LoadedPlugin& loaded = catalogue.plugins().front();
@@ -76,7 +76,7 @@ TEST(PluginRuns, AScenarioLoadsItsPluginRelativeToItselfAndRecordsIt) {
   // the run's folder.
   const auto resolved = *readFile((folder.path() / "out/scenario.resolved.yaml").string());
   EXPECT_NE(resolved.find(loaded.path), std::string::npos) << resolved;
-  Catalogue again;
+  Catalogue again{behaviours::builtinControllers()};
   EXPECT_TRUE(build(again, (folder.path() / "out/scenario.resolved.yaml").string()).ok());
 }
 
@@ -84,7 +84,7 @@ TEST(PluginRuns, AnObserversColumnsAndMetricsAreItsOwnUnderItsName) {
   const TempFolder folder("observer");
   const std::string file =
       folder.write("run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", kSpread, 50));
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   ASSERT_TRUE(runOrFail(catalogue, file, folder));
   const Json metrics = metricsOf(folder);
   const Json* mean = metrics.find("spread.mean_distance");
@@ -111,7 +111,7 @@ TEST(PluginRuns, AnObserverMayEndTheRunEarlyWithAReason) {
       "run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer, params: {speed: 0.2}}",
                            "observers:\n  - {type: test_spread, params: {x: 1, y: 1, stop_change: 0.02}}\n",
                            1000));
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const auto run = runOrFail(catalogue, file, folder);
   ASSERT_TRUE(run && run->endedEarly());
   const long steps = run->stepsDone();
@@ -139,7 +139,7 @@ TEST(PluginRuns, ObservingARunChangesNothingButWhatTheObserverAdds) {
     std::string text = footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", world + (observed ? kSpread : ""), 100);
     text.replace(text.find("    controller:"), 0, "    level_of_detail: dynamic\n");
     const std::string file = folder.write("run.yaml", text);
-    Catalogue catalogue;
+    Catalogue catalogue{behaviours::builtinControllers()};
     ASSERT_TRUE(runOrFail(catalogue, file, folder));
     std::string metrics = *readFile((folder.path() / "out/metrics.json").string());
     std::string series = *readFile((folder.path() / "out/timeseries.csv").string());
@@ -169,7 +169,7 @@ TEST(PluginRuns, AScenarioMustNameThePluginsItUses) {
   const TempFolder folder("unnamed");
   const std::string naming = folder.write("naming.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}"));
   const std::string unnamed = folder.write("unnamed.yaml", footbots("", "{name: test_wanderer}"));
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   ASSERT_TRUE(build(catalogue, naming).ok());  // loads the plugin...
   const auto run = build(catalogue, unnamed);  // ...which this one does not name
   ASSERT_FALSE(run.ok());
@@ -178,7 +178,7 @@ TEST(PluginRuns, AScenarioMustNameThePluginsItUses) {
                 fs::canonical(TEST_PLUGIN_GOOD).string() +
                 ", which this scenario does not name: add it to the scenario's plugins, or load it with "
                 "--plugin");
-  Catalogue with_plugin;  // loaded for every scenario, as --plugin does
+  Catalogue with_plugin{behaviours::builtinControllers()};  // loaded for every scenario, as --plugin does
   ASSERT_TRUE(with_plugin.loadForEveryScenario({TEST_PLUGIN_GOOD}).ok());
   EXPECT_TRUE(build(with_plugin, unnamed).ok());
 }
@@ -189,7 +189,7 @@ TEST(PluginRuns, RunsWithPluginsRepeatBitForBit) {
       folder.write("run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", kSpread, 200));
   std::string first;
   for (int k = 0; k < 2; ++k) {
-    Catalogue catalogue;
+    Catalogue catalogue{behaviours::builtinControllers()};
     ASSERT_TRUE(runOrFail(catalogue, file, folder));
     const std::string both = *readFile((folder.path() / "out/metrics.json").string()) +
                              *readFile((folder.path() / "out/timeseries.csv").string());
@@ -201,7 +201,7 @@ TEST(PluginRuns, RunsWithPluginsRepeatBitForBit) {
 TEST(PluginRuns, ABadPluginInAScenarioIsLocatedAtItsEntry) {
   const TempFolder folder("bad");
   const std::string file = folder.write("run.yaml", footbots("lib/missing.so", "{name: test_wanderer}"));
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const auto run = build(catalogue, file);
   ASSERT_FALSE(run.ok());
   // One error: the plugin's controller is not reported unknown as well.
@@ -216,7 +216,7 @@ TEST(PluginRuns, AnUnknownObserverListsTheValidOnes) {
   const TempFolder folder("unknown-observer");
   const std::string file = folder.write(
       "run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", "observers:\n  - {type: spreed}\n"));
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const auto run = build(catalogue, file);
   ASSERT_FALSE(run.ok());
   EXPECT_EQ(run.errors().front().format(),
@@ -228,7 +228,7 @@ TEST(PluginRuns, AnUnknownObserverListsTheValidOnes) {
 void expectFailure(const std::string& controller, const std::string& more, const std::string& message) {
   const TempFolder folder("throws");
   const std::string file = folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, controller, more));
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   auto run = build(catalogue, file);
   ASSERT_TRUE(run.ok()) << formatAll(run.errors());
   simulation::RunOptions options;
@@ -256,7 +256,7 @@ TEST(PluginRuns, AnObserverThatThrowsEndsTheRunNamingIt) {
 // Builds and runs `file` into FOLDER/out with `options`, in a death test's
 // child: exit status 3 if it does not build, 4 if the run returns.
 [[noreturn]] void runInChild(const std::string& file, const TempFolder& folder, simulation::RunOptions options) {
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   auto run = build(catalogue, file);
   if (!run) std::_Exit(3);
   options.output_directory = (folder.path() / "out").string();
@@ -282,7 +282,7 @@ TEST(PluginRuns, AControllerWhoseConstructorThrowsIsRefusedBeforeTheRun) {
   const TempFolder folder("make-throws");
   const std::string file =
       folder.write("run.yaml", footbots(TEST_PLUGIN_FAULTY, "{name: test_thrower, params: {at_step: 0}}"));
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   const auto run = build(catalogue, file);
   ASSERT_FALSE(run.ok());
   EXPECT_EQ(run.errors().front().format(),
@@ -316,7 +316,7 @@ TEST(PluginSweepsOfFaults, ARunWhoseControllerThrowsFailsAloneInASweep) {
                footbots(TEST_PLUGIN_FAULTY, "{name: test_thrower, params: {at_step: \"${at}\"}}", "", 20)
                    .replace(0, 0, "parameters: {at: 5}\n"));
   folder.write("sweep.yaml", "name: throws\nscenarios: [run.yaml]\ngrid: {at: [5, 1000]}\nrepetitions: 1\n");
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   auto sweep = experiment::loadSweep((folder.path() / "sweep.yaml").string(), &catalogue);
   ASSERT_TRUE(sweep.ok()) << formatAll(sweep.errors());
   experiment::SweepOptions options;

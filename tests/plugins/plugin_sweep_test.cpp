@@ -34,7 +34,7 @@ struct Swept {
 };
 
 Swept sweep(const TempFolder& folder, bool redo = false) {
-  Catalogue catalogue;  // a new process's
+  Catalogue catalogue{behaviours::builtinControllers()};  // a new process's
   auto definition = experiment::loadSweep((folder.path() / "sweep.yaml").string(), &catalogue);
   EXPECT_TRUE(definition.ok()) << formatAll(definition.errors());
   if (!definition) return {definition.errors(), ""};
@@ -90,7 +90,7 @@ TEST(PluginSweeps, EmittedJobsCarryTheCommandLinesPlugins) {
   const TempFolder folder("jobs");
   folder.write("run.yaml", footbots(TEST_PLUGIN_GOOD, "{name: test_wanderer}", "", 20));
   folder.write("sweep.yaml", "name: jobs\nscenarios: [run.yaml]\nrepetitions: 1\n");
-  Catalogue catalogue;
+  Catalogue catalogue{behaviours::builtinControllers()};
   auto definition = experiment::loadSweep((folder.path() / "sweep.yaml").string(), &catalogue);
   ASSERT_TRUE(definition.ok());
   const std::string command = experiment::runCommand("swarmsim", *definition, definition->runs()[0],

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "behaviours/builtin_controllers.h"
 #include "common/files.h"
 #include "plugins/catalogue.h"
 #include "simulation/outputs.h"

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "recording/capture.h"
+#include "simulation/capture.h"
 #include "scenes.h"
 #include "simulation/simulation_fixture.h"
 
@@ -110,8 +110,8 @@ HandbotShot handbot(const std::string& targets) {
   auto sim = simulation::Simulation::create(prepareText(handbotBench(targets, 15)));
   EXPECT_TRUE(sim.ok()) << formatAll(sim.errors());
   while (!sim.value()->finished()) sim.value()->step();
-  HandbotShot shot{recording::captureScene(*sim.value()), {}};
-  recording::captureFrame(*sim.value(), shot.frame);
+  HandbotShot shot{simulation::captureScene(*sim.value()), {}};
+  simulation::captureFrame(*sim.value(), shot.frame);
   return shot;
 }
 

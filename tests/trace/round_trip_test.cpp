@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "behaviours/builtin_controllers.h"
 #include "common/files.h"
 #include "plugins/catalogue.h"
 #include "scenario/scenario_loader.h"
@@ -104,7 +105,7 @@ TEST(RoundTrip, APluginControllerWithNewParametersMidRunReplaysToo) {
                          "    placement: {rectangle: {min: [0.3, 0.3], max: [1.7, 1.7]}}\n"
                          "    controller: {name: test_wanderer, params: {turn_every: 0.5}}\n"
                          "events:\n  - {at: 12, set: {speed: 0.15, turn_every: 1}, group: walkers}\n";
-  plugins::Catalogue catalogue;
+  plugins::Catalogue catalogue{behaviours::builtinControllers()};
   scenario::LoadOptions options;
   options.catalogue = &catalogue;
   const std::string trace = traced(file, {2}, 300, options);

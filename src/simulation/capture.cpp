@@ -1,10 +1,23 @@
-#include "recording/capture.h"
+#include "simulation/capture.h"
 
 #include <algorithm>
 #include <cassert>
 #include <map>
 
-namespace swarmsim::recording {
+namespace swarmsim::simulation {
+
+using recording::BodyKind;
+using recording::BodyPose;
+using recording::Ceiling;
+using recording::Frame;
+using recording::Obstacle;
+using recording::quantise;
+using recording::quantisePlanar;
+using recording::Rgb;
+using recording::RobotState;
+using recording::Scene;
+using recording::VisualPart;
+using recording::Zone;
 
 namespace {
 
@@ -273,4 +286,4 @@ Result<bool> CaptureObserver::finish() {
   return true;
 }
 
-}  // namespace swarmsim::recording
+}  // namespace swarmsim::simulation

@@ -1,5 +1,5 @@
 // What a video sees of a run: taken from the live simulation.
-#include "recording/capture.h"
+#include "simulation/capture.h"
 
 #include <gtest/gtest.h>
 
