@@ -27,15 +27,15 @@ swarmsim_test(robots swarmsim_robots)
 swarmsim_test(behaviours swarmsim_behaviours)
 swarmsim_test(scenario swarmsim_scenario PkgConfig::LIBPNG)
 swarmsim_test(model swarmsim_model)
-swarmsim_test(simulation swarmsim_simulation)
+swarmsim_test(simulation swarmsim_model)  # runs are built at their tier (model/tiers.h)
 swarmsim_test(experiment swarmsim_experiment)
 swarmsim_test(recording swarmsim_recording)
-swarmsim_test(rendering swarmsim_rendering swarmsim_simulation)  # renderer_test draws captured runs
+swarmsim_test(rendering swarmsim_rendering swarmsim_model)  # renderer_test draws captured runs
 
 # Plugin libraries as users build them (tests/plugins/libraries), good and
 # bad; the plugin tests load them by the paths given as TEST_PLUGIN_... .
 swarmsim_test(plugins swarmsim_experiment)
-swarmsim_test(trace swarmsim_simulation swarmsim_trace)
+swarmsim_test(trace swarmsim_model swarmsim_trace)
 function(swarmsim_test_plugin name source)
   add_library(${name} MODULE plugins/libraries/${source})
   target_link_libraries(${name} PRIVATE swarmsim_control)

@@ -32,5 +32,5 @@ add_custom_target(bench
   DEPENDS swarmsim_bench swarmsim_render_bench swarmsim_sweep_bench swarmsim_tier_bench
   USES_TERMINAL)
 add_executable(swarmsim_tier_bench tier_bench.cpp)
-target_link_libraries(swarmsim_tier_bench PRIVATE swarmsim_simulation swarmsim_behaviours)
+target_link_libraries(swarmsim_tier_bench PRIVATE swarmsim_model)
 target_compile_definitions(swarmsim_tier_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -26,6 +26,7 @@
 #include "scenario/scenario_loader.h"
 #include "experiment/distributed.h"
 #include "model/prediction.h"
+#include "model/tiers.h"
 #include "experiment/report.h"
 #include "experiment/sweep_runner.h"
 #include "simulation/capture.h"
@@ -230,7 +231,7 @@ std::unique_ptr<simulation::SwarmRun> build(const Arguments& a) {
   options.parameters = a.parameters;
   options.seed = a.seed;
   options.model_path = scenario::modelPathFromEnvironment();
-  auto built = simulation::buildRun(a.scenario, options);
+  auto built = model::buildRun(a.scenario, options);
   if (!built) {
     std::cerr << formatAll(built.errors());
     return nullptr;

@@ -14,7 +14,7 @@
 #include "model/prediction.h"
 #include "scenario/scenario_loader.h"
 #include "simulation/prepared_scenario.h"
-#include "simulation/swarm_run.h"
+#include "model/tiers.h"
 
 namespace {
 
@@ -33,9 +33,9 @@ scenario::ScenarioDefinition e2(const std::string& file, long robots, long steps
 }
 
 double timeAbstractRun(const std::string& file, long robots, long steps, std::uint64_t seed) {
-  auto prepared = orExit(simulation::prepare(e2(file, robots, steps, seed)));
+  auto prepared = orExit(model::prepareRun(e2(file, robots, steps, seed)));
   const auto start = Clock::now();
-  auto run = orExit(simulation::buildRun(prepared));
+  auto run = orExit(model::buildRun(prepared));
   while (!run->finished()) run->step();
   return since(start);
 }

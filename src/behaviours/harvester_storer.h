@@ -14,6 +14,7 @@
 #include "behaviours/switching_rule.h"
 #include "control/controller.h"
 #include "control/params.h"
+#include "control/sequential_task.h"
 
 namespace swarmsim::behaviours {
 
@@ -85,8 +86,8 @@ std::unique_ptr<SwitchingRule> makeSwitchingRule(const HarvesterStorerParams& pa
 bool switchingRuleChanges(const HarvesterStorerParams& before, const HarvesterStorerParams& after);
 
 // The subtasks' names in ControllerStatus, in their order in the sequence.
-inline constexpr std::string_view kHarvest = "harvest";
-inline constexpr std::string_view kStore = "store";
+using sequential_task::kHarvest;
+using sequential_task::kStore;
 
 class HarvesterStorer final : public Controller {
  public:

@@ -17,6 +17,7 @@
 #include "common/fnv1a.h"
 #include "common/files.h"
 #include "common/json.h"
+#include "model/tiers.h"
 #include "scenario/scenario_loader.h"
 #include "simulation/outputs.h"
 #include "simulation/run.h"
@@ -153,7 +154,7 @@ Result<bool> runOne(const RunSpec& run, const std::string& folder,
   options.parameters = run.parameters;
   options.seed = run.seed;
   options.model_path = scenario::modelPathFromEnvironment();
-  auto built = simulation::buildRun(run.scenario->file, options);
+  auto built = model::buildRun(run.scenario->file, options);
   if (!built) return built.errors();
   simulation::RunOptions run_options;
   run_options.output_directory = folder;

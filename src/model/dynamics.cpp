@@ -426,9 +426,9 @@ Result<AllocationDynamics> predictAllocation(const scenario::ScenarioDefinition&
     harvesters.push_back(sample.harvesters);
   }
   d.convergence_rule = s.outputs.convergence;
-  const SettledAllocation settled =
-      settleAllocation(times, storers, harvesters, changes,
-                       static_cast<double>(s.control_steps) * dt, d.convergence_rule);
+  const simulation::SettledAllocation settled =
+      simulation::settleAllocation(times, storers, harvesters, changes,
+                                   static_cast<double>(s.control_steps) * dt, d.convergence_rule);
   d.settled_share = settled.share.value_or(NAN);
   d.settled_ratio = settled.ratio.value_or(INFINITY);
   d.segments = settled.segments;

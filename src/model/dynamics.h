@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/result.h"
-#include "model/allocation.h"
+#include "simulation/allocation.h"
 #include "model/flow_model.h"
 #include "scenario/scenario.h"
 
@@ -28,10 +28,10 @@ struct AllocationDynamics {
   double settled_ratio = 0;  // storers / harvesters of the same averages (inf without harvesters)
   double prey = 0;           // P, delivered by the end of the run
   // The scenario's (outputs.convergence), as the simulation tiers use it.
-  ConvergenceRule convergence_rule;
+  scenario::ConvergenceRule convergence_rule;
   std::optional<double> convergence_time;  // s, by convergence_rule from the start
   // From the start and from each event that removes, disables or adds robots.
-  std::vector<SettledAllocation::Segment> segments;
+  std::vector<simulation::SettledAllocation::Segment> segments;
   long events_ignored = 0;  // not modelled: parameter changes (`set`), pushes, faults
 };
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "common/json.h"
-#include "model/allocation.h"
+#include "simulation/allocation.h"
 
 namespace swarmsim::model {
 
@@ -80,7 +80,7 @@ std::string describe(const ModelPrediction& prediction, const scenario::Scenario
   append(out, "  settled (second half): r = %.3f, storer share %.3f, |r - r_t| = %.3f\n",
          d.settled_ratio, d.settled_share, std::abs(d.settled_ratio - f.ratio));
   append(out, "  P = %.0f prey (%.0f %% of the balance)\n", d.prey, 100 * d.prey / f.prey_per_run);
-  const ConvergenceRule& rule = d.convergence_rule;
+  const scenario::ConvergenceRule& rule = d.convergence_rule;
   for (const auto& segment : d.segments) {
     out += segment.from > 0 ? "  after the population change at " + std::to_string(static_cast<long>(segment.from)) + " s," : "";
     if (segment.convergence_time)
@@ -102,9 +102,9 @@ std::string dynamicsCsv(const ModelPrediction& prediction) {
   for (const auto& r : prediction.dynamics->samples) {
     append(out, "%ld,%.10g,%.10g,%.10g,%.10g,", r.step, r.time, r.harvesters, r.storers,
            r.delivered);
-    if (const auto ratio = storerHarvesterRatio(r.storers, r.harvesters))
+    if (const auto ratio = simulation::storerHarvesterRatio(r.storers, r.harvesters))
       append(out, "%.10g", *ratio);
-    append(out, ",%.10g\n", storerShare(r.storers, r.harvesters).value());
+    append(out, ",%.10g\n", simulation::storerShare(r.storers, r.harvesters).value());
   }
   return out;
 }

@@ -78,7 +78,7 @@ struct VideoDefinition {
 };
 
 // When the split between the subtasks of a sequential task counts as
-// settled (model/allocation.h, docs/outputs.md).
+// settled (simulation/allocation.h, docs/outputs.md).
 struct ConvergenceRule {
   double tolerance = 0.1;  // of the storer share: one robot in ten
   double window = 180;     // s, centred average: longer than a robot's round trip

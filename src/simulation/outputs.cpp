@@ -8,10 +8,9 @@
 #include <map>
 #include <sstream>
 
-#include "behaviours/harvester_storer.h"
 #include "common/json.h"
-#include "model/allocation.h"
-#include "model/flow_model.h"
+#include "control/sequential_task.h"
+#include "simulation/allocation.h"
 #include "swarmsim/version.h"
 
 namespace swarmsim::simulation {
@@ -126,7 +125,7 @@ std::string taskGraphJson(const SwarmRun& run) {
 struct Allocation {
   bool reported = false;
   std::vector<double> times, storers, harvesters;  // one per timeseries row
-  model::SettledAllocation settled;
+  SettledAllocation settled;
 };
 
 Allocation allocationOf(const SwarmRun& run) {
@@ -137,7 +136,7 @@ Allocation allocationOf(const SwarmRun& run) {
     if (it == names.end()) return std::nullopt;
     return static_cast<std::size_t>(it - names.begin());
   };
-  const auto harvest = column(behaviours::kHarvest), store = column(behaviours::kStore);
+  const auto harvest = column(sequential_task::kHarvest), store = column(sequential_task::kStore);
   Allocation a;
   if (!harvest && !store) return a;
   a.reported = true;
@@ -150,7 +149,7 @@ Allocation allocationOf(const SwarmRun& run) {
     a.storers.push_back(count(store));
     a.harvesters.push_back(count(harvest));
   }
-  a.settled = model::settleAllocation(a.times, a.storers, a.harvesters, m.populationChanges(),
+  a.settled = settleAllocation(a.times, a.storers, a.harvesters, m.populationChanges(),
                                       run.time(), run.scenario().definition.outputs.convergence);
   return a;
 }
@@ -333,11 +332,11 @@ std::string metricsJson(const SwarmRun& run) {
   out << "  \"interference_steps\": " << m.interferenceSteps() << ",\n";
   out << "  \"partition_steps\": " << m.partitionSteps() << ",\n";
   if (const Allocation a = allocationOf(run); a.reported) {
-    const auto flow = model::predictFlow(definition);
+    const auto& flow = run.scenario().flow_balance;
     std::optional<double> error;
     if (flow) {
       out << "  \"optimal_ratio\": " << jsonNumber(flow->ratio) << ",\n";
-      out << "  \"prey_bound\": " << jsonNumber(flow->prey_per_run) << ",\n";
+      out << "  \"prey_bound\": " << jsonNumber(flow->prey_bound) << ",\n";
       if (a.settled.ratio) error = std::abs(*a.settled.ratio - flow->ratio);
     }
     out << "  \"ratio\": " << numberOrNull(a.settled.ratio) << ",\n";
@@ -424,8 +423,8 @@ std::string timeseriesCsv(const SwarmRun& run) {
     for (long count : row.robots_per_subtask) out << ',' << count;
     out << ',' << row.carrying << ',' << row.delivered;
     if (a.reported) {
-      out << ',' << numberOrEmpty(model::storerHarvesterRatio(a.storers[i], a.harvesters[i])) << ','
-          << numberOrEmpty(model::storerShare(a.storers[i], a.harvesters[i])) << ','
+      out << ',' << numberOrEmpty(storerHarvesterRatio(a.storers[i], a.harvesters[i])) << ','
+          << numberOrEmpty(storerShare(a.storers[i], a.harvesters[i])) << ','
           << (final_delivered > 0 ? jsonNumber(static_cast<double>(row.delivered) / final_delivered) : "");
     }
     for (long units : row.finished_per_subtask) out << ',' << units;

@@ -175,9 +175,11 @@ void reportFaultMisfits(const PreparedScenario& p, Diagnostics& errors) {
 }  // namespace
 
 Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefinition definition,
-                                                        const plugins::Catalogue& catalogue) {
+                                                        const plugins::Catalogue& catalogue,
+                                                        std::optional<FlowBalance> flow_balance) {
   const ControllerRegistry& controllers = catalogue.controllers();
   auto prepared = std::make_shared<PreparedScenario>();
+  prepared->flow_balance = flow_balance;
   Diagnostics errors;
   // A type of plugin `origin` (empty: swarmsim's own), named at `where`:
   // recorded; refused unless the scenario names the plugin or it is loaded

@@ -3,6 +3,7 @@
 // once (robot models, their sensors and actuators, controller types). Shared
 // read-only by every run; each run builds its own Simulation from it.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "common/result.h"
@@ -37,6 +38,14 @@ struct PreparedObserver {
   const ObserverRegistry::Type* type;
 };
 
+// Tier 1's prediction for a sequential task (model/flow_model.h): the
+// storer/harvester ratio r_t at the flow balance and the prey that bounds
+// the run to; metrics.json's optimal_ratio and prey_bound.
+struct FlowBalance {
+  double ratio = 0;
+  double prey_bound = 0;
+};
+
 struct PreparedScenario {
   PreparedScenario() = default;
   PreparedScenario(const PreparedScenario&) = delete;  // groups point into definition
@@ -48,6 +57,9 @@ struct PreparedScenario {
   // The plugins whose controllers or observers the run uses, as they were
   // when loaded (metrics.json records them), in the order first used.
   std::vector<plugins::LoadedPlugin> plugins;
+  // Given by the tier above (model::prepareRun), for the scenarios tier 1
+  // describes; without it metrics.json leaves its keys out.
+  std::optional<FlowBalance> flow_balance;
 };
 
 // Loads every group's model and resolves its controller, and each observer,
@@ -55,6 +67,7 @@ struct PreparedScenario {
 // scenario keys that named them.
 Result<std::shared_ptr<const PreparedScenario>> prepare(
     scenario::ScenarioDefinition definition,
-    const plugins::Catalogue& catalogue = plugins::processCatalogue());
+    const plugins::Catalogue& catalogue = plugins::processCatalogue(),
+    std::optional<FlowBalance> flow_balance = std::nullopt);
 
 }  // namespace swarmsim::simulation

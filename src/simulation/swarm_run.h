@@ -1,14 +1,14 @@
 #pragma once
 // One run of a scenario at the tier of detail it asks for (docs/tiers.md):
-// the physics Simulation or the AbstractSimulation. The step loop, the
-// result files and the sweeps see only this.
+// the physics Simulation or the AbstractSimulation (model/tiers.h builds
+// the one a scenario asks for). The step loop, the result files and the
+// sweeps see only this.
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "common/result.h"
 #include "control/registry.h"
-#include "scenario/scenario_loader.h"
 #include "simulation/metrics.h"
 #include "simulation/prepared_scenario.h"
 
@@ -43,11 +43,5 @@ class SwarmRun {
   double time() const { return stepsDone() * scenario().definition.world.physics.control_step; }
 };
 
-// The scenario's run at its tier.
-Result<std::unique_ptr<SwarmRun>> buildRun(std::shared_ptr<const PreparedScenario> scenario);
-// Loads, checks and prepares `file`, then builds its run: everything that
-// can fail because of the input.
-Result<std::unique_ptr<SwarmRun>> buildRun(const std::string& file,
-                                           const scenario::LoadOptions& options);
 
 }  // namespace swarmsim::simulation

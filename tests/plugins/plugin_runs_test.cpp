@@ -30,7 +30,7 @@ std::string besideScenario(const TempFolder& folder, const char* plugin) {
 Result<std::unique_ptr<simulation::SwarmRun>> build(Catalogue& catalogue, const std::string& file) {
   scenario::LoadOptions options;
   options.catalogue = &catalogue;
-  return simulation::buildRun(file, options);
+  return model::buildRun(file, options);
 }
 
 // Builds `file` and runs it into FOLDER/out, which it expects to succeed.

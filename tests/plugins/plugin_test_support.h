@@ -14,7 +14,7 @@
 #include "plugins/catalogue.h"
 #include "simulation/outputs.h"
 #include "simulation/run.h"
-#include "simulation/swarm_run.h"
+#include "model/tiers.h"
 
 namespace swarmsim::plugins::testing {
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/json.h"
+#include "model/tiers.h"
 #include "simulation/outputs.h"
 #include "simulation/simulation_fixture.h"
 #include "simulation/swarm_run.h"
@@ -17,7 +18,7 @@ namespace {
 class OneLine : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(OneLine, CollectsACubeAndCarriesItIntoTheStorage) {
-  auto run = buildRun(testing::prepareFile(SWARMSIM_SOURCE_DIR "/scenarios/warehouse/one_line.yaml",
+  auto run = model::buildRun(testing::prepareFile(SWARMSIM_SOURCE_DIR "/scenarios/warehouse/one_line.yaml",
                                            {}, GetParam(), 1500));
   ASSERT_TRUE(run.ok()) << formatAll(run.errors());
   SwarmRun& line = **run;

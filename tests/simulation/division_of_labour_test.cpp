@@ -9,6 +9,7 @@
 
 #include "behaviours/builtin_controllers.h"
 #include "common/json.h"
+#include "model/tiers.h"
 #include "simulation/outputs.h"
 #include "simulation/swarm_run.h"
 #include "simulation_fixture.h"
@@ -69,7 +70,7 @@ Result<std::shared_ptr<const PreparedScenario>> prepared(const std::string& text
 }
 
 std::unique_ptr<SwarmRun> run(std::shared_ptr<const PreparedScenario> scenario) {
-  auto built = buildRun(std::move(scenario));
+  auto built = model::buildRun(std::move(scenario));
   EXPECT_TRUE(built.ok()) << formatAll(built.errors());
   if (!built) return nullptr;
   while (!(*built)->finished()) (*built)->step();

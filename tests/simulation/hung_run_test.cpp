@@ -9,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include "model/tiers.h"
 #include "simulation/run.h"
 #include "simulation/simulation_fixture.h"
 
@@ -56,7 +57,7 @@ TEST_F(HungRun, EndsTheProcessWithStatusOneOnceTheLimitAndItsGraceHavePassed) {
   std::ofstream(video()) << "the frames so far";
   EXPECT_EXIT(
       {
-        auto run = buildRun(testing::prepareFile(kScenario, {}, 1, 50));
+        auto run = model::buildRun(testing::prepareFile(kScenario, {}, 1, 50));
         HangingObserver hanging;
         RunOptions o = options(0.2);
         o.observers.push_back(&hanging);
@@ -72,7 +73,7 @@ TEST_F(HungRun, EndsTheProcessWithStatusOneOnceTheLimitAndItsGraceHavePassed) {
 
 TEST_F(HungRun, ARunWithinItsLimitFinishesAndKeepsItsFiles) {
   std::ofstream(video()) << "a whole video";
-  auto run = buildRun(testing::prepareFile(kScenario, {}, 1, 50));
+  auto run = model::buildRun(testing::prepareFile(kScenario, {}, 1, 50));
   ASSERT_TRUE(run.ok()) << formatAll(run.errors());
   const auto done = runToEnd(**run, options(600));
   ASSERT_TRUE(done.ok()) << formatAll(done.errors());

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/json.h"
+#include "model/tiers.h"
 #include "simulation/outputs.h"
 #include "simulation/simulation_fixture.h"
 #include "simulation/swarm_run.h"
@@ -21,7 +22,7 @@ std::unique_ptr<SwarmRun> runClimb(const std::string& text) {
   auto definition = scenario::loadScenarioText(text, kClimb, {});
   EXPECT_TRUE(definition.ok()) << formatAll(definition.errors());
   if (!definition) return nullptr;
-  auto run = buildRun(*prepare(std::move(*definition)));
+  auto run = model::buildRun(*prepare(std::move(*definition)));
   EXPECT_TRUE(run.ok()) << formatAll(run.errors());
   if (!run) return nullptr;
   while (!(*run)->finished()) (*run)->step();

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/json.h"
+#include "model/tiers.h"
 #include "simulation/outputs.h"
 #include "simulation/simulation_fixture.h"
 #include "simulation/swarm_run.h"
@@ -23,7 +24,7 @@ struct Delivered {
 // 20 robots for 20 simulated minutes.
 Delivered run(std::map<std::string, std::string> parameters, std::uint64_t seed) {
   parameters["control_steps"] = "6000";
-  auto run = buildRun(testing::prepareFile(SWARMSIM_SOURCE_DIR "/scenarios/parallel/ratio.yaml",
+  auto run = model::buildRun(testing::prepareFile(SWARMSIM_SOURCE_DIR "/scenarios/parallel/ratio.yaml",
                                            parameters, seed, 6000));
   EXPECT_TRUE(run.ok()) << formatAll(run.errors());
   if (!run) return {};

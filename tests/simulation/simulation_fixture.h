@@ -9,6 +9,7 @@
 
 #include "behaviours/builtin_controllers.h"
 #include "control/controller.h"
+#include "model/tiers.h"
 #include "scenario/scenario_loader.h"
 #include "simulation/prepared_scenario.h"
 #include "simulation/simulation.h"
@@ -97,7 +98,8 @@ inline std::shared_ptr<const PreparedScenario> prepareText(
       scenario::loadScenarioText(text, SWARMSIM_TEST_DATA "/simulation/inline.yaml", options);
   EXPECT_TRUE(definition.ok()) << formatAll(definition.errors());
   if (!definition) return nullptr;
-  auto prepared = prepare(std::move(*definition), testCatalogue());
+  // As the program prepares a run: with tier 1's prediction in its results.
+  auto prepared = model::prepareRun(std::move(*definition), testCatalogue());
   EXPECT_TRUE(prepared.ok()) << formatAll(prepared.errors());
   return prepared ? *prepared : nullptr;
 }
@@ -112,7 +114,7 @@ inline std::shared_ptr<const PreparedScenario> prepareFile(
   EXPECT_TRUE(definition.ok()) << formatAll(definition.errors());
   if (!definition) return nullptr;
   definition->control_steps = control_steps;
-  auto prepared = prepare(std::move(*definition));
+  auto prepared = model::prepareRun(std::move(*definition));
   EXPECT_TRUE(prepared.ok()) << formatAll(prepared.errors());
   return prepared ? *prepared : nullptr;
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/json.h"
+#include "model/tiers.h"
 #include "simulation/outputs.h"
 #include "simulation/swarm_run.h"
 #include "simulation/simulation_fixture.h"
@@ -23,7 +24,7 @@ double number(const Json& json, const std::string& key) {
 
 // E2's symmetric arena, 10 robots, 20 simulated minutes.
 std::unique_ptr<SwarmRun> e2(const std::string& tier) {
-  auto run = buildRun(testing::prepareFile(SWARMSIM_SOURCE_DIR "/scenarios/abstract/symmetric.yaml",
+  auto run = model::buildRun(testing::prepareFile(SWARMSIM_SOURCE_DIR "/scenarios/abstract/symmetric.yaml",
                                            {{"tier", tier}}, 3, 6000));
   EXPECT_TRUE(run.ok()) << formatAll(run.errors());
   if (!run) return nullptr;

@@ -1,14 +1,20 @@
-#include "simulation/abstract_simulation.h"
+#include "model/abstract_simulation.h"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 
 #include "common/overloaded.h"
-#include "model/flow_model.h"
 #include "simulation/streams.h"
 
-namespace swarmsim::simulation {
+namespace swarmsim::model {
+
+using simulation::additionPlacement;
+using simulation::drawPoint;
+using simulation::drawWithoutReplacement;
+using simulation::RobotFate;
+using simulation::Stream;
+using simulation::streamSeed;
 
 Result<std::unique_ptr<AbstractSimulation>> AbstractSimulation::create(
     std::shared_ptr<const PreparedScenario> scenario) {
@@ -17,8 +23,8 @@ Result<std::unique_ptr<AbstractSimulation>> AbstractSimulation::create(
     if (group.controller.name != "harvester_storer")
       return Diagnostic{d.tier_where, "the abstract tier models harvester_storer robots; group '" +
                                           group.name + "' runs '" + group.controller.name + "'"};
-  const auto lane = model::laneOf(d);
-  if (!lane) return Diagnostic{d.tier_where, std::string("the abstract tier ") + model::kLaneNeeded};
+  const auto lane = laneOf(d);
+  if (!lane) return Diagnostic{d.tier_where, std::string("the abstract tier ") + kLaneNeeded};
   std::unique_ptr<AbstractSimulation> run(new AbstractSimulation(std::move(scenario), *lane));
   RandomStream placement(streamSeed(d.seed, Stream::placement, 0));
   for (std::size_t g = 0; g < d.groups.size(); ++g)
@@ -278,4 +284,4 @@ void AbstractSimulation::step() {
   metrics_.endStep(steps_, finished());
 }
 
-}  // namespace swarmsim::simulation
+}  // namespace swarmsim::model

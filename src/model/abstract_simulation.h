@@ -15,9 +15,13 @@
 #include "model/flow_model.h"
 #include "simulation/swarm_run.h"
 
-namespace swarmsim::simulation {
+namespace swarmsim::model {
 
-class AbstractSimulation final : public SwarmRun {
+using simulation::EarlyEnd;
+using simulation::Metrics;
+using simulation::PreparedScenario;
+
+class AbstractSimulation final : public simulation::SwarmRun {
  public:
   // Fails, pointing at `tier`, unless every group runs harvester_storer in an
   // arena with a source, an exchange zone and a nest in that order along x.
@@ -55,7 +59,6 @@ class AbstractSimulation final : public SwarmRun {
   struct Pair {  // a storer closing in on a harvester
     Waiter harvester, storer;
   };
-  using Lane = model::Lane;
 
   AbstractSimulation(std::shared_ptr<const PreparedScenario> scenario, Lane lane);
   void addAgent(std::size_t group, const world::Polygon& region, RandomStream& placement);
@@ -93,4 +96,4 @@ class AbstractSimulation final : public SwarmRun {
   std::optional<Diagnostic> failure_;
 };
 
-}  // namespace swarmsim::simulation
+}  // namespace swarmsim::model

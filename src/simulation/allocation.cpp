@@ -1,9 +1,9 @@
-#include "model/allocation.h"
+#include "simulation/allocation.h"
 
 #include <cmath>
 #include <vector>
 
-namespace swarmsim::model {
+namespace swarmsim::simulation {
 
 std::optional<double> storerHarvesterRatio(double storers, double harvesters) {
   if (harvesters <= 0) return std::nullopt;
@@ -78,4 +78,4 @@ SettledAllocation settleAllocation(std::span<const double> times, std::span<cons
   return settled;
 }
 
-}  // namespace swarmsim::model
+}  // namespace swarmsim::simulation

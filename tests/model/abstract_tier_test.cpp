@@ -9,9 +9,10 @@
 #include <numeric>
 
 #include "common/json.h"
+#include "model/tiers.h"
 #include "simulation/outputs.h"
 #include "simulation/swarm_run.h"
-#include "simulation_fixture.h"
+#include "simulation/simulation_fixture.h"
 
 namespace swarmsim::simulation {
 namespace {
@@ -31,7 +32,7 @@ std::unique_ptr<SwarmRun> runTier(const std::string& tier, const std::string& ar
   parameters["tier"] = tier;
   auto prepared = prepareFile(e2(arena), parameters, seed, steps);
   if (!prepared) return nullptr;
-  auto run = buildRun(prepared);
+  auto run = model::buildRun(prepared);
   EXPECT_TRUE(run.ok()) << formatAll(run.errors());
   if (!run) return nullptr;
   while (!(*run)->finished()) (*run)->step();
@@ -209,9 +210,9 @@ TEST(AbstractTier, TravelTakesAsLongAsTheGeometryAndTheSpeedsSay) {
   set.params.push_back({"speed", "0.05"});
   slow.action = set;
   definition.events = {slow};
-  auto slow_prepared = prepare(std::move(definition));
+  auto slow_prepared = model::prepareRun(std::move(definition));
   ASSERT_TRUE(slow_prepared.ok()) << formatAll(slow_prepared.errors());
-  auto run = buildRun(*slow_prepared);
+  auto run = model::buildRun(*slow_prepared);
   ASSERT_TRUE(run.ok()) << formatAll(run.errors());
   while (!(*run)->finished()) (*run)->step();
   EXPECT_GE(firstDelivery(**run), 400);
@@ -259,9 +260,9 @@ TEST(AbstractTier, DisabledAgentsStopWorkingAndAddedOnesJoin) {
   add.at = 200;
   add.step = 1000;
   definition.events = {disable, add};
-  auto ready = prepare(std::move(definition));
+  auto ready = model::prepareRun(std::move(definition));
   ASSERT_TRUE(ready.ok()) << formatAll(ready.errors());
-  auto run = buildRun(*ready);
+  auto run = model::buildRun(*ready);
   ASSERT_TRUE(run.ok()) << formatAll(run.errors());
   while (!(*run)->finished()) (*run)->step();
   EXPECT_EQ((*run)->workingRobots(), 12);
@@ -289,7 +290,7 @@ robots:
 TEST(AbstractTier, OnlyHarvesterStorerRobotsCanRunAbstract) {
   const auto prepared = prepareText(kHoming);
   ASSERT_TRUE(prepared);
-  const auto run = buildRun(prepared);
+  const auto run = model::buildRun(prepared);
   ASSERT_FALSE(run.ok());
   const Diagnostic& d = run.errors().front();
   EXPECT_EQ(d.where.line, 2);
@@ -304,7 +305,7 @@ TEST(AbstractTier, NeedsSourceExchangeAndNestInThatOrderAlongX) {
   {
     const auto prepared = prepareText(harvesters);
     ASSERT_TRUE(prepared);
-    EXPECT_TRUE(buildRun(prepared).ok());
+    EXPECT_TRUE(model::buildRun(prepared).ok());
   }
   const auto reversed =
       replaced(replaced(harvesters, "source, ground: 0.0, stripe: [0, 0.5]",
@@ -313,7 +314,7 @@ TEST(AbstractTier, NeedsSourceExchangeAndNestInThatOrderAlongX) {
   {
     const auto prepared = prepareText(reversed);
     ASSERT_TRUE(prepared);
-    const auto run = buildRun(prepared);
+    const auto run = model::buildRun(prepared);
     ASSERT_FALSE(run.ok());
     EXPECT_EQ(run.errors().front().where.key_path, "tier");
     EXPECT_EQ(run.errors().front().where.line, 2);
@@ -325,7 +326,7 @@ TEST(AbstractTier, NeedsSourceExchangeAndNestInThatOrderAlongX) {
   {
     const auto prepared = prepareText(no_exchange);
     ASSERT_TRUE(prepared);
-    const auto run = buildRun(prepared);
+    const auto run = model::buildRun(prepared);
     ASSERT_FALSE(run.ok());
     EXPECT_EQ(run.errors().front().where.key_path, "tier");
     EXPECT_NE(run.errors().front().message.find("a source, an exchange zone and a nest"),

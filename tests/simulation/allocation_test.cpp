@@ -1,12 +1,12 @@
 // The convergence time every tier reports, on series built by hand.
-#include "model/allocation.h"
+#include "simulation/allocation.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-namespace swarmsim::model {
+namespace swarmsim::simulation {
 namespace {
 
 struct Series {
@@ -66,4 +66,4 @@ TEST(Allocation, SamplesWithoutRobotsCountInNoAverage) {
 }
 
 }  // namespace
-}  // namespace swarmsim::model
+}  // namespace swarmsim::simulation

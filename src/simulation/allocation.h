@@ -9,7 +9,7 @@
 
 #include "scenario/scenario.h"
 
-namespace swarmsim::model {
+namespace swarmsim::simulation {
 
 // Storers / harvesters; nullopt without harvesters.
 std::optional<double> storerHarvesterRatio(double storers, double harvesters);
@@ -47,4 +47,4 @@ SettledAllocation settleAllocation(std::span<const double> times, std::span<cons
 std::optional<double> convergenceTime(std::span<const double> times, std::span<const double> shares,
                                       double from, double to, const ConvergenceRule& rule);
 
-}  // namespace swarmsim::model
+}  // namespace swarmsim::simulation
