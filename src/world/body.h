@@ -16,12 +16,13 @@
 namespace swarmsim::world {
 
 class Grips;
+class LooseObject;
 
 // What a body is built into; all of it outlives the body.
 struct BodyContext {
   btDiscreteDynamicsWorld& bullet;
   const WorldDefinition& definition;
-  const std::vector<std::unique_ptr<btRigidBody>>& obstacles;  // as definition.obstacles
+  const std::vector<std::unique_ptr<LooseObject>>& obstacles;  // as definition.obstacles
   Grips& grips;
 };
 

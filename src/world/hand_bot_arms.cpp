@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "world/bullet_conversions.h"
+#include "world/loose_object.h"
 
 namespace swarmsim::world {
 
@@ -209,7 +210,7 @@ std::optional<std::size_t> HandBotArms::heldObstacle() const {
   for (const Hand& h : hands_)
     if (h.hold)
       for (std::size_t index = 0; index < obstacles_.size(); ++index)
-        if (obstacles_[index].get() == &h.hold->getRigidBodyB()) return index;
+        if (obstacles_[index]->rigidBody() == &h.hold->getRigidBodyB()) return index;
   return std::nullopt;
 }
 

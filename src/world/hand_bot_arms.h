@@ -62,7 +62,7 @@ class HandBotArms final : public ArmsControl {
   void letGo(Hand& hand);
 
   btDiscreteDynamicsWorld& world_;
-  const std::vector<std::unique_ptr<btRigidBody>>& obstacles_;  // the world's, which claws may hold
+  const std::vector<std::unique_ptr<LooseObject>>& obstacles_;  // the world's, which claws may hold
   btRigidBody& chassis_;
   ArmsSpec spec_;
   double front_;  // m, the nose's axis ahead of the body's axis

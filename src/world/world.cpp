@@ -18,6 +18,7 @@
 #include "world/flying_robot.h"
 #include "world/grips.h"
 #include "world/kinematic_body.h"
+#include "world/loose_object.h"
 #include "world/motion_check.h"
 #include "world/static_friction.h"
 #include "world/terrain.h"
@@ -214,9 +215,8 @@ struct World::Impl {
   Grips grips{bullet};
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
-  std::vector<std::unique_ptr<btRigidBody>> obstacles;  // as definition.obstacles
+  std::vector<std::unique_ptr<LooseObject>> obstacles;  // as definition.obstacles
   std::vector<ObstacleRole> obstacle_roles;             // as definition.obstacles
-  std::vector<double> obstacle_reach;  // m, from each obstacle's centre to its farthest corner
   std::vector<std::size_t> fixed_obstacles;  // those that block lines of sight
 
   std::vector<Vec2> displacement;          // per body, one resolution pass
@@ -253,7 +253,7 @@ struct World::Impl {
     grips.releaseAll();
     bodies.clear();  // bodies remove themselves from `bullet`
     for (auto& b : static_bodies) bullet.removeRigidBody(b.get());
-    for (auto& b : obstacles) bullet.removeRigidBody(b.get());
+    obstacles.clear();  // objects remove themselves from `bullet`
   }
 
   void addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& where) {
@@ -344,28 +344,9 @@ struct World::Impl {
   // Loose obstacles stand on the ground unless raised (onto a shelf's
   // board, or as a board); mass 0 fixes one in place.
   void buildObstacles() {
-    for (const auto& o : definition.obstacles) {
-      std::unique_ptr<btCollisionShape> shape;
-      if (o.cylinder)
-        shape = std::make_unique<btCylinderShapeZ>(btVector3(o.size.x() / 2, o.size.x() / 2, o.size.z() / 2));
-      else
-        shape = std::make_unique<btBoxShape>(btVector3(o.size.x() / 2, o.size.y() / 2, o.size.z() / 2));
-      btVector3 inertia(0, 0, 0);
-      if (o.mass > 0) shape->calculateLocalInertia(o.mass, inertia);
-      const double base = o.elevation > 0 ? o.elevation
-                                           : highestGroundNear(definition.terrain, o.position,
-                                                               o.size.head<2>().norm() / 2);
-      btRigidBody::btRigidBodyConstructionInfo info(o.mass, nullptr, shape.get(), inertia);
-      info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 0, 1), o.yaw),
-                                               btVector3(o.position.x(), o.position.y(), base + o.size.z() / 2));
-      info.m_friction = o.friction / kStaticFriction;
-      auto body = std::make_unique<btRigidBody>(info);
-      body->setUserIndex(-1);
-      body->setActivationState(DISABLE_DEACTIVATION);
-      bullet.addRigidBody(body.get());
-      static_shapes.push_back(std::move(shape));
-      obstacles.push_back(std::move(body));
-    }
+    for (const auto& o : definition.obstacles)
+      obstacles.push_back(std::make_unique<LooseObject>(
+          bullet, o, highestGroundNear(definition.terrain, o.position, o.size.head<2>().norm() / 2)));
   }
 
   // What the sensing queries need to know of the obstacles beyond their bodies.
@@ -375,21 +356,8 @@ struct World::Impl {
       for (std::size_t index : shelf.board_obstacles) obstacle_roles.at(index) = ObstacleRole::board;
       for (std::size_t index : shelf.post_obstacles) obstacle_roles.at(index) = ObstacleRole::post;
     }
-    for (std::size_t index = 0; index < definition.obstacles.size(); ++index) {
-      const ObstacleDefinition& o = definition.obstacles[index];
-      obstacle_reach.push_back(o.size.norm() / 2);  // a cylinder's (d, d, h) overestimates: fine
-      if (o.mass == 0) fixed_obstacles.push_back(index);
-    }
-  }
-
-  // The line origin + t dir through obstacle `index` where it is now.
-  Crossing crossObstacle(std::size_t index, const Vec3& origin, const Vec3& dir) const {
-    const btTransform& t = obstacles[index]->getWorldTransform();
-    const Vec3 o = fromBullet(t.invXform(toBullet(origin)));
-    const Vec3 d = fromBullet(t.getBasis().transpose() * toBullet(dir));
-    const ObstacleDefinition& shape = definition.obstacles[index];
-    return shape.cylinder ? lineThroughCylinder(o, d, shape.size.x() / 2, shape.size.z() / 2)
-                          : lineThroughBox(o, d, shape.size / 2);
+    for (std::size_t index = 0; index < obstacles.size(); ++index)
+      if (obstacles[index]->fixed()) fixed_obstacles.push_back(index);
   }
 
   // True when the segment a-b passes through a wall below the wall's top.
@@ -745,7 +713,7 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
   obstacles.clear();
   for (std::size_t index = 0; index < impl.obstacles.size(); ++index) {
     const Vec3 centre = obstaclePosition(index);
-    const double bound = impl.obstacle_reach[index], touch = reach + bound;
+    const double bound = impl.obstacles[index]->reach(), touch = reach + bound;
     if (std::abs(centre.z() - z) <= bound && (centre.head<2>() - c).squaredNorm() <= touch * touch)
       obstacles.push_back(index);
   }
@@ -767,7 +735,7 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
       if (t >= 0 && t < best) best = t;
     }
     for (std::size_t index : obstacles) {
-      const Crossing crossing = impl.crossObstacle(index, {origin.x(), origin.y(), z}, {dir.x(), dir.y(), 0});
+      const Crossing crossing = impl.obstacles[index]->crossing({origin.x(), origin.y(), z}, {dir.x(), dir.y(), 0});
       if (!crossing.misses() && crossing.exit >= 0) best = std::min(best, std::max(crossing.enter, 0.0));
     }
     out[k] = best;
@@ -790,9 +758,9 @@ bool World::inLineOfSight(const Vec3& a, const Vec3& b) const {
   for (std::size_t index : impl.fixed_obstacles) {
     const Vec3 centre = obstaclePosition(index);
     const double t = length2 > 0 ? std::clamp((centre - a).dot(along) / length2, 0.0, 1.0) : 0.0;
-    const double bound = impl.obstacle_reach[index];
+    const double bound = impl.obstacles[index]->reach();
     if ((a + t * along - centre).squaredNorm() > bound * bound) continue;  // far from the segment
-    const Crossing crossing = impl.crossObstacle(index, a, along);
+    const Crossing crossing = impl.obstacles[index]->crossing(a, along);
     if ((std::min(crossing.exit, 1.0) - std::max(crossing.enter, 0.0)) * std::sqrt(length2) > kTouching)
       return false;
   }
@@ -847,11 +815,11 @@ const Pose2& World::startPose(BodyId id) const { return impl_->bodies.at(id).sta
 double World::groundHeight(const Vec2& p) const { return world::groundHeight(impl_->definition.terrain, p); }
 
 Vec3 World::obstaclePosition(std::size_t index) const {
-  return fromBullet(impl_->obstacles.at(index)->getWorldTransform().getOrigin());
+  return impl_->obstacles.at(index)->centre();
 }
 
 Eigen::Quaterniond World::obstacleOrientation(std::size_t index) const {
-  return fromBullet(impl_->obstacles.at(index)->getWorldTransform().getRotation());
+  return impl_->obstacles.at(index)->orientation();
 }
 
 ObstacleRole World::obstacleRole(std::size_t index) const { return impl_->obstacle_roles.at(index); }
