@@ -2,6 +2,32 @@
 
 namespace swarmsim::robots {
 
+// Each device file defines its type's registration, declared only here
+// beside the call: a new device is its own file and these two lines.
+void registerProximityRing(SensorRegistry& registry);
+void registerLightRing(SensorRegistry& registry);
+void registerGroundSensors(SensorRegistry& registry);
+void registerOmnidirectionalCamera(SensorRegistry& registry);
+void registerRangeAndBearing(SensorRegistry& sensors, ActuatorRegistry& actuators);
+void registerDifferentialDrive(ActuatorRegistry& registry);
+void registerLedRing(ActuatorRegistry& registry);
+void registerPreyHolder(ActuatorRegistry& registry);
+void registerGripper(SensorRegistry& sensors, ActuatorRegistry& actuators);
+void registerTraction(SensorRegistry& registry);
+void registerGrippableRing(SensorRegistry& registry);
+void registerGroundProximity(SensorRegistry& registry);
+void registerFlight(ActuatorRegistry& registry);
+void registerCeilingMagnet(SensorRegistry& sensors, ActuatorRegistry& actuators);
+void registerAltimeter(SensorRegistry& registry);
+void registerOpticalFlow(SensorRegistry& registry);
+void registerBattery(SensorRegistry& registry);
+void registerRopeLauncher(SensorRegistry& sensors, ActuatorRegistry& actuators);
+void registerArms(SensorRegistry& sensors, ActuatorRegistry& actuators);
+void registerDownwardCamera(SensorRegistry& sensors, ActuatorRegistry& actuators);
+void registerUpwardCamera(SensorRegistry& registry);
+void registerDistanceScanner(SensorRegistry& registry);
+void registerArmCamera(SensorRegistry& registry);
+
 DeviceRegistries builtinDevices() {
   static const auto registries = [] {
     auto both = std::make_pair(SensorRegistry{}, ActuatorRegistry{});

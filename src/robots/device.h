@@ -172,31 +172,6 @@ struct DeviceRegistries {
 // Every built-in sensor and actuator type.
 DeviceRegistries builtinDevices();
 
-// Registration of each built-in device type (one per device file).
-void registerProximityRing(SensorRegistry& registry);
-void registerLightRing(SensorRegistry& registry);
-void registerGroundSensors(SensorRegistry& registry);
-void registerOmnidirectionalCamera(SensorRegistry& registry);
-void registerRangeAndBearing(SensorRegistry& sensors, ActuatorRegistry& actuators);
-void registerDifferentialDrive(ActuatorRegistry& registry);
-void registerLedRing(ActuatorRegistry& registry);
-void registerPreyHolder(ActuatorRegistry& registry);
-void registerGripper(SensorRegistry& sensors, ActuatorRegistry& actuators);
-void registerTraction(SensorRegistry& registry);
-void registerGrippableRing(SensorRegistry& registry);
-void registerGroundProximity(SensorRegistry& registry);
-void registerFlight(ActuatorRegistry& registry);
-void registerCeilingMagnet(SensorRegistry& sensors, ActuatorRegistry& actuators);
-void registerAltimeter(SensorRegistry& registry);
-void registerOpticalFlow(SensorRegistry& registry);
-void registerBattery(SensorRegistry& registry);
-void registerRopeLauncher(SensorRegistry& sensors, ActuatorRegistry& actuators);
-void registerArms(SensorRegistry& sensors, ActuatorRegistry& actuators);
-void registerDownwardCamera(SensorRegistry& sensors, ActuatorRegistry& actuators);
-void registerUpwardCamera(SensorRegistry& registry);
-void registerDistanceScanner(SensorRegistry& registry);
-void registerArmCamera(SensorRegistry& registry);
-
 // The body parts that the gripper and grippable_ring declarations describe,
 // from entries that passed their type's check (for the model loader).
 world::GripperSpec gripperSpec(const std::vector<ParamEntry>& params);

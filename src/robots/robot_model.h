@@ -13,7 +13,7 @@
 #include "common/result.h"
 #include "control/colour.h"
 #include "control/params.h"
-#include "world/world.h"
+#include "world/body_spec.h"
 
 namespace swarmsim::robots {
 
