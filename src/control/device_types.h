@@ -36,5 +36,7 @@ inline constexpr std::string_view kCameraPanTilt = "camera_pan_tilt";
 inline constexpr std::string_view kUpwardCamera = "upward_camera";
 inline constexpr std::string_view kDistanceScanner = "distance_scanner";
 inline constexpr std::string_view kArmCamera = "arm_camera";
+inline constexpr std::string_view kJointMotor = "joint_motor";
+inline constexpr std::string_view kJointState = "joint_state";
 
 }  // namespace swarmsim::device_types

@@ -252,6 +252,19 @@ struct ArmsReading {
   }
 };
 
+// One joint of the joint_state sensor, in the order its declaration names
+// them: where the joint is, how fast it moves, and the effort its motor and
+// its limit give it, averaged over the last control step.
+struct JointReading {
+  double position = 0;  // rad (revolute, continuous) or m (prismatic) from the URDF's zero
+  double velocity = 0;  // rad/s or m/s
+  double effort = 0;    // N m or N along the joint's axis, + turning or pushing it forwards
+  static constexpr auto fields() {
+    return std::tuple{field("position", &JointReading::position),
+        field("velocity", &JointReading::velocity), field("effort", &JointReading::effort)};
+  }
+};
+
 // Everything a controller may read in one control step, as lists of `List`
 // (a span in Readings, a vector in a ReadingStore). A list is empty, an
 // optional unset, when the robot has no such sensor. Its field list is the
@@ -285,6 +298,7 @@ struct ReadingsOf {
   List<ScanReading> distance_scanner;
   List<ViewBlob> nose_camera;                 // hand-bot
   std::array<List<ViewBlob>, 2> hand_cameras;  // [0] left, [1] right
+  List<JointReading> joints;                   // the joint_state sensor's joints
 
   static constexpr auto fields() {
     using R = ReadingsOf;
@@ -299,7 +313,7 @@ struct ReadingsOf {
         field("arms", &R::arms), field("downward_camera", &R::downward_camera),
         field("camera_pan_tilt", &R::camera_pan_tilt), field("upward_camera", &R::upward_camera),
         field("distance_scanner", &R::distance_scanner), field("nose_camera", &R::nose_camera),
-        field("hand_cameras", &R::hand_cameras)};
+        field("hand_cameras", &R::hand_cameras), field("joints", &R::joints)};
   }
 };
 
@@ -406,6 +420,31 @@ constexpr std::array<std::string_view, 3> enumeratorNames(PreyIntent) {
   return {"hold", "grab", "release"};
 }
 
+// How the joint_motor drives one joint, within the URDF's limits: its
+// <limit effort> caps the force and <limit velocity> the speed.
+enum class JointMode : std::uint8_t {
+  off,       // no motor: the joint moves freely, against its friction and damping
+  position,  // to `target` (rad or m), at up to the joint's velocity limit
+  velocity,  // at `target` (rad/s or m/s)
+  effort,    // with `target` (N m or N), capped at the effort limit
+};
+constexpr std::array<std::string_view, 4> enumeratorNames(JointMode) {
+  return {"off", "position", "velocity", "effort"};
+}
+
+struct JointCommand {
+  JointMode mode = JointMode::off;
+  double target = 0;
+  // Unused commands are left out of decision traces.
+  constexpr bool unused() const { return mode == JointMode::off && target == 0; }
+  static constexpr auto fields() {
+    return std::tuple{field("mode", &JointCommand::mode), field("target", &JointCommand::target)};
+  }
+};
+
+// The most joints one joint_motor drives.
+inline constexpr std::size_t kMaxMotorJoints = 32;
+
 // Everything a controller may command in one control step. Commands are
 // buffered: they take effect after every robot has decided.
 struct Commands {
@@ -427,6 +466,8 @@ struct Commands {
   // The downward camera's pan-and-tilt targets (rad, as PanTiltReading),
   // clamped to the model's limits and reached at its speed.
   double camera_pan = 0, camera_tilt = 0;
+  // The joint_motor's joints, in the order its declaration names them.
+  std::array<JointCommand, kMaxMotorJoints> joints{};
   static constexpr auto fields() {
     return std::tuple{field("left_wheel_speed", &Commands::left_wheel_speed),
         field("right_wheel_speed", &Commands::right_wheel_speed), field("leds", &Commands::leds),
@@ -437,7 +478,7 @@ struct Commands {
         field("rope_launched", &Commands::rope_launched),
         field("rope_length", &Commands::rope_length), field("fans", &Commands::fans),
         field("arms", &Commands::arms), field("camera_pan", &Commands::camera_pan),
-        field("camera_tilt", &Commands::camera_tilt)};
+        field("camera_tilt", &Commands::camera_tilt), field("joints", &Commands::joints)};
   }
 };
 
@@ -449,9 +490,10 @@ static_assert(describesEveryMember<ProximityReading>() && describesEveryMember<L
               describesEveryMember<GripperReading>() && describesEveryMember<ForceReading>() &&
               describesEveryMember<AltimeterReading>() &&
               describesEveryMember<OpticalFlowReading>() && describesEveryMember<RopeReading>() &&
-              describesEveryMember<HandReading>() && describesEveryMember<ArmsReading>() &&
+              describesEveryMember<HandReading>() && describesEveryMember<ArmsReading>() && describesEveryMember<JointReading>() &&
               describesEveryMember<Readings>() && describesEveryMember<ReadingStore>());
 static_assert(describesEveryMember<FlightCommand>() && describesEveryMember<HandCommand>() &&
-              describesEveryMember<ArmsCommand>() && describesEveryMember<Commands>());
+              describesEveryMember<ArmsCommand>() && describesEveryMember<JointCommand>() &&
+              describesEveryMember<Commands>());
 
 }  // namespace swarmsim

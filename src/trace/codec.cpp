@@ -271,11 +271,15 @@ class Decoder {
 
 }  // namespace
 
-std::string readingsJson(const Readings& readings) {
+namespace {
+
+// `s` as an object of its fields but those `left_out` says to leave out.
+template <class S, class LeftOut>
+std::string objectWithout(const S& s, LeftOut left_out) {
   std::string out = "{";
-  forEachField<Readings>([&](const auto& f) {
-    const auto& value = readings.*f.member;
-    if (absent(value)) return;
+  forEachField<S>([&](const auto& f) {
+    const auto& value = s.*f.member;
+    if (left_out(value)) return;
     out += out.size() > 1 ? ", \"" : "\"";
     out += f.name;
     out += "\": ";
@@ -284,10 +288,25 @@ std::string readingsJson(const Readings& readings) {
   return out + "}";
 }
 
+// A list of commands none of which is used (the joint_motor's, on a robot
+// that has none): left out, as traces of 0.2.0 had no such list.
+template <class T>
+bool unusedList(const T& v) {
+  if constexpr (Kind<T>::array) {
+    if constexpr (requires { v[0].unused(); })
+      return std::all_of(v.begin(), v.end(), [](const auto& c) { return c.unused(); });
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string readingsJson(const Readings& readings) {
+  return objectWithout(readings, [](const auto& value) { return absent(value); });
+}
+
 std::string commandsJson(const Commands& commands) {
-  std::string out;
-  put(out, commands);
-  return out;
+  return objectWithout(commands, [](const auto& value) { return unusedList(value); });
 }
 
 std::string statusJson(const ControllerStatus& status) {

@@ -86,9 +86,11 @@ std::vector<Layout> currentLayouts() {
       layoutOf<RopeReading>("RopeReading", false),
       layoutOf<HandReading>("HandReading", false),
       layoutOf<ArmsReading>("ArmsReading", false),
+      layoutOf<JointReading>("JointReading", false),  // 0.2.1
       layoutOf<FlightCommand>("FlightCommand", false),
       layoutOf<HandCommand>("HandCommand", false),
       layoutOf<ArmsCommand>("ArmsCommand", false),
+      layoutOf<JointCommand>("JointCommand", false),  // 0.2.1
       layoutOf<Colour>("Colour", false),
       layoutOf<ControllerStatus>("ControllerStatus", false),
       layoutOf<RobotView>("RobotView", false),

@@ -96,6 +96,17 @@ TEST(Codec, CommandsAreWrittenWhole) {
   EXPECT_TRUE(parseJson(text).value) << text;
   c.prey = static_cast<PreyIntent>(7);  // no such value: written as its number
   EXPECT_NE(commandsJson(c).find("\"prey\": 7,"), std::string::npos);
+  // The joint_motor's commands only when some joint is driven: a trace of a
+  // robot without joints reads as in 0.2.0.
+  EXPECT_EQ(commandsJson(c).find("\"joints\""), std::string::npos);
+  EXPECT_TRUE(commandsJson(c).ends_with("\"camera_tilt\": 0}")) << commandsJson(c);
+  c.joints[1] = {JointMode::position, 0.5};
+  const std::string driven = commandsJson(c);
+  EXPECT_NE(driven.find(", \"joints\": [{\"mode\": \"off\", \"target\": 0}, {\"mode\": \"position\", "
+                        "\"target\": 0.5}, "),
+            std::string::npos)
+      << driven;
+  EXPECT_TRUE(parseJson(driven).value);
   EXPECT_EQ(statusJson({"harvest", true}),
             "{\"subtask\": \"harvest\", \"perceives_obstacle\": true, \"in_partition_manoeuvre\": false, "
             "\"switching_over\": false, \"finished\": \"\"}");
