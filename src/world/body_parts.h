@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string_view>
 
 #include "world/geometry.h"
 
@@ -17,7 +18,7 @@ namespace swarmsim::world {
 using BodyId = std::uint32_t;
 
 // One per part below: what World::part<P> asks a body for.
-enum class PartKind : std::uint8_t { gripper, drive, flight, rope, arms };
+enum class PartKind : std::uint8_t { gripper, drive, flight, rope, arms, joints };
 
 // How a turret is driven.
 enum class TurretMode : std::uint8_t {
@@ -158,6 +159,37 @@ struct ArmsState {
   double nose = 0;         // rad
   double nose_torque = 0;  // N m about the forward axis
   std::array<ArmState, 2> arms;
+};
+
+// How a joint's motor is driven (JointControl).
+enum class JointDrive : std::uint8_t {
+  off,       // no motor: the joint's friction and damping only
+  position,  // to a target (rad or m) at up to its velocity limit
+  velocity,  // at a target (rad/s or m/s)
+  effort,    // with a target force (N m or N)
+};
+
+// What a joint's encoder and force sensor tell.
+struct JointState {
+  double position = 0;  // rad or m from the URDF's zero
+  double velocity = 0;  // rad/s or m/s
+  double effort = 0;    // N m or N along the axis, averaged over the last control step
+};
+
+// The movable joints of an articulated body (ArticulatedSpec), by the
+// spec's index; every motor capped at its joint's effort and velocity.
+class JointControl {
+ public:
+  static constexpr PartKind kKind = PartKind::joints;
+  virtual std::size_t jointCount() const = 0;
+  // The index of the joint of that name, or jointCount().
+  virtual std::size_t joint(std::string_view name) const = 0;
+  // Held until changed.
+  virtual void drive(std::size_t joint, JointDrive mode, double target) = 0;
+  virtual JointState state(std::size_t joint) const = 0;
+
+ protected:
+  virtual ~JointControl() = default;
 };
 
 // A link of a robot that the world moves as a body of its own: its frame's

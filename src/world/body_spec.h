@@ -3,9 +3,11 @@
 // world builds it: plain figures, no physics engine and no World, so that
 // everything above the world can read them.
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "world/articulated_spec.h"
 #include "world/geometry.h"
 
 namespace swarmsim::world {
@@ -134,6 +136,9 @@ struct BodySpec {
   FlightSpec flight;  // present: a flying body; the wheel fields are unused
   ClimbingSpec climbing;  // present: a climbing body; the wheel fields are unused
   PowerSpec power;    // unused by a flying body, whose flight model drains its battery
+  // Set: the body is the links and joints its URDF gives (at the dynamic
+  // level of detail; at the kinematic one, the wheel fields above).
+  std::shared_ptr<const ArticulatedSpec> articulated;
 };
 
 // Why a body on wheels cannot be built at the dynamic level of detail (its

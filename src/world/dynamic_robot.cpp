@@ -7,6 +7,7 @@
 
 #include "world/bullet_conversions.h"
 #include "world/grips.h"
+#include "world/rolling_contacts.h"
 #include "world/static_friction.h"
 
 namespace swarmsim::world {
@@ -53,10 +54,6 @@ constexpr double kTrackDamping = 144;     // N s/m
 constexpr int kChassisTag = 0x5357'0001;
 constexpr int kWheelTag = 0x5357'0002;
 constexpr int kLeftTrack = 1, kRightTrack = 2;  // child indices in the chassis shape
-
-// Contact points on one wheel whose normals differ by less than this are
-// one contact (cos of about 10 degrees).
-constexpr double kSameNormal = 0.985;
 
 // The solver's row behind a joint row's limits, as getInfo2 sees them:
 // their limits can then change between the solver's iterations.
@@ -291,52 +288,6 @@ void* DynamicWheeledRobot::part(PartKind kind) {
   return nullptr;
 }
 
-// Bullet keeps a contact point fixed on the wheel, so a rolling wheel
-// leaves its old points behind it, still pressed into the ground: they
-// push the wheel round and the robot speeds up by itself (a weak motor
-// drove at twice its commanded speed). So each point moves to where the
-// wheel meets the ground now along its normal, with its impulses (the
-// solver still starts warm), and points that share a normal become one:
-// the nearest, with the largest impulses. The distance is measured from
-// the point's spot on the ground: Bullet's own is from its spot on the
-// wheel, which has turned up with the wheel, and kept from step to step
-// that error grew (a wheel rolling fast down a ramp sank into it).
-void DynamicWheeledRobot::rollWheelContacts(btPersistentManifold& m, const Side& side) {
-  const bool wheel_is_a = m.getBody0() == side.wheel.get();
-  const btTransform& t = side.wheel->getWorldTransform();
-  btManifoldPoint kept[4];
-  int count = 0;
-  for (int k = 0; k < m.getNumContacts(); ++k) {
-    btManifoldPoint point = m.getContactPoint(k);
-    const btVector3 up = wheel_is_a ? point.m_normalWorldOnB : -point.m_normalWorldOnB;  // ground to wheel
-    const btVector3 on_wheel = t * wheel_shape_.localGetSupportingVertex(t.getBasis().transpose() * -up);
-    const btVector3& ground = wheel_is_a ? point.m_positionWorldOnB : point.m_positionWorldOnA;
-    point.m_distance1 = (on_wheel - ground).dot(up);
-    const btVector3 on_ground = on_wheel - up * point.m_distance1;
-    point.m_positionWorldOnA = wheel_is_a ? on_wheel : on_ground;
-    point.m_positionWorldOnB = wheel_is_a ? on_ground : on_wheel;
-    point.m_localPointA = m.getBody0()->getWorldTransform().invXform(point.m_positionWorldOnA);
-    point.m_localPointB = m.getBody1()->getWorldTransform().invXform(point.m_positionWorldOnB);
-    int same = -1;
-    for (int j = 0; j < count && same < 0; ++j)
-      if (kept[j].m_normalWorldOnB.dot(point.m_normalWorldOnB) > kSameNormal) same = j;
-    if (same < 0) {
-      kept[count++] = point;
-      continue;
-    }
-    btManifoldPoint& one = kept[same];
-    const btManifoldPoint& warmer = point.m_appliedImpulse > one.m_appliedImpulse ? point : one;
-    const btScalar impulses[3] = {warmer.m_appliedImpulse, warmer.m_appliedImpulseLateral1,
-                                  warmer.m_appliedImpulseLateral2};
-    if (point.m_distance1 < one.m_distance1) one = point;
-    one.m_appliedImpulse = impulses[0];
-    one.m_appliedImpulseLateral1 = impulses[1];
-    one.m_appliedImpulseLateral2 = impulses[2];
-  }
-  m.clearManifold();
-  for (int j = 0; j < count; ++j) m.addManifoldPoint(kept[j]);
-}
-
 // A track is a belt: where it touches static ground, friction drives the
 // contact along the track towards the speed the servo wants (wheel and
 // track share the sprocket), with the track's share of the motor's torque
@@ -411,7 +362,7 @@ void DynamicWheeledRobot::prepareContacts(btPersistentManifold** manifolds, int 
       // flat: left out, its old points braked the wheels at every speed.)
       const btCollisionShape* shape = other->getCollisionShape();
       if (other->isStaticObject() && (shape->isConvex() || shape->getShapeType() == STATIC_PLANE_PROXYTYPE))
-        robot->rollWheelContacts(m, body == robot->left_.wheel.get() ? robot->left_ : robot->right_);
+        rollContacts(m, *body, robot->wheel_shape_, body->getWorldTransform());
     }
   }
   batch.sides.clear();

@@ -80,7 +80,6 @@ class DynamicWheeledRobot final : public Body, public DriveSensors {
   void measure(double dt);
   void addWheel(Side& side, double y, int group);
   double spinOf(const Side& side) const;
-  void rollWheelContacts(btPersistentManifold& m, const Side& side);
   bool driveTrackContact(btManifoldPoint& point, bool chassis_is_a, const Side& side) const;
   void shareTorque(Side& side) const;
   template <class F>

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "world/articulated_body.h"
 #include "world/body_grid.h"
 #include "world/bullet_conversions.h"
 #include "world/climbing_robot.h"
@@ -58,6 +59,7 @@ class DrivenSolver : public btSequentialImpulseConstraintSolver {
                       int manifold_count, btTypedConstraint** constraints, int constraint_count,
                       const btContactSolverInfo& info, btIDebugDraw* debug, btDispatcher* dispatcher) override {
     DynamicWheeledRobot::prepareContacts(manifolds, manifold_count, batch_);
+    ArticulatedBody::prepareContacts(manifolds, manifold_count);
     return btSequentialImpulseConstraintSolver::solveGroup(bodies, body_count, manifolds, manifold_count,
                                                            constraints, constraint_count, info, debug,
                                                            dispatcher);
@@ -188,6 +190,8 @@ std::unique_ptr<Body> makeBody(const BodyContext& context, const BodySpec& spec,
                                KinematicWheeledBody*& kinematic) {
   if (spec.flight.present) return std::make_unique<FlyingRobot>(context, spec, start, id);
   if (spec.climbing.present) return std::make_unique<ClimbingRobot>(context, spec, start, id);
+  if (spec.level_of_detail == LevelOfDetail::dynamic && spec.articulated)
+    return std::make_unique<ArticulatedBody>(context, spec, start, id);
   if (spec.level_of_detail == LevelOfDetail::dynamic)
     return std::make_unique<DynamicWheeledRobot>(context, spec, start, id);
   auto body = std::make_unique<KinematicWheeledBody>(context, spec, start, static_cast<int>(id));
