@@ -149,7 +149,7 @@
     <sensor type="grippable_ring" radius="0.086" height="0.13" thickness="0.01"/>
     <sensor type="gripper"/>
     <sensor type="traction"/>
-    <actuator type="differential_drive" left_joint="left_wheel_joint"
+    <actuator type="differential_drive" body="treels" left_joint="left_wheel_joint"
               right_joint="right_wheel_joint" max_speed="0.3"/>
     <actuator type="led_ring" count="12"/>
     <actuator type="range_and_bearing"/>

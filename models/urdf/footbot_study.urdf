@@ -123,7 +123,7 @@
     <sensor type="grippable_ring" radius="0.06" height="0.141" thickness="0.012"/>
     <sensor type="gripper"/>
     <sensor type="traction"/>
-    <actuator type="differential_drive" left_joint="left_wheel_joint"
+    <actuator type="differential_drive" body="treels" left_joint="left_wheel_joint"
               right_joint="right_wheel_joint" max_speed="0.1"/>
     <actuator type="led_ring" count="12"/>
     <actuator type="prey_holder"/>

@@ -118,7 +118,7 @@
     <sensor type="light_ring" count="8" range="5" height="0.08"/>
     <sensor type="ground_sensors" count="4" offset="0.04"/>
     <sensor type="omnidirectional_camera" range="0.6" height="0.18"/>
-    <actuator type="differential_drive" left_joint="left_wheel_joint"
+    <actuator type="differential_drive" body="treels" left_joint="left_wheel_joint"
               right_joint="right_wheel_joint" max_speed="0.1"/>
     <actuator type="led_ring" count="8"/>
     <actuator type="prey_holder"/>

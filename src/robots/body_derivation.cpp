@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "control/device_types.h"
+#include "robots/articulated_derivation.h"
 #include "robots/device_declarations.h"
 
 namespace swarmsim::robots {
@@ -41,6 +42,16 @@ class Derivation : public BodyDerivation {
         needsActuator(reader.sensor, reader.actuator);
     const auto [kind, declaration] = locomotion();
     if (kind) kind->derive(*this, *declaration, footprint);
+    // A model that neither drives, flies nor climbs but has joints is what
+    // its links and joints make: never one rigid body whose joints stay put.
+    else if (std::ranges::any_of(model().joints, [](const Joint& j) { return j.kind != Joint::Kind::fixed; }))
+      deriveArticulated(*this);
+    checkJointDevices(*this);
+    if (model().body.articulated)
+      for (const auto* part : {sensor(types::kGrippableRing), actuator(types::kGripper)})
+        if (part)
+          error(part->where, part->type + " is part of the foot-bot's tuned body: it needs "
+                             "<actuator type=\"differential_drive\" body=\"treels\">");
   }
 
  private:
@@ -136,6 +147,10 @@ std::string BodyDerivation::actuatorParam(const DeviceDeclaration& actuator,
   return declaredValue(actuator, *devices_.actuators.find(actuator.type), name);
 }
 
+std::string BodyDerivation::sensorParam(const DeviceDeclaration& sensor, const std::string& name) const {
+  return declaredValue(sensor, *devices_.sensors.find(sensor.type), name);
+}
+
 Eigen::Isometry3d BodyDerivation::poseInRoot(const Joint& joint) const {
   Eigen::Isometry3d pose = joint.origin.isometry();
   for (std::string link = joint.parent; link != model().root_link;) {
@@ -151,9 +166,7 @@ std::optional<RigidMass> BodyDerivation::rigidMass(std::string_view device, std:
   const Link& root = *model().link(model().root_link);
   const Eigen::Matrix3d turn = root.inertial_origin.orientation.toRotationMatrix();
   const Eigen::Matrix3d inertia = turn * root.inertia * turn.transpose();  // in the body's axes
-  const auto inertial = file_.inertials.find(root.name);
-  const SourceLocation& where =
-      inertial != file_.inertials.end() ? inertial->second : link(root.name);
+  const SourceLocation& where = inertial(root.name);
   if (!(inertia.diagonal().minCoeff() > 0)) {
     error(where, std::string(device) + ": root link '" + root.name +
                      "' needs an <inertial> with positive moments: the " + std::string(body) +

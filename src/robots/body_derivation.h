@@ -61,6 +61,11 @@ class BodyDerivation {
   // Where the file writes the link or joint of that name.
   const SourceLocation& link(const std::string& name) const { return file_.links.at(name); }
   const SourceLocation& joint(const std::string& name) const { return file_.joints.at(name); }
+  // Where the file writes the link's <inertial>, or the link when it has none.
+  const SourceLocation& inertial(const std::string& name) const {
+    const auto it = file_.inertials.find(name);
+    return it != file_.inertials.end() ? it->second : link(name);
+  }
 
   void error(SourceLocation where, std::string message) {
     errors_.push_back(Diagnostic{std::move(where), std::move(message)});
@@ -72,6 +77,7 @@ class BodyDerivation {
   const DeviceDeclaration* actuator(std::string_view type) const;
   // The actuator's attribute as written, or the registry's default for it.
   std::string actuatorParam(const DeviceDeclaration& actuator, const std::string& name) const;
+  std::string sensorParam(const DeviceDeclaration& sensor, const std::string& name) const;
 
   // The joint's frame in the root link frame, through any intermediate
   // links (every joint at 0).

@@ -27,6 +27,8 @@ void registerDownwardCamera(SensorRegistry& sensors, ActuatorRegistry& actuators
 void registerUpwardCamera(SensorRegistry& registry);
 void registerDistanceScanner(SensorRegistry& registry);
 void registerArmCamera(SensorRegistry& registry);
+void registerJointMotor(ActuatorRegistry& registry);
+void registerJointState(SensorRegistry& registry);
 
 DeviceRegistries builtinDevices() {
   static const auto registries = [] {
@@ -55,6 +57,8 @@ DeviceRegistries builtinDevices() {
     registerUpwardCamera(sensors);
     registerDistanceScanner(sensors);
     registerArmCamera(sensors);
+    registerJointMotor(actuators);
+    registerJointState(sensors);
     return both;
   }();
   return {registries.first, registries.second};

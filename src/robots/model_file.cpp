@@ -87,6 +87,10 @@ Joint toJoint(const urdf::Joint& in) {
     out.effort = in.limits->effort;
     out.velocity = in.limits->velocity;
   }
+  if (in.dynamics) {
+    out.damping = in.dynamics->damping;
+    out.friction = in.dynamics->friction;
+  }
   return out;
 }
 
@@ -187,7 +191,28 @@ class Reader {
         else if (!links_.contains(link))
           error(*e, "joint '" + name + "': " + end + " link '" + link + "' is not defined");
       }
+    checkLimits();
     if (errors_.empty()) checkTree();
+  }
+
+  // urdfdom refuses these without saying where: a revolute or prismatic
+  // joint needs a <limit>, and a <limit> needs its effort and velocity.
+  void checkLimits() {
+    for (const auto& [name, joint] : joints_) {
+      const std::string type = joint->Attribute("type") ? joint->Attribute("type") : "";
+      const TiXmlElement* limit = joint->FirstChildElement("limit");
+      if (!limit && (type == "revolute" || type == "prismatic")) {
+        error(*joint, "joint '" + name + "' is " + type +
+                          ": it needs <limit lower=\"...\" upper=\"...\" effort=\"...\" velocity=\"...\"/>");
+        continue;
+      }
+      if (!limit) continue;
+      for (const char* attribute : {"effort", "velocity"})
+        if (!limit->Attribute(attribute))
+          error(*limit, "joint '" + name + "': <limit> needs " + attribute + "=\"...\" (" +
+                            (std::string(attribute) == "effort" ? "N m or N, the motor's force" : "rad/s or m/s") +
+                            "; URDF requires it)");
+    }
   }
 
   // Links joined into a tree: urdfdom leaks the links of a loop (found by
@@ -280,8 +305,10 @@ class Reader {
   void fillModel(const TiXmlElement& robot) {
     out_.model.name = urdf_->getName();
     out_.model.root_link = urdf_->getRoot()->name;
-    for (const auto* e = robot.FirstChildElement("link"); e; e = e->NextSiblingElement("link"))
+    for (const auto* e = robot.FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
       out_.model.links.push_back(toLink(*urdf_->getLink(e->Attribute("name"))));
+      readContact(*e, out_.model.links.back());
+    }
     for (const auto* e = robot.FirstChildElement("joint"); e; e = e->NextSiblingElement("joint"))
       out_.model.joints.push_back(toJoint(*urdf_->getJoint(e->Attribute("name"))));
   }
@@ -313,6 +340,19 @@ class Reader {
       g.origin = toPose(collision->origin);
     }
     return out;
+  }
+
+  // PyBullet's extension, which urdfdom skips: <contact><lateral_friction
+  // value="..."/></contact> in a link.
+  void readContact(const TiXmlElement& link, Link& out) {
+    const TiXmlElement* contact = link.FirstChildElement("contact");
+    const TiXmlElement* friction = contact ? contact->FirstChildElement("lateral_friction") : nullptr;
+    if (!friction) return;
+    const char* value = friction->Attribute("value");
+    const auto number = value ? parseNumber(value) : std::nullopt;
+    if (!number || *number < 0)
+      return error(*friction, "<lateral_friction> needs value=\"...\", a friction coefficient of 0 or more");
+    out.friction = *number;
   }
 
   Shape toShape(const urdf::Geometry& in) {

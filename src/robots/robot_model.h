@@ -62,6 +62,9 @@ struct Link {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2, about the inertial origin
   std::vector<Geometry> visuals;
   std::vector<Geometry> collisions;
+  // Its contacts' friction coefficient (<contact><lateral_friction>); NaN:
+  // not given.
+  double friction = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Joint {
@@ -74,6 +77,7 @@ struct Joint {
   double lower = 0, upper = 0;  // rad or m (revolute, prismatic)
   double effort = 0;            // N m or N, 0 = none given
   double velocity = 0;          // rad/s or m/s, 0 = none given
+  double damping = 0, friction = 0;  // <dynamics>: N m s/rad (N s/m) and N m (N)
 };
 
 // A sensor or actuator as declared in the model, e.g.

@@ -1,9 +1,13 @@
-// A wheeled body: the differential_drive declaration and the two wheels it
-// names, the body itself the root link's collision cylinder (the footprint).
+// A wheeled body: the differential_drive declaration and the wheels it
+// names. Its body is either the links and joints the URDF gives, the wheels
+// driven (body="links"), or the foot-bot's tuned model: the root link's
+// collision cylinder over two treels (body="treels").
+#include <cmath>
 #include <optional>
 #include <string>
 
 #include "control/device_types.h"
+#include "robots/articulated_derivation.h"
 #include "robots/body_derivation.h"
 #include "robots/device_declarations.h"
 
@@ -67,7 +71,7 @@ void checkBody(BodyDerivation& body, const DeviceDeclaration& drive) {
                "differential_drive: the body is no taller than its wheels' radius");
 }
 
-void deriveWheels(BodyDerivation& body, const DeviceDeclaration& drive, const Geometry* footprint) {
+void deriveTreels(BodyDerivation& body, const DeviceDeclaration& drive, const Geometry* footprint) {
   const std::string& root = body.model().root_link;
   if (!footprint)
     return body.error(body.link(root), "root link '" + root +
@@ -105,6 +109,109 @@ void deriveWheels(BodyDerivation& body, const DeviceDeclaration& drive, const Ge
                      formatNumber(spec.max_wheel_speed / spec.wheel_radius) + " rad/s");
   }
   checkBody(body, drive);
+}
+
+// The rim of a wheel: how far its collision reaches from the joint's axis.
+std::optional<double> rimRadius(const world::ArticulatedLink& wheel, const Vec3& axis) {
+  double rim = 0;
+  const auto reach = [&](const Vec3& p) { rim = std::max(rim, (p - p.dot(axis) * axis).norm()); };
+  for (const world::CollisionShape& c : wheel.collisions) {
+    switch (c.kind) {
+      case world::CollisionShape::Kind::cylinder:
+      case world::CollisionShape::Kind::sphere:
+        // A tyre about the axis, or a ball: its radius from the shape's centre.
+        rim = std::max(rim, (c.origin.translation() - c.origin.translation().dot(axis) * axis).norm() +
+                                c.size.x());
+        break;
+      case world::CollisionShape::Kind::box:
+        for (int corner = 0; corner < 8; ++corner)
+          reach(c.origin * Vec3(c.size.cwiseProduct(
+                               Vec3((corner & 1) - 0.5, (corner >> 1 & 1) - 0.5, (corner >> 2 & 1) - 0.5))));
+        break;
+      case world::CollisionShape::Kind::convex_hull:
+        for (const Vec3& p : c.points) reach(c.origin * p);
+        break;
+    }
+  }
+  if (rim <= 0) return std::nullopt;
+  return rim;
+}
+
+// g, for the default wheel torque.
+constexpr double kGravity = 9.81;
+// A wheel joint with no <limit effort>: all wheels together push with half
+// the robot's weight, what rubber on a floor (friction about 0.5) carries.
+constexpr double kDefaultTraction = 0.5;
+
+// The body the links make, its wheels the joints the drive names on each
+// side (several a side: skid steering).
+void deriveLinks(BodyDerivation& body, const DeviceDeclaration& drive) {
+  world::ArticulatedSpec* spec = deriveArticulated(body);
+  if (!spec) return;
+  world::BodySpec& out = body.model().body;
+  std::vector<std::string> sides[2] = {jointNames(body.actuatorParam(drive, "left_joint")),
+                                       jointNames(body.actuatorParam(drive, "right_joint"))};
+  double radius_sum = 0, y_sum[2] = {0, 0};
+  std::size_t count = 0;
+  for (int side = 0; side < 2; ++side) {
+    const std::string key = side == 0 ? "left_joint" : "right_joint";
+    if (sides[side].empty()) body.error(attribute(drive, key), "differential_drive: " + key + " names no joint");
+    for (const std::string& name : sides[side]) {
+      const std::size_t k = spec->joint(name);
+      const Joint* urdf = body.model().joint(name);
+      if (!urdf || k == spec->joints.size() ||
+          spec->joints[k].kind == world::ArticulatedJoint::Kind::prismatic) {
+        body.error(attribute(drive, key), "differential_drive: '" + name +
+                                              "' is not a continuous or revolute joint of this model");
+        continue;
+      }
+      world::ArticulatedJoint& joint = spec->joints[k];
+      const world::ArticulatedLink& wheel = spec->links[joint.child];
+      const Eigen::Isometry3d frame = spec->links[joint.parent].at_rest * joint.in_parent;
+      const Vec3 axis = frame.rotation() * joint.axis;
+      // Turning about +y rolls a wheel forwards (+x).
+      if (std::abs(axis.y()) < 0.7) {
+        body.error(body.joint(name), "wheel joint '" + name +
+                                         "' does not turn about the robot's left-right axis (y): its axis is " +
+                                         formatNumber(axis.x()) + " " + formatNumber(axis.y()) + " " +
+                                         formatNumber(axis.z()) + " in the root link's frame");
+        continue;
+      }
+      const auto rim = rimRadius(wheel, joint.axis);
+      if (!rim) {
+        body.error(body.link(wheel.name), "wheel link '" + wheel.name + "' has no collision to roll on");
+        continue;
+      }
+      auto& wheels = side == 0 ? spec->left_wheels : spec->right_wheels;
+      wheels.push_back({k, axis.y() > 0 ? 1.0 : -1.0, *rim});
+      radius_sum += *rim;
+      y_sum[side] += frame.translation().y();
+      ++count;
+    }
+  }
+  if (!body.errors().empty()) return;
+  const double wheel_count = static_cast<double>(count);
+  const double default_torque = kDefaultTraction * out.mass * kGravity * (radius_sum / wheel_count) / wheel_count;
+  for (auto* wheels : {&spec->left_wheels, &spec->right_wheels})
+    for (const world::DrivenWheel& w : *wheels)
+      if (!(spec->joints[w.joint].effort > 0)) spec->joints[w.joint].effort = default_torque;
+  out.wheel_radius = radius_sum / wheel_count;
+  out.wheel_separation = y_sum[0] / static_cast<double>(sides[0].size()) -
+                         y_sum[1] / static_cast<double>(sides[1].size());
+  out.max_wheel_torque = spec->joints[spec->left_wheels.front().joint].effort;
+  if (const auto max_speed = parseNumber(body.actuatorParam(drive, "max_speed")))
+    out.max_wheel_speed = *max_speed;
+  if (out.wheel_separation < 1e-3)
+    body.error(attribute(drive, "right_joint"),
+               "differential_drive: the left wheels are not left of the right ones (+y is left)");
+}
+
+void deriveWheels(BodyDerivation& body, const DeviceDeclaration& drive, const Geometry* footprint) {
+  const std::string kind = body.actuatorParam(drive, "body");
+  if (kind == "treels") return deriveTreels(body, drive, footprint);
+  if (kind == "links") return deriveLinks(body, drive);
+  body.error(attribute(drive, "body"), "differential_drive: body is 'links' (the URDF's links and joints) or "
+                                       "'treels' (the foot-bot's tuned body), not '" + kind + "'");
 }
 
 }  // namespace

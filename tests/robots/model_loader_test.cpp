@@ -27,6 +27,7 @@ struct RingParams {
 struct DriveParams {
   std::string left_joint, right_joint;
   double max_speed = 0.1;
+  std::string body = "links";
 };
 struct NoParams {};
 struct MountParams {
@@ -75,7 +76,8 @@ DeviceRegistries testDevices() {
         ParamSchema<DriveParams>()
             .text("left_joint", &DriveParams::left_joint, "joint")
             .text("right_joint", &DriveParams::right_joint, "joint")
-            .number("max_speed", &DriveParams::max_speed, "m/s", 0.001, 10));
+            .number("max_speed", &DriveParams::max_speed, "m/s", 0.001, 10)
+            .text("body", &DriveParams::body, "links or treels"));
     return r;
   }();
   return {sensors, actuators};
@@ -218,7 +220,8 @@ INSTANTIATE_TEST_SUITE_P(
                                     .gripper = {},
                                     .flight = {},
                                     .climbing = {},
-                                    .power = {}},
+                                    .power = {},
+                                    .articulated = {}},
                                    kRingSensors,
                                    {"differential_drive", "led_ring", "prey_holder"},
                                    {{"proximity_ring.count", "16"},
@@ -243,7 +246,8 @@ INSTANTIATE_TEST_SUITE_P(
                                                 .break_force = 50},
                                     .flight = {},
                                     .climbing = {},
-                                    .power = {}},
+                                    .power = {},
+                                    .articulated = {}},
                                    kRingSensors + kAssemblySensors,
                                    {"differential_drive", "led_ring", "prey_holder", "gripper"},
                                    {{"proximity_ring.count", "24"},
@@ -269,7 +273,8 @@ INSTANTIATE_TEST_SUITE_P(
                                        .break_force = 50},
                            .flight = {},
                            .climbing = {},
-                           .power = {}},
+                           .power = {},
+                                    .articulated = {}},
                           std::vector<std::string>{"proximity_ring", "light_ring",
                                                    "ground_sensors", "omnidirectional_camera",
                                                    "range_and_bearing"} +
@@ -290,7 +295,8 @@ INSTANTIATE_TEST_SUITE_P(
                                     .gripper = {},
                                     .flight = {.present = true},
                                     .climbing = {},
-                                    .power = {}},
+                                    .power = {},
+                                    .articulated = {}},
                                    {"altimeter", "optical_flow", "battery", "ceiling_magnet",
                                     "downward_camera", "upward_camera", "range_and_bearing",
                                     "distance_scanner"},
@@ -308,7 +314,8 @@ INSTANTIATE_TEST_SUITE_P(
                                     .gripper = {},
                                     .flight = {},
                                     .climbing = {.present = true, .arms = {.present = true}},
-                                    .power = {}},
+                                    .power = {},
+                                    .articulated = {}},
                                    {"rope", "arm_encoders", "arm_camera", "arm_camera",
                                     "arm_camera", "proximity_ring", "grippable_ring",
                                     "range_and_bearing"},
@@ -642,7 +649,7 @@ TEST_F(InlineModel, DeviceDeclarationsKeepEveryAttributeButType) {
   const auto model = load(wheeledRobot(R"(  <swarmsim>
     <sensor type="proximity_ring" count="16" range="0.15"/>
     <sensor type="ground_sensors"/>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"/>
   </swarmsim>
 )"));
   ASSERT_TRUE(model.ok()) << formatAll(model.errors());
@@ -659,7 +666,7 @@ TEST_F(InlineModel, DeviceDeclarationsKeepEveryAttributeButType) {
 
 TEST_F(InlineModel, WheeledBodyIsDerivedWithTheRegistryDefaultSpeed) {
   const auto model = load(wheeledRobot(R"(  <swarmsim>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"/>
   </swarmsim>
 )"));
   ASSERT_TRUE(model.ok()) << formatAll(model.errors());
@@ -678,7 +685,7 @@ TEST_F(InlineModel, WheeledBodyIsDerivedWithTheRegistryDefaultSpeed) {
 // reach max_speed is refused at the joint.
 TEST_F(InlineModel, AMotorSlowerThanItsMaxSpeedIsRefused) {
   std::string text = wheeledRobot(R"(  <swarmsim>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint" max_speed="0.2"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint" max_speed="0.2"/>
   </swarmsim>
 )");
   const auto error = onlyError(load(text));
@@ -686,14 +693,20 @@ TEST_F(InlineModel, AMotorSlowerThanItsMaxSpeedIsRefused) {
   EXPECT_NE(error.message.find("must exceed max_speed / wheel radius = 10 rad/s"), std::string::npos) << error.message;
 }
 
-TEST_F(InlineModel, WithoutADriveOnlyFootprintAndMassAreDerived) {
-  const auto model = load(wheeledRobot(""));
+// Its wheels' joints are joints still: never one rigid body that ignores them.
+TEST_F(InlineModel, WithoutADriveItsJointsMakeABodyOfLinksWhoseRootNeedsAMass) {
+  const auto error = onlyError(load(wheeledRobot("")));
+  EXPECT_EQ(error.where.line, 2);
+  EXPECT_EQ(error.message, "link 'base' has no mass (it is the root): give it an <inertial> with a mass and inertia");
+  std::string massive = wheeledRobot("");
+  replaceAll(massive, R"(<link name="base">)",
+             R"(<link name="base"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>)");
+  const auto model = load(massive);
   ASSERT_TRUE(model.ok()) << formatAll(model.errors());
-  const world::BodySpec defaults;
-  EXPECT_DOUBLE_EQ(model->body.radius, 0.05);
-  EXPECT_DOUBLE_EQ(model->body.mass, 0.1);
-  EXPECT_DOUBLE_EQ(model->body.wheel_separation, defaults.wheel_separation);
-  EXPECT_DOUBLE_EQ(model->body.max_wheel_speed, defaults.max_wheel_speed);
+  ASSERT_TRUE(model->body.articulated);
+  EXPECT_EQ(model->body.articulated->joints.size(), 2u);
+  EXPECT_DOUBLE_EQ(model->body.mass, 0.2);
+  EXPECT_NEAR(model->body.radius, 0.06, 1e-9);  // the wheels (upright cylinders here) reach farthest
 }
 
 TEST_F(InlineModel, UnknownDeviceTypeListsTheValidOnes) {
@@ -727,8 +740,8 @@ TEST_F(InlineModel, TwoSensorsOfATypeThatAllowsOneAreRefused) {
 
 TEST_F(InlineModel, TwoActuatorsOfOneTypeAreRefused) {
   const auto error = onlyError(load(wheeledRobot(R"(  <swarmsim>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"/>
   </swarmsim>
 )")));
   EXPECT_EQ(error.where.line, 9);
@@ -764,7 +777,7 @@ TEST_F(InlineModel, ASensorMayHaveItsOwnNoiseInPlaceOfTheScenarios) {
   const auto model = load(wheeledRobot(R"(  <swarmsim>
     <sensor type="proximity_ring" noise="0.002"/>
     <sensor type="ground_sensors"/>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"/>
   </swarmsim>
 )"));
   ASSERT_TRUE(model.ok()) << formatAll(model.errors());
@@ -787,7 +800,7 @@ TEST_F(InlineModel, ASensorsNoiseOutsideZeroToOneIsLocated) {
 
 TEST_F(InlineModel, AnActuatorHasNoNoise) {
   const auto error = onlyError(load(wheeledRobot(R"(  <swarmsim>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"
               noise="0.1"/>
   </swarmsim>
 )")));
@@ -851,7 +864,7 @@ TEST_F(InlineModel, BadPowerValuesAreLocated) {
 
 TEST_F(InlineModel, DriveNamingAMissingJoint) {
   const auto error = onlyError(load(wheeledRobot(R"(  <swarmsim>
-    <actuator type="differential_drive" left_joint="left_axle" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_axle" right_joint="right_joint"/>
   </swarmsim>
 )")));
   EXPECT_EQ(error.where.line, 8);
@@ -861,7 +874,7 @@ TEST_F(InlineModel, DriveNamingAMissingJoint) {
 
 TEST_F(InlineModel, WheelsThatCannotSteerOrStickOutAreRefused) {
   std::string same_place = wheeledRobot(R"(  <swarmsim>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"/>
   </swarmsim>
 )");
   std::string outside = same_place;
@@ -877,7 +890,7 @@ TEST_F(InlineModel, WheelsThatCannotSteerOrStickOutAreRefused) {
 
 TEST_F(InlineModel, WheelLinkWithoutACylinder) {
   const auto result = load(wheeledRobot(R"(  <swarmsim>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"/>
   </swarmsim>
 )",
                                         "<sphere radius=\"0.02\"/>"));
@@ -903,7 +916,7 @@ TEST_F(InlineModel, BadFlightValueNamesTheAttribute) {
 
 TEST_F(InlineModel, ARobotThatDrivesCannotFly) {
   const auto error = onlyError(load(wheeledRobot(R"(  <swarmsim>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"/>
     <actuator type="flight"/>
   </swarmsim>
 )"),
@@ -1161,7 +1174,7 @@ TEST_F(InlineModel, ClimbingBodyNeedsItsPrincipalAxesAlongTheBodys) {
 
 TEST_F(InlineModel, ARobotClimbsFliesOrDrives) {
   const auto drives = onlyError(load(wheeledRobot(R"(  <swarmsim>
-    <actuator type="differential_drive" left_joint="left_joint" right_joint="right_joint"/>
+    <actuator type="differential_drive" body="treels" left_joint="left_joint" right_joint="right_joint"/>
     <actuator type="rope_launcher"/>
   </swarmsim>
 )"),
