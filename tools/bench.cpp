@@ -17,11 +17,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "behaviours/builtin_controllers.h"
 #include "plugins/catalogue.h"
@@ -249,6 +253,7 @@ constexpr const char* k5x2 = R"(name: bench_5x2
 description: swarmsim_bench, study foot-bots in a 5 m x 2 m arena
 parameters:
   robots: 40
+  model: footbot_study
 sensor_noise: 0.1
 physics:
   control_step: 0.2
@@ -264,7 +269,7 @@ lights:
   - {position: [5, 1, 0.3], intensity: 1.0}
 robots:
   - group: footbots
-    model: footbot_study
+    model: ${model}
     count: ${robots}
     placement: {stripe: [1, 4]}
     level_of_detail: dynamic
@@ -356,15 +361,40 @@ Prepared handbot(std::uint64_t seed, long steps) {
 }
 
 scenario::ScenarioDefinition load5x2(const std::string& terrain, long robots,
-                                     std::uint64_t seed, long steps) {
+                                     std::uint64_t seed, long steps,
+                                     const std::string& model = "footbot_study") {
   scenario::LoadOptions options;
-  options.parameters = {{"robots", std::to_string(robots)}};
+  options.parameters = {{"robots", std::to_string(robots)}, {"model", model}};
   options.seed = seed;
   options.catalogue = &catalogue();
   auto definition = bench::orExit(scenario::loadScenarioText(
       std::string(k5x2) + terrain, SWARMSIM_SOURCE_DIR "/tools/bench_5x2.yaml", options));
   definition.control_steps = steps;
   return definition;
+}
+
+// The study foot-bot as a generic body of its links and joints (its
+// differential_drive's body="links", without the gripper and the ring,
+// which are the tuned body's), written once to a temporary file: the
+// generic body's cost beside the tuned one's.
+const std::string& genericFootBot() {
+  static const std::string path = [] {
+    std::ifstream in(SWARMSIM_SOURCE_DIR "/models/urdf/footbot_study.urdf");
+    std::string text, line;
+    while (std::getline(in, line)) {
+      if (line.find("\"gripper\"") != std::string::npos || line.find("grippable_ring") != std::string::npos ||
+          line.find("\"traction\"") != std::string::npos || line.find("turret_speed") != std::string::npos)
+        continue;
+      const auto treels = line.find("body=\"treels\"");
+      if (treels != std::string::npos) line.replace(treels, 14, "body=\"links\"");
+      text += line + "\n";
+    }
+    const auto file = std::filesystem::temp_directory_path() /
+                      ("swarmsim_bench_generic_footbot_" + std::to_string(getpid()) + ".urdf");
+    std::ofstream(file) << text;
+    return file.string();
+  }();
+  return path;
 }
 
 // Centre distance of a gripped pair of study foot-bots: the jaw (0.071 m
@@ -504,6 +534,9 @@ int main(int argc, char** argv) {
       return prepareOrExit(load5x2(terrain, 40, seed, steps));
     };
   };
+  auto generic5x2 = [](std::uint64_t seed, long steps) {
+    return prepareOrExit(load5x2("", 40, seed, steps, genericFootBot()));
+  };
   auto paired = [](bool gripped, bool still) {
     return [gripped, still](std::uint64_t seed, long steps) {
       return pairs(gripped, still, seed, steps);
@@ -523,6 +556,8 @@ int main(int argc, char** argv) {
       {"E1 x3.54", "dynamic", 500, 50 / k, 1.5, onE1("dynamic", 500, to500), 0, -1, 1},
       {"E1 x5", "dynamic", 1000, 20 / k, 0, onE1("dynamic", 1000, 5), 0, -1, 1},
       {"5x2 flat", "dynamic", 40, 500 / k_5x2, 25, on5x2(""), 0, -1, 1},
+      // The same robots as their links and joints (issue 25: at most x 1.5).
+      {"5x2 flat links", "dynamic", 40, 500 / k_5x2, 0, generic5x2, 0, -1, 1},
       {"5x2 bumps", "dynamic", 40, 500 / k_5x2, 3, on5x2(kBumps), kStripFrom, kStripTo, 1},
       {"5x2 troughs", "dynamic", 40, 500 / k_5x2, 3, on5x2(kTroughs), kStripFrom, kStripTo, 1},
       {"5x2 pairs open", "dynamic", 40, 500 / k_5x2, 0, paired(false, false), 0, -1, 1},
@@ -624,6 +659,7 @@ int main(int argc, char** argv) {
   compare("E1 plugin kinematic 40", "E1 built-in kinematic 40");
   compare("E1 observed kinematic 40", "E1 built-in kinematic 40");
   compare("5x2 flat dynamic 40", "E1 dynamic 40");
+  compare("5x2 flat links dynamic 40", "5x2 flat dynamic 40");
   compare("5x2 bumps dynamic 40", "5x2 flat dynamic 40");
   compare("5x2 troughs dynamic 40", "5x2 flat dynamic 40");
   compare("5x2 pairs gripped dynamic 40", "5x2 pairs open dynamic 40", true);

@@ -23,6 +23,7 @@
 #include "common/install_paths.h"
 #include "plugins/catalogue.h"
 #include "robots/device.h"
+#include "robots/model_loader.h"
 #include "scenario/scenario_loader.h"
 #include "experiment/distributed.h"
 #include "model/prediction.h"
@@ -173,10 +174,12 @@ Runs no simulation; answers in milliseconds.
 )") + kPluginOption;
 
 const std::string kValidateUsage = std::string(R"(usage: swarmsim validate SCENARIO [--param NAME=VALUE]... [--seed N]
+       swarmsim validate MODEL.urdf
 
 Loads SCENARIO, its robot models and controllers, and places its robots;
 reports every error with file, line, column and key, and exits 2 if there is
-any; runs nothing.
+any; runs nothing. Given a .urdf, loads that robot model alone and says what
+body it makes (docs/models.md).
 )") + kPluginOption;
 
 const std::string kGraphUsage = std::string(R"(usage: swarmsim graph SCENARIO [--param NAME=VALUE]...
@@ -608,7 +611,39 @@ int report(const Arguments& a) {
   return kOk;
 }
 
+// What body a model makes, in a few words.
+std::string bodyOf(const robots::RobotModel& model) {
+  const world::BodySpec& b = model.body;
+  if (b.flight.present) return "a flying body (the eye-bot's)";
+  if (b.climbing.present) return "a climbing body (the hand-bot's)";
+  if (!b.articulated) {
+    const bool drives = std::any_of(model.actuators.begin(), model.actuators.end(), [](const auto& d) {
+      return d.type == device_types::kDifferentialDrive;
+    });
+    return drives ? "the foot-bot's tuned wheeled body (treels)" : "one rigid body";
+  }
+  const auto& spec = *b.articulated;
+  std::string text = "links and joints: " + std::to_string(spec.links.size()) + " rigid parts, " +
+                     std::to_string(spec.joints.size()) + " movable joints";
+  if (spec.fixed_base) text += ", fixed to the world";
+  if (!spec.left_wheels.empty())
+    text += ", driving on " + std::to_string(spec.left_wheels.size() + spec.right_wheels.size()) + " wheels";
+  return text;
+}
+
+int validateModel(const std::string& path) {
+  const auto model = robots::loadRobotModel(path, robots::builtinDevices());
+  if (!model) {
+    std::cerr << formatAll(model.errors());
+    return kBadInput;
+  }
+  std::cout << path << ": ok (robot " << model->name << ", " << formatNumber(model->body.mass) << " kg, "
+            << bodyOf(*model) << ")\n";
+  return kOk;
+}
+
 int validate(const Arguments& a) {
+  if (a.scenario.ends_with(".urdf")) return validateModel(a.scenario);
   const auto simulation = build(a);
   if (!simulation) return kBadInput;
   const auto& d = simulation->scenario().definition;

@@ -6,6 +6,7 @@
 #include "behaviours/handbot_climb.h"
 #include "behaviours/handbot_transport.h"
 #include "behaviours/harvester_storer.h"
+#include "behaviours/joint_poses.h"
 #include "behaviours/ratio_forager.h"
 #include "behaviours/shelf_marker.h"
 #include "control/controller.h"
@@ -26,6 +27,8 @@ const ControllerRegistry& builtinControllers() {
     r.add<HandbotPorter, HandbotPorterParams>("handbot_porter", "E6 foot-bot: grip a lit hand-bot's ring with the team, carry it to the storage under the light", HandbotPorterParams::schema());
     r.add<EyebotShelfMarker, EyebotShelfMarkerParams>("eyebot_shelf_marker", "E6 eye-bot: find a shelf of an unclaimed type, hang from the ceiling before it, broadcast its type", EyebotShelfMarkerParams::schema());
     r.add<Idle, Idle::Params>("idle", "commands nothing: a passenger, or an obstacle that stands", ParamSchema<Idle::Params>());
+    r.add<JointPoses, JointPosesParams>("joint_poses", "any robot with a joint_motor: its joints through a list of poses, each held a while", JointPosesParams::schema());
+    r.add<Drive, DriveParams>("drive", "any robot with a differential_drive: its wheels at set rim speeds", DriveParams::schema());
     return r;
   }();
   return registry;

@@ -99,7 +99,9 @@ BodyKind bodyKind(const robots::RobotModel& model, Scene& scene,
   const auto poses = linkPoses(model);
   // The body's frame and each moving link's world frame, in the root
   // link's frame at rest.
-  std::vector<Eigen::Isometry3d> frames{Eigen::Isometry3d::Identity()};
+  // (An articulated body's frame is below its root link's, on the floor.)
+  const double root_height = model.body.articulated ? model.body.articulated->root_height : 0;
+  std::vector<Eigen::Isometry3d> frames{Eigen::Isometry3d(Eigen::Translation3d(0, 0, -root_height))};
   for (const auto& moving : model.moving_links) {
     kind.moving_links.push_back(moving.link);
     frames.push_back(poses.at(moving.link) * moving.frame.isometry());

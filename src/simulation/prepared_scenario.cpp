@@ -40,9 +40,17 @@ Result<std::shared_ptr<const RobotHardware>> buildHardware(const std::string& fi
 constexpr double kMaxDynamicSubstep = 0.02;  // s
 constexpr double kMinDynamicWheelRadius = 0.005;  // m
 
+// An articulated body whose wheels' motors give `torque` (N m).
+std::shared_ptr<const world::ArticulatedSpec> withWheelTorque(const world::ArticulatedSpec& spec, double torque) {
+  auto out = std::make_shared<world::ArticulatedSpec>(spec);
+  for (const auto* wheels : {&out->left_wheels, &out->right_wheels})
+    for (const world::DrivenWheel& w : *wheels) out->joints[w.joint].effort = torque;
+  return out;
+}
+
 std::optional<std::string> dynamicProblem(const world::BodySpec& body,
                                           const world::PhysicsSettings& physics) {
-  const bool wheeled = !body.flight.present && !body.climbing.present;
+  const bool wheeled = !body.flight.present && !body.climbing.present && !body.articulated;
   if (wheeled)
     if (auto problem = world::dynamicWheeledProblem(body)) return problem;
   if (wheeled && body.wheel_radius < kMinDynamicWheelRadius)
@@ -235,7 +243,17 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
                             "the floor)"});
       continue;
     }
-    if (group.wheel_torque) body.max_wheel_torque = *group.wheel_torque;
+    if (body.articulated && body.articulated->left_wheels.empty() &&
+        body.level_of_detail != world::LevelOfDetail::dynamic) {
+      errors.push_back({group.model_where, "model '" + hardware->model->name +
+                                               "' has joints but no differential_drive: its joints move at "
+                                               "level_of_detail: dynamic only"});
+      continue;
+    }
+    if (group.wheel_torque) {
+      body.max_wheel_torque = *group.wheel_torque;
+      if (body.articulated) body.articulated = withWheelTorque(*body.articulated, *group.wheel_torque);
+    }
     if (body.level_of_detail == world::LevelOfDetail::dynamic)
       if (auto problem = dynamicProblem(body, prepared->definition.world.physics)) {
         errors.push_back({group.model_where, "level_of_detail dynamic: " + *problem});
@@ -263,7 +281,7 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
       std::any_of(prepared->groups.begin(), prepared->groups.end(), [](const PreparedGroup& group) {
         const world::BodySpec& body = group.body;
         return body.level_of_detail == world::LevelOfDetail::dynamic && !body.flight.present &&
-               !body.climbing.present;
+               !body.climbing.present && !(body.articulated && body.articulated->left_wheels.empty());
       });
   if (auto problem = mapProblem(prepared->definition)) errors.push_back(*problem);
   if (errors.empty()) reportFaultMisfits(*prepared, errors);  // groups line up with the definition's

@@ -14,6 +14,22 @@ TEST(Cli, AMalformedScenarioGivesALocatedErrorAndStatusTwo) {
       << result.output;
 }
 
+TEST(Cli, ValidateTellsWhatBodyAModelMakesOrWhereItIsWrong) {
+  for (const auto* model : {"rover", "round_caster", "arm5", "mesh_wheels"}) {
+    const auto result = swarmsim("validate " SWARMSIM_SOURCE_DIR "/models/urdf/generic/" + std::string(model) + ".urdf");
+    EXPECT_EQ(result.status, 0) << result.output;
+    EXPECT_NE(result.output.find(": ok (robot " + std::string(model) + ", "), std::string::npos) << result.output;
+  }
+  const auto arm = swarmsim("validate " SWARMSIM_SOURCE_DIR "/models/urdf/generic/arm5.urdf");
+  EXPECT_NE(arm.output.find("2.201 kg, links and joints: 6 rigid parts, 5 movable joints, fixed to the world"),
+            std::string::npos)
+      << arm.output;
+  const auto floating = swarmsim("validate " SWARMSIM_TEST_DATA "/cli/floating_joint.urdf");
+  EXPECT_EQ(floating.status, 2);
+  EXPECT_NE(floating.output.find("floating_joint.urdf:5:3: joint 'free' is floating"), std::string::npos)
+      << floating.output;
+}
+
 TEST(Cli, AnUndeclaredParameterIsRefusedAndNothingIsWritten) {
   const fs::path out = freshDirectory("bad-param");
   const auto result = swarmsim("run " + kNarrow + " --param robts=3 --out " + out.string());
