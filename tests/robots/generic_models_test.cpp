@@ -254,6 +254,45 @@ TEST(GenericModels, AJointSwarmsimCannotSimulateIsRefusedNotIgnored) {
   EXPECT_NE(model.errors().front().message.find("is floating"), std::string::npos);
 }
 
+// A 0.2 kg carriage on a vertical rail fixed to the world: a prismatic
+// joint along +z from 0 to 0.3 m.
+std::string lift(const std::string& damping = "") {
+  return R"(<robot name="lift">
+  <link name="world"/>
+  <link name="rail"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0 0 0.2"/><geometry><box size="0.02 0.02 0.4"/></geometry></collision></link>
+  <joint name="base" type="fixed"><parent link="world"/><child link="rail"/></joint>
+  <link name="carriage"><inertial><mass value="0.2"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><geometry><box size="0.05 0.05 0.02"/></geometry></collision></link>
+  <joint name="slide" type="prismatic"><parent link="rail"/><child link="carriage"/><origin xyz="0.04 0 0.05"/>
+    <axis xyz="0 0 1"/><limit lower="0" upper="0.3" effort="10" velocity="0.2"/>)" + damping + R"(</joint>
+</robot>)";
+}
+
+TEST(GenericModels, APrismaticJointLiftsToItsTargetFallsWhenOffAndStopsAtItsLimits) {
+  const auto model = loadRobotModelText(lift(), "/tmp/lift.urdf", builtinDevices());
+  ASSERT_TRUE(model) << model.errors().front().message;
+  OneRobot r(*model);
+  JointControl& j = r.joints();
+  j.drive(0, JointDrive::position, 0.2);
+  world::testing::stepFor(r.w, 3.0);
+  EXPECT_NEAR(j.state(0).position, 0.2, 0.002);  // up: along +z
+  EXPECT_NEAR(r.w.movingLink(r.id, 0).position.z(), 0.05 + 0.2, 0.002);
+  EXPECT_NEAR(j.state(0).effort, 0.2 * 9.81, 0.1);  // it carries the carriage's weight
+  j.drive(0, JointDrive::velocity, 1.0);  // capped at 0.2 m/s
+  r.w.step();
+  r.w.step();
+  EXPECT_NEAR(j.state(0).velocity, 0.2, 0.01);
+  world::testing::stepFor(r.w, 1.0);
+  EXPECT_NEAR(j.state(0).position, 0.3, 0.005);  // at its upper limit
+  j.drive(0, JointDrive::off, 0);
+  world::testing::stepFor(r.w, 1.0);
+  EXPECT_NEAR(j.state(0).position, 0.0, 0.005);  // fallen to its lower limit
+  j.drive(0, JointDrive::effort, 3.0);  // more than its weight: it rises
+  world::testing::stepFor(r.w, 0.4);
+  EXPECT_GT(j.state(0).position, 0.05);
+}
+
 TEST(GenericModels, JointDevicesNameMovableJointsAndAMotorNeedsAnEffortLimit) {
   const auto devices = [](const std::string& block) {
     std::string text = twoLinks(R"(<inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/>)",
