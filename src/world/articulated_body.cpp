@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <optional>
 
 #include "world/bullet_conversions.h"
 #include "world/rolling_contacts.h"
@@ -22,6 +23,9 @@ constexpr double kServoTime = 0.05;
 // s: the servo's integral time, four of its proportional ones (no overshoot
 // on the test arm).
 constexpr double kIntegralTime = 0.2;
+// rad or m: how far a speed servo's joint may fall behind where its speed
+// would have taken it, before the servo lets go of the difference.
+constexpr double kMaxLag = 0.05;
 
 // m: a mesh's convex hull is this much larger than the mesh, enough for
 // Bullet's contact search and below what a robot's motion shows.
@@ -73,6 +77,41 @@ constexpr int kJointIterations = 100;
 // and 0x5357'0002.)
 constexpr int kRollingTag = 0x5357'0003;
 
+// The round tyre a continuous joint's one collision makes, in its link's
+// frame (the joint's: the axle passes through its origin along `axis`): a
+// cylinder about the axle, a ball on it, or a mesh's hull about it;
+// nullopt for anything else, which keeps Bullet's own contacts.
+std::optional<RoundTyre> roundTyre(const CollisionShape& c, const Vec3& axis) {
+  const Vec3 centre = c.origin.translation();
+  const Vec3 on_axle = axis * centre.dot(axis);
+  const auto tyre = [&](const Vec3& middle, double rim) {
+    return RoundTyre(world::toBullet(axis), world::toBullet(middle), rim);
+  };
+  const bool centred = (centre - on_axle).norm() < 1e-6;
+  switch (c.kind) {
+    case CollisionShape::Kind::cylinder:
+      if (!centred || std::abs((c.origin.rotation() * Vec3::UnitZ()).dot(axis)) < 0.999) return std::nullopt;
+      return tyre(on_axle, c.size.x());
+    case CollisionShape::Kind::sphere:
+      if (!centred) return std::nullopt;
+      return tyre(on_axle, c.size.x());
+    case CollisionShape::Kind::convex_hull: {
+      double rim = 0, low = INFINITY, high = -INFINITY;
+      for (const Vec3& point : c.points) {
+        const Vec3 p = c.origin * point;
+        const double along = p.dot(axis);
+        low = std::min(low, along);
+        high = std::max(high, along);
+        rim = std::max(rim, (p - along * axis).norm());
+      }
+      return tyre(axis * (low + high) / 2, rim + kHullMargin);
+    }
+    case CollisionShape::Kind::box:
+      break;
+  }
+  return std::nullopt;
+}
+
 double wrap(double angle) {
   while (angle > M_PI) angle -= 2 * M_PI;
   while (angle < -M_PI) angle += 2 * M_PI;
@@ -100,14 +139,13 @@ ArticulatedBody::ArticulatedBody(const BodyContext& context, const BodySpec& spe
   joints_.reserve(spec_->joints.size());
   for (const ArticulatedJoint& j : spec_->joints) addJoint(j);
   for (const ArticulatedJoint& j : spec_->joints) {
+    if (j.kind != ArticulatedJoint::Kind::continuous) continue;
+    const auto& collisions = spec_->links[j.child].collisions;
+    if (collisions.size() != 1) continue;
+    const auto tyre = roundTyre(collisions.front(), j.axis);
+    if (!tyre) continue;
     Link& wheel = links_[j.child];
-    if (j.kind != ArticulatedJoint::Kind::continuous || wheel.parts.size() != 1 ||
-        spec_->links[j.child].collisions.empty() || !wheel.parts.front()->isConvex())
-      continue;
-    wheel.tyre = static_cast<const btConvexShape*>(wheel.parts.front().get());
-    wheel.tyre_frame = wheel.shape->getChildTransform(0);
-    // The joint's axis in the tyre's frame: the child's link frame is the joint's.
-    wheel.axle = (wheel.inertial * wheel.tyre_frame).getBasis().transpose() * world::toBullet(j.axis);
+    wheel.tyre = std::make_unique<RoundTyre>(*tyre);
     wheel.body->setUserIndex2(kRollingTag);
     wheel.body->setUserPointer(&wheel);
   }
@@ -125,7 +163,7 @@ void ArticulatedBody::prepareContacts(btPersistentManifold** manifolds, int coun
       if (!other->isStaticObject() || !(shape->isConvex() || shape->getShapeType() == STATIC_PLANE_PROXYTYPE))
         continue;
       const auto* wheel = static_cast<const Link*>(body->getUserPointer());
-      rollContacts(m, *body, *wheel->tyre, body->getWorldTransform() * wheel->tyre_frame, &wheel->axle);
+      rollContacts(m, *body, *wheel->tyre, body->getWorldTransform() * wheel->inertial.inverse());
     }
   }
 }
@@ -203,6 +241,7 @@ std::size_t ArticulatedBody::joint(std::string_view name) const {
 void ArticulatedBody::drive(std::size_t k, JointDrive mode, double target) {
   Joint& j = joints_.at(k);
   if (mode != j.mode || target != j.target) j.integral = 0;
+  if (mode != j.mode) j.reference = j.position;
   j.mode = std::isfinite(target) ? mode : JointDrive::off;
   j.target = std::isfinite(target) ? target : 0;
 }
@@ -275,10 +314,18 @@ void ArticulatedBody::applyMotor(Joint& j, double dt) {
       force = s.effort;
       break;
     }
-    case JointDrive::velocity:
-      speed = std::clamp(j.target, -speed_limit, speed_limit);
+    case JointDrive::velocity: {
+      // A speed servo on the encoder, as a motor controller has: it follows
+      // where the speed asked would have taken the joint, up to kMaxLag
+      // behind (a stalled wheel does not wind it up). Bullet's motor alone
+      // let a braked rover's wheels turn at 0.024 rad/s, and it crept.
+      const double asked = std::clamp(j.target, -speed_limit, speed_limit);
+      const double lag = std::clamp(j.reference - j.position, -kMaxLag, kMaxLag);
+      speed = std::clamp(asked + lag / kServoTime, -speed_limit, speed_limit);
+      j.reference = j.position + lag + asked * dt;
       force = s.effort;
       break;
+    }
   }
   const bool motor = force > 0;
   const double push = j.mode == JointDrive::effort ? std::clamp(j.target, -s.effort, s.effort) : 0;

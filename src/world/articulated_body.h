@@ -11,6 +11,7 @@
 
 #include "world/body.h"
 #include "world/joint_feedback.h"
+#include "world/rolling_contacts.h"
 
 namespace swarmsim::world {
 
@@ -53,9 +54,7 @@ class ArticulatedBody final : public Body, public JointControl {
     std::vector<std::unique_ptr<btCollisionShape>> parts;
     std::unique_ptr<btRigidBody> body;
     btTransform inertial = btTransform::getIdentity();  // the centre of mass frame in the link's frame
-    const btConvexShape* tyre = nullptr;  // a link that rolls: its one convex shape,
-    btTransform tyre_frame = btTransform::getIdentity();  // there in the centre of mass frame
-    btVector3 axle{0, 0, 0};                             // its joint's axis in the tyre's frame
+    std::unique_ptr<RoundTyre> tyre;  // a link that rolls: its tyre, in its frame
   };
   struct Joint {
     const ArticulatedJoint* spec = nullptr;
@@ -64,6 +63,7 @@ class ArticulatedBody final : public Body, public JointControl {
     JointDrive mode = JointDrive::off;
     double target = 0;
     double integral = 0;     // rad s or m s: the position servo's
+    double reference = 0;    // rad or m: where the speed servo would have the joint
     double position = 0;     // unwrapped (continuous joints turn on past pi)
     double last_angle = 0;   // the hinge's, wrapped, after the last sub-step
     double effort_sum = 0;   // N m s or N s over this control step

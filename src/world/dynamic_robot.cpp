@@ -362,7 +362,7 @@ void DynamicWheeledRobot::prepareContacts(btPersistentManifold** manifolds, int 
       // flat: left out, its old points braked the wheels at every speed.)
       const btCollisionShape* shape = other->getCollisionShape();
       if (other->isStaticObject() && (shape->isConvex() || shape->getShapeType() == STATIC_PLANE_PROXYTYPE))
-        rollContacts(m, *body, robot->wheel_shape_, body->getWorldTransform());
+        rollContacts(m, *body, ShapeTyre(robot->wheel_shape_), body->getWorldTransform());
     }
   }
   batch.sides.clear();

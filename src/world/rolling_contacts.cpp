@@ -10,17 +10,23 @@ constexpr double kSameNormal = 0.985;
 
 }  // namespace
 
-void rollContacts(btPersistentManifold& m, const btCollisionObject& wheel, const btConvexShape& shape,
-                  const btTransform& t, const btVector3* axle) {
+btVector3 ShapeTyre::lowest(const btVector3& down) const { return shape_.localGetSupportingVertex(down); }
+
+btVector3 RoundTyre::lowest(const btVector3& down) const {
+  const btVector3 across = down - axle_ * down.dot(axle_);
+  const btScalar length = across.length();
+  return centre_ + (length > 0 ? across * (rim_ / length) : btVector3(0, 0, 0));
+}
+
+void rollContacts(btPersistentManifold& m, const btCollisionObject& wheel, const Tyre& tyre,
+                  const btTransform& t) {
   const bool wheel_is_a = m.getBody0() == &wheel;
   btManifoldPoint kept[4];
   int count = 0;
   for (int k = 0; k < m.getNumContacts(); ++k) {
     btManifoldPoint point = m.getContactPoint(k);
     const btVector3 up = wheel_is_a ? point.m_normalWorldOnB : -point.m_normalWorldOnB;  // ground to wheel
-    btVector3 support = shape.localGetSupportingVertex(t.getBasis().transpose() * -up);
-    if (axle) support -= *axle * support.dot(*axle);
-    const btVector3 on_wheel = t * support;
+    const btVector3 on_wheel = t * tyre.lowest(t.getBasis().transpose() * -up);
     const btVector3& ground = wheel_is_a ? point.m_positionWorldOnB : point.m_positionWorldOnA;
     point.m_distance1 = (on_wheel - ground).dot(up);
     const btVector3 on_ground = on_wheel - up * point.m_distance1;

@@ -16,11 +16,41 @@ namespace swarmsim::world {
 // wheel, which has turned up with the wheel, and kept from step to step
 // that error grew (a wheel rolling fast down a ramp sank into it).
 //
-// `shape` is the wheel's convex tyre, at `t` in the world. Given `axle`
-// (a unit vector in the shape's frame), the points move to the middle of
-// the tread: a flat tyre's support is one of its rims, whichever a rounding
-// error picks.
-void rollContacts(btPersistentManifold& m, const btCollisionObject& wheel, const btConvexShape& shape,
-                  const btTransform& t, const btVector3* axle = nullptr);
+// `tyre` is the wheel's, in its frame at `t` in the world.
+class Tyre {
+ public:
+  // Its point farthest along `down` (a unit vector), in its frame.
+  virtual btVector3 lowest(const btVector3& down) const = 0;
+
+ protected:
+  ~Tyre() = default;
+};
+void rollContacts(btPersistentManifold& m, const btCollisionObject& wheel, const Tyre& tyre,
+                  const btTransform& t);
+
+// A convex collision shape's own support point (the foot-bot's wheels).
+class ShapeTyre final : public Tyre {
+ public:
+  explicit ShapeTyre(const btConvexShape& shape) : shape_(shape) {}
+  btVector3 lowest(const btVector3& down) const override;
+
+ private:
+  const btConvexShape& shape_;
+};
+
+// A round tyre of radius `rim` about `axle` (a unit vector) through `centre`:
+// its point is in the middle of its tread, where a flat tyre's support is one
+// of its rims (whichever a rounding error picks), and it is round where a
+// mesh's hull is a polygon (whose corners, met in turn, turned a braked
+// robot 0.02 rad/s).
+class RoundTyre final : public Tyre {
+ public:
+  RoundTyre(const btVector3& axle, const btVector3& centre, btScalar rim) : axle_(axle), centre_(centre), rim_(rim) {}
+  btVector3 lowest(const btVector3& down) const override;
+
+ private:
+  btVector3 axle_, centre_;
+  btScalar rim_;
+};
 
 }  // namespace swarmsim::world

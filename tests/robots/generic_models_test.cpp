@@ -105,6 +105,21 @@ TEST(GenericModels, TheRoverDrivesOneMetreStraightOnFourWheelsAtItsCommandedSpee
       EXPECT_NEAR(r.joints().state(wheel.joint).velocity * wheel.sign * wheel.radius, kSpeed, 0.01 * kSpeed);
 }
 
+TEST(GenericModels, ARoverAndAMeshWheeledRobotToldToStandStillStayWhereTheyAre) {
+  for (const auto* name : {"rover.urdf", "mesh_wheels.urdf"}) {
+    SCOPED_TRACE(name);
+    OneRobot r(load(name));
+    r.w.setWheelSpeeds(r.id, 0, 0);
+    world::testing::stepFor(r.w, 1.0);
+    const world::Pose2 start = r.w.pose(r.id);
+    world::testing::stepFor(r.w, 10.0);
+    // (Bullet's wheel motors alone let them creep 14 and 17 mm in these 10 s.)
+    EXPECT_NEAR(r.w.pose(r.id).x, start.x, 0.001);
+    EXPECT_NEAR(r.w.pose(r.id).y, start.y, 0.001);
+    EXPECT_NEAR(r.w.pose(r.id).yaw, start.yaw, 0.002);
+  }
+}
+
 TEST(GenericModels, TheRoverTurnsOnTheSpotBySkidSteering) {
   OneRobot r(load("rover.urdf"));
   world::testing::stepFor(r.w, 0.5);
