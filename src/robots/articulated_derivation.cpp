@@ -109,6 +109,7 @@ class Articulation {
   // to it; the links on its movable joints start parts of their own.
   void merge(const std::string& name, std::size_t index, const Eigen::Isometry3d& in_part) {
     part_of_[name] = index;
+    spec_.links[index].urdf_links.emplace_back(name, in_part);
     const Link& link = *model_.link(name);
     checkInertia(link);
     Part& part = parts_[index];

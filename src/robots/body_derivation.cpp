@@ -7,6 +7,7 @@
 #include "control/device_types.h"
 #include "robots/articulated_derivation.h"
 #include "robots/device_declarations.h"
+#include "robots/sensor_mounts.h"
 
 namespace swarmsim::robots {
 
@@ -47,6 +48,7 @@ class Derivation : public BodyDerivation {
     else if (std::ranges::any_of(model().joints, [](const Joint& j) { return j.kind != Joint::Kind::fixed; }))
       deriveArticulated(*this);
     checkJointDevices(*this);
+    mountSensors(*this);
     if (model().body.articulated)
       for (const auto* part : {sensor(types::kGrippableRing), actuator(types::kGripper)})
         if (part)

@@ -14,6 +14,7 @@
 #include "control/random.h"
 #include "control/readings.h"
 #include "control/registry.h"
+#include "robots/robot_model.h"
 #include "world/world.h"
 
 namespace swarmsim::robots {
@@ -50,7 +51,14 @@ struct SensingContext {
   std::span<const world::BodyId> nearby;
   RandomStream& random;              // the robot's own stream
   double noise;                      // relative uniform noise: reading *= 1 + U(-noise, noise)
+  // A sensor on a link (DeviceDeclaration::mount): the link's frame in the
+  // world now; nullptr: the sensor sits on the body.
+  const world::LinkPose* mount = nullptr;
 };
+
+// Where a mounted sensor is now: its body's pose, or the part's the mount is on,
+// times the mount's place there.
+world::LinkPose mountPose(const world::World& world, world::BodyId body, const SensorMount& mount);
 
 // A reading with the scenario's uniform multiplicative noise. Zero stays
 // zero without a draw (most of a ring reads nothing most of the time).
@@ -85,17 +93,26 @@ inline double relativeAngle(const world::Vec2& heading, const world::Vec2& offse
 // Calls seen(other, distance, angle) for every robot whose centre is within
 // `range` of this robot's centre with no wall in between, if wanted(other)
 // says it emits what the sensor detects.
+// A sensor on a link (context.mount) looks from the link, along its heading.
 template <class Wanted, class Seen>
 void forEachRobotInSight(const SensingContext& context, double range, Wanted&& wanted,
                          Seen&& seen) {
-  const world::Vec2 self(context.pose.x, context.pose.y);
+  const world::Vec2 self = context.mount ? world::Vec2(context.mount->position.head<2>())
+                                         : world::Vec2(context.pose.x, context.pose.y);
+  world::Vec2 heading = context.heading;
+  if (context.mount) {
+    const world::Vec3 ahead = context.mount->orientation * world::Vec3::UnitX();
+    heading = world::Vec2(ahead.x(), ahead.y()).normalized();
+  }
   const auto centres = context.world.centres();
   for (world::BodyId other : context.nearby) {
     if (!wanted(other)) continue;
     const world::Vec2 offset = centres[other] - self;
     const double distance = offset.norm();
-    if (distance > range || !context.world.inLineOfSight(context.body, other)) continue;
-    seen(other, distance, relativeAngle(context.heading, offset));
+    if (distance > range) continue;
+    if (context.mount ? context.world.wallsBlock(self, centres[other]) : !context.world.inLineOfSight(context.body, other))
+      continue;
+    seen(other, distance, relativeAngle(heading, offset));
   }
 }
 

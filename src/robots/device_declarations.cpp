@@ -72,7 +72,8 @@ class Declarations {
   void declare(const TiXmlElement& e, const Registry& registry,
                std::vector<DeviceDeclaration>& out) {
     const std::string path = "swarmsim/" + e.ValueStr() + "[" + std::to_string(out.size()) + "]";
-    DeviceDeclaration& device = out.emplace_back(DeviceDeclaration{{}, {}, at(e, path)});
+    DeviceDeclaration& device = out.emplace_back();
+    device.where = at(e, path);
     constexpr bool kSensor = std::is_same_v<Registry, SensorRegistry>;
     for (const auto* a = e.FirstAttribute(); a; a = a->Next()) {
       if (a->NameTStr() == "type")

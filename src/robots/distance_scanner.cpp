@@ -14,9 +14,10 @@ namespace {
 
 struct DistanceScannerParams {
   long count = 24;                   // readings per turn, evenly spaced from the front
-  double range = 1.5;                // m, from the body's rim
-  double height = 0.1;               // m above the body's bottom
+  double range = 1.5;                // m, from the body's rim (on a link: from the link)
+  double height = 0.1;               // m above the body's bottom (on a link: above its origin)
   double rotation_speed = 2 * M_PI;  // rad/s, counter-clockwise
+  std::string link;                  // the URDF link it sits on; empty: the body's axis
 };
 
 class DistanceScanner : public Sensor {
@@ -41,9 +42,14 @@ class DistanceScanner : public Sensor {
     const std::span<const world::Vec2> directions(ring_.directions);
     const std::size_t before_wrap = std::min(distances.size(), directions.size() - first);
     const auto measure = [&](std::span<const world::Vec2> rays, std::span<double> into) {
-      if (!rays.empty())
-        context.world.rimRayDistances(context.body, p_.height, rays, p_.range, context.nearby,
-                                      into);
+      if (rays.empty()) return;
+      if (!context.mount)
+        return context.world.rimRayDistances(context.body, p_.height, rays, p_.range, context.nearby, into);
+      // On a link: from `height` above its origin, in its horizontal plane.
+      const world::LinkPose& at = *context.mount;
+      const world::Vec3 ahead = at.orientation * world::Vec3::UnitX();
+      context.world.rayDistances(context.body, at.position + world::Vec3(0, 0, p_.height),
+                                 std::atan2(ahead.y(), ahead.x()), rays, p_.range, context.nearby, into);
     };
     measure(directions.subspan(first, before_wrap), std::span(distances).first(before_wrap));
     measure(directions.first(distances.size() - before_wrap),
@@ -77,7 +83,10 @@ void registerDistanceScanner(SensorRegistry& registry) {
           .number("rotation_speed", &P::rotation_speed,
                   "how fast it turns, counter-clockwise (rad/s); a turn a step or faster reads "
                   "every angle every step",
-                  0.01, 1000));
+                  0.01, 1000)
+          .text("link", &P::link,
+                "the URDF link it sits on (none: the body's axis, distances from the rim); its height "
+                "then above that link's origin, its distances from there"));
 }
 
 }  // namespace swarmsim::robots

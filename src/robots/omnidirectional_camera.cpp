@@ -10,6 +10,7 @@ namespace {
 struct OmnidirectionalCameraParams {
   double range = 0.6;    // m, centre to centre
   double height = 0.29;  // m, the mirror's height (documentation and rendering)
+  std::string link;      // the URDF link it sits on; empty: the body's axis
 };
 
 class OmnidirectionalCamera : public Sensor {
@@ -40,7 +41,10 @@ void registerOmnidirectionalCamera(SensorRegistry& registry) {
       "omnidirectional camera: LED colour, angle and distance of lit robots in range, walls block",
       ParamSchema<P>()
           .number("range", &P::range, "how far LEDs are seen, centre to centre (m)", 0.01, 20)
-          .number("height", &P::height, "height of the camera mirror (m)", 0, 3));
+          .number("height", &P::height, "height of the camera mirror (m)", 0, 3)
+          .text("link", &P::link,
+                "the URDF link it sits on (none: the body's axis); angles and distances then from that "
+                "link, along its heading"));
 }
 
 }  // namespace swarmsim::robots

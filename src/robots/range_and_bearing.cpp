@@ -12,7 +12,8 @@ namespace {
 
 struct ReceiverParams {
   double range = 3.0;   // m, emitter to receiver
-  double height = 0.1;  // m above the body's bottom
+  double height = 0.1;  // m above the body's bottom (on a link: above its origin)
+  std::string link;     // the URDF link it sits on; empty: the body's axis
 };
 
 class RangeAndBearingReceiver : public Sensor {
@@ -21,8 +22,11 @@ class RangeAndBearingReceiver : public Sensor {
 
   void read(const SensingContext& context, ReadingBuffers& out) const override {
     out.range_and_bearing.clear();
-    const world::Vec3 receiver = onAxis(context.world, context.body, p_.height);
-    const Eigen::Quaterniond to_body = context.world.orientation(context.body).conjugate();
+    const world::LinkPose on = context.mount ? *context.mount
+                                             : world::LinkPose{context.world.position(context.body),
+                                                               context.world.orientation(context.body)};
+    const world::Vec3 receiver = on.position + on.orientation * world::Vec3(0, 0, p_.height);
+    const Eigen::Quaterniond to_body = on.orientation.conjugate();
     forEachRobotInView(
         context, receiver,
         [&](world::BodyId other) -> std::optional<world::Vec3> {
@@ -72,8 +76,10 @@ void registerRangeAndBearing(SensorRegistry& sensors, ActuatorRegistry& actuator
       ParamSchema<ReceiverParams>()
           .number("range", &ReceiverParams::range, "reception range, emitter to receiver (m)", 0.01,
                   50)
-          .number("height", &ReceiverParams::height, "the receiver above the body's bottom (m)", 0,
-                  3));
+          .number("height", &ReceiverParams::height,
+                  "the receiver above the body's bottom, or above its link's origin (m)", 0, 3)
+          .text("link", &ReceiverParams::link,
+                "the URDF link it sits on (none: the body's axis); its bearings then in that link's frame"));
   actuators.add<RangeAndBearingEmitter, EmitterParams>(
       std::string(device_types::kRangeAndBearing),
       "range-and-bearing emitter: makes the robot visible and sends Commands::message",

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,15 @@ struct Joint {
   double damping = 0, friction = 0;  // <dynamics>: N m s/rad (N s/m) and N m (N)
 };
 
+// Where a sensor sits whose declaration names a link (link="..."): that
+// link's frame, fixed on part `part` of the body: 0, the body itself (its
+// frame the centre of its bottom, as World::position); k, an articulated
+// body's part k (World::movingLink(k - 1)).
+struct SensorMount {
+  std::size_t part = 0;
+  Pose3 in_part;
+};
+
 // A sensor or actuator as declared in the model, e.g.
 // <sensor type="proximity_ring" count="24" range="0.15" height="0.06"/>.
 struct DeviceDeclaration {
@@ -89,6 +99,7 @@ struct DeviceDeclaration {
   // A sensor's own relative noise (its "noise" attribute), in place of the
   // scenario's sensor_noise; NaN: the scenario's.
   double noise = std::numeric_limits<double>::quiet_NaN();
+  std::optional<SensorMount> mount;  // a sensor on a link: where
 };
 
 // A link that the world moves as a body of its own (world::World::movingLink).

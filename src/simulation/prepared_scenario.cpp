@@ -26,9 +26,14 @@ Result<std::shared_ptr<const RobotHardware>> buildHardware(const std::string& fi
   for (const auto& d : hardware->model->sensors) {
     hardware->sensors.push_back(devices.sensors.find(d.type)->create(d.params));
     hardware->sensor_noise.push_back(d.noise);
+    hardware->sensor_mounts.push_back(d.mount);
     hardware->sensing_reach = std::max(hardware->sensing_reach, hardware->sensors.back()->bodyReach());
   }
   hardware->sensing_reach += hardware->model->body.radius;
+  // A sensor on a link may be anywhere on the body, up to its radius out.
+  if (std::any_of(hardware->sensor_mounts.begin(), hardware->sensor_mounts.end(),
+                  [](const auto& mount) { return mount.has_value(); }))
+    hardware->sensing_reach += hardware->model->body.radius;
   for (const auto& d : hardware->model->actuators)
     hardware->actuators.push_back(devices.actuators.find(d.type)->create(d.params));
   return std::shared_ptr<const RobotHardware>(std::move(hardware));
@@ -247,6 +252,14 @@ Result<std::shared_ptr<const PreparedScenario>> prepare(scenario::ScenarioDefini
         body.level_of_detail != world::LevelOfDetail::dynamic) {
       errors.push_back({group.model_where, "model '" + hardware->model->name +
                                                "' has joints but no differential_drive: its joints move at "
+                                               "level_of_detail: dynamic only"});
+      continue;
+    }
+    if (body.level_of_detail != world::LevelOfDetail::dynamic &&
+        std::any_of(hardware->model->sensors.begin(), hardware->model->sensors.end(),
+                    [](const auto& sensor) { return sensor.mount && sensor.mount->part > 0; })) {
+      errors.push_back({group.model_where, "model '" + hardware->model->name +
+                                               "' has a sensor on a link that moves on a joint: the link moves at "
                                                "level_of_detail: dynamic only"});
       continue;
     }

@@ -22,6 +22,7 @@ struct RobotHardware {
   std::shared_ptr<const robots::RobotModel> model;
   std::vector<std::unique_ptr<robots::Sensor>> sensors;
   std::vector<double> sensor_noise;  // each sensor's own; NaN: the scenario's
+  std::vector<std::optional<robots::SensorMount>> sensor_mounts;  // each sensor's link, if on one
   std::vector<std::unique_ptr<robots::Actuator>> actuators;
   double sensing_reach = 0;  // m from the centre: radius + the longest body reach
 };

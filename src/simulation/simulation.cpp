@@ -260,9 +260,12 @@ void Simulation::sense() {
                         ? &*robot.faults.sensors[k]
                         : nullptr;
       using Mode = scenario::FaultDefinition::Mode;
+      const auto& mount = hardware.sensor_mounts[k];
+      const world::LinkPose mounted = mount ? robots::mountPose(world_, robot.body, *mount) : world::LinkPose{};
       const robots::SensingContext context{
           world_,  robot.body, pose,   heading, signals_, nearby, robot.sensor_noise,
-          fault && fault->mode == Mode::noisy ? fault->noise : std::isnan(own) ? noise : own};
+          fault && fault->mode == Mode::noisy ? fault->noise : std::isnan(own) ? noise : own,
+          mount ? &mounted : nullptr};
       if (!fault || fault->mode == Mode::noisy) {
         hardware.sensors[k]->read(context, robot.buffers);
       } else if (fault->mode == Mode::silent && !fault->silenced) {

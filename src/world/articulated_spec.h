@@ -5,6 +5,7 @@
 // docs/models.md says what each URDF element becomes.
 #include <Eigen/Geometry>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "world/geometry.h"
@@ -32,6 +33,8 @@ struct ArticulatedLink {
   double friction = 1.0;  // with what it touches (<contact><lateral_friction>)
   // Its frame in the root link's frame with every joint at 0.
   Eigen::Isometry3d at_rest = Eigen::Isometry3d::Identity();
+  // The URDF links it is made of (its own first), each's frame in its frame.
+  std::vector<std::pair<std::string, Eigen::Isometry3d>> urdf_links;
 };
 
 struct ArticulatedJoint {

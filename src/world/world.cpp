@@ -556,6 +556,9 @@ struct World::Impl {
       if (b.body) b.energy = b.body->energyUsed(b.energy, dt, b.spec.power);
   }
 
+  void rayFan(BodyId from, const Vec2& c, double z, double yaw, double rim, std::span<const Vec2> directions,
+              double max_range, std::span<const BodyId> candidates, std::span<double> out) const;
+
   void refreshQueries() {
     grid.clear();
     for (BodyId id = 0; id < bodies.size(); ++id) {
@@ -691,12 +694,23 @@ void World::bodiesNear(const Vec2& centre, double radius, BodyId exclude,
 void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> directions,
                             double max_range, std::span<const BodyId> candidates,
                             std::span<double> out) const {
-  assert(out.size() == directions.size());
-  const auto& impl = *impl_;
   const Pose2 p = pose(from);
-  const Vec2 c(p.x, p.y);
-  const double z = position(from).z() + height;  // the rays' height above the floor
-  const double rim = impl.bodies[from].spec.radius;
+  impl_->rayFan(from, {p.x, p.y}, position(from).z() + height, p.yaw, impl_->bodies[from].spec.radius, directions,
+                max_range, candidates, out);
+}
+
+void World::rayDistances(BodyId from, const Vec3& origin, double yaw, std::span<const Vec2> directions,
+                         double max_range, std::span<const BodyId> candidates, std::span<double> out) const {
+  impl_->rayFan(from, origin.head<2>(), origin.z(), yaw, 0, directions, max_range, candidates, out);
+}
+
+// Horizontal rays at height z from the circle of radius `rim` about c,
+// along `directions` turned by `yaw`; `from` is not seen.
+void World::Impl::rayFan(BodyId from, const Vec2& c, double z, double yaw, double rim,
+                         std::span<const Vec2> directions, double max_range, std::span<const BodyId> candidates,
+                         std::span<double> out) const {
+  assert(out.size() == directions.size());
+  const auto& impl = *this;
   const double reach = rim + max_range;
   auto& near = impl.scratch;
   near.clear();
@@ -716,7 +730,7 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
   auto& obstacles = impl.scratch_obstacles;
   obstacles.clear();
   for (std::size_t index = 0; index < impl.obstacles.size(); ++index) {
-    const Vec3 centre = obstaclePosition(index);
+    const Vec3 centre = impl.obstacles[index]->centre();
     const double bound = impl.obstacles[index]->reach(), touch = reach + bound;
     if (std::abs(centre.z() - z) <= bound && (centre.head<2>() - c).squaredNorm() <= touch * touch)
       obstacles.push_back(index);
@@ -725,7 +739,7 @@ void World::rimRayDistances(BodyId from, double height, std::span<const Vec2> di
     std::fill(out.begin(), out.end(), max_range);
     return;
   }
-  const Eigen::Rotation2Dd to_world(p.yaw);
+  const Eigen::Rotation2Dd to_world(yaw);
   for (std::size_t k = 0; k < directions.size(); ++k) {
     const Vec2 dir = to_world * directions[k];
     const Vec2 origin = c + dir * rim;

@@ -106,6 +106,11 @@ class World {
   void rimRayDistances(BodyId from, double height, std::span<const Vec2> directions,
                        double max_range, std::span<const BodyId> candidates,
                        std::span<double> out) const;
+  // The same from a point of the body (a sensor on one of its links): rays
+  // from `origin` (world frame) along `directions` turned by `yaw`, the
+  // distance from there; `from` itself is not seen.
+  void rayDistances(BodyId from, const Vec3& origin, double yaw, std::span<const Vec2> directions,
+                    double max_range, std::span<const BodyId> candidates, std::span<double> out) const;
   // True when an arena wall crosses the straight line a-b.
   bool wallsBlock(const Vec2& a, const Vec2& b) const;
   // True when no arena wall crosses the line between two bodies' centres.

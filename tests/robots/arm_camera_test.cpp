@@ -64,7 +64,7 @@ struct Scene {
     const world::Pose2 p = world.pose(handbot);
     world.bodiesNear({p.x, p.y}, 3, handbot, out.nearby);
     const SensingContext context{world, handbot, p, {std::cos(p.yaw), std::sin(p.yaw)},
-                                 signals, out.nearby, random, 0};
+                                 signals, out.nearby, random, 0, nullptr};
     cameras[static_cast<std::size_t>(camera)]->read(context, out);
     return camera == 0 ? out.nose_camera : out.hand_cameras[static_cast<std::size_t>(camera - 1)];
   }

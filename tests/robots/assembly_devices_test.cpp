@@ -60,7 +60,7 @@ struct Arena {
     ReadingBuffers out;
     const world::Pose2 p = world.pose(who);
     const world::Vec2 heading(std::cos(p.yaw), std::sin(p.yaw));
-    const SensingContext context{world, who, p, heading, signals, out.nearby, random, 0};
+    const SensingContext context{world, who, p, heading, signals, out.nearby, random, 0, nullptr};
     sensor(type)->read(context, out);
     return out;
   }

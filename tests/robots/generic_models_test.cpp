@@ -5,10 +5,12 @@
 
 #include <cmath>
 #include <fstream>
+#include <algorithm>
 #include <iterator>
 
 #include "robots/device.h"
 #include "robots/model_loader.h"
+#include "robots/sensor_bench.h"
 #include "world/world_test_support.h"
 
 namespace swarmsim::robots {
@@ -338,6 +340,99 @@ TEST(GenericModels, ALimitWithoutItsEffortIsALocatedError) {
   EXPECT_EQ(model.errors().front().where.line, 7);
   EXPECT_EQ(model.errors().front().message,
             "joint 'hinge': <limit> needs effort=\"...\" (N m or N, the motor's force; URDF requires it)");
+}
+
+// `urdf` from models/urdf/generic with `block` added to its <swarmsim>.
+Result<RobotModel> withDevices(const std::string& urdf, const std::string& block) {
+  std::ifstream in(generic(urdf));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("<swarmsim>") + 10, 0, block);
+  return loadRobotModelText(text, generic(urdf), builtinDevices());
+}
+
+// The scanner's reading straight ahead of where it sits.
+double ahead(testing::Bench& bench, const Sensor& scanner, world::BodyId who, const SensorMount* mount) {
+  const world::LinkPose at = mount ? mountPose(bench.world, who, *mount) : world::LinkPose{};
+  const auto out = bench.read(scanner, who, mount ? &at : nullptr);
+  for (const auto& r : out.distance_scanner)
+    if (std::abs(r.angle) < 1e-9) return r.distance;
+  ADD_FAILURE() << "no reading straight ahead";
+  return 0;
+}
+
+TEST(SensorsOnLinks, AScannerOnTheRoversRailMeasuresFromTheRail) {
+  const RobotModel rover = load("rover.urdf");  // its scanner: on the rail, 2 cm above it
+  const auto declared = std::ranges::find(rover.sensors, "distance_scanner", &DeviceDeclaration::type);
+  ASSERT_NE(declared, rover.sensors.end());
+  const auto& mount = declared->mount;
+  ASSERT_TRUE(mount);
+  EXPECT_EQ(mount->part, 0u);  // fixed to the chassis
+  EXPECT_LT((mount->in_part.position - Vec3(0.12, 0, 0.17)).norm(), 1e-6) << mount->in_part.position.transpose();
+  const auto scanner = builtinDevices().sensors.find("distance_scanner")->create(declared->params);
+  world::WorldDefinition d = world::testing::squareArena(4);
+  testing::Bench bench(d);
+  const auto id = bench.add(rover.body, {1, 2, 0});  // kinematic: it stands where it is put
+  bench.world.step();
+  EXPECT_NEAR(ahead(bench, *scanner, id, &*mount), 4 - 1.12, 1e-6);  // the wall at x = 4, from the rail
+  EXPECT_NEAR(ahead(bench, *scanner, id, nullptr), 4 - 1 - rover.body.radius, 1e-6);  // from the rim
+}
+
+TEST(SensorsOnLinks, AScannerOnTheArmsTurntableTurnsWithIt) {
+  const auto arm = withDevices("arm5.urdf", R"(<sensor type="distance_scanner" count="4" range="3" height="0" rotation_speed="1000" link="turntable"/>)");
+  ASSERT_TRUE(arm) << arm.errors().front().message;
+  const auto& mount = arm->sensors.front().mount;
+  ASSERT_TRUE(mount);
+  EXPECT_EQ(mount->part, 1u);  // on the part the yaw joint turns
+  const auto scanner = builtinDevices().sensors.find("distance_scanner")->create(arm->sensors.front().params);
+  world::WorldDefinition d = world::testing::squareArena(4);
+  testing::Bench bench(d);
+  world::BodySpec spec = arm->body;
+  spec.level_of_detail = LevelOfDetail::dynamic;
+  const auto id = bench.add(spec, {1, 1, 0});
+  auto& joints = *bench.world.part<JointControl>(id);
+  joints.drive(joints.joint("shoulder_pitch"), JointDrive::position, -1.2);  // the arm up, out of the rays
+  joints.drive(joints.joint("shoulder_yaw"), JointDrive::position, M_PI / 2);  // the turntable to face +y
+  world::testing::stepFor(bench.world, 4.0);
+  EXPECT_NEAR(ahead(bench, *scanner, id, &*mount), 4 - 1, 0.01);  // the wall at y = 4
+}
+
+TEST(SensorsOnLinks, ACameraAndARangeAndBearingReceiverOnALinkSeeFromThere) {
+  // mesh_wheels.urdf's caster is 0.08 m behind its axle, 0.02 m above the floor.
+  const auto robot = withDevices("mesh_wheels.urdf", R"(<sensor type="omnidirectional_camera" range="3" link="caster"/>
+    <sensor type="range_and_bearing" range="3" height="0.18" link="caster"/>)");
+  ASSERT_TRUE(robot) << robot.errors().front().message;
+  world::WorldDefinition d = world::testing::squareArena(4);
+  testing::Bench bench(d);
+  const auto id = bench.add(robot->body, {1, 2, M_PI / 2});  // facing +y
+  const auto other = bench.add(1.8, 2.0, 0);                 // to its right
+  bench.signals[other].leds = colours::red;
+  bench.signals[other].broadcasting = true;
+  bench.signals[other].emitter_height = 0.2;  // level with the receiver: 0.02 + 0.18 m
+  bench.world.step();
+  const auto sensor = [&](std::size_t k) {
+    return builtinDevices().sensors.find(robot->sensors[k].type)->create(robot->sensors[k].params);
+  };
+  const world::Vec2 seen = world::Vec2(1.8, 2.0) - world::Vec2(1.0, 2.0 - 0.08);
+  const world::LinkPose camera_at = mountPose(bench.world, id, *robot->sensors[0].mount);
+  const auto camera = bench.read(*sensor(0), id, &camera_at).camera;
+  ASSERT_EQ(camera.size(), 1u);
+  EXPECT_NEAR(camera[0].distance, seen.norm(), 1e-6);
+  EXPECT_NEAR(camera[0].angle, std::atan2(-seen.x(), seen.y()), 1e-6);  // to the right of +y
+  const world::LinkPose receiver_at = mountPose(bench.world, id, *robot->sensors[1].mount);
+  const auto packets = bench.read(*sensor(1), id, &receiver_at).range_and_bearing;
+  ASSERT_EQ(packets.size(), 1u);
+  EXPECT_NEAR(packets[0].range, seen.norm(), 1e-6);
+  EXPECT_NEAR(packets[0].bearing, std::atan2(-seen.x(), seen.y()), 1e-6);
+  EXPECT_NEAR(packets[0].elevation, 0, 1e-6);
+}
+
+TEST(SensorsOnLinks, OnlySensorsThatCanSitOnALinkNameOneAndItMustExist) {
+  const auto ring = withDevices("rover.urdf", R"(<sensor type="proximity_ring" count="8" link="sensor_rail"/>)");
+  ASSERT_FALSE(ring);
+  EXPECT_NE(ring.errors().front().message.find("link"), std::string::npos) << ring.errors().front().message;
+  const auto nowhere = withDevices("mesh_wheels.urdf", R"(<sensor type="distance_scanner" link="mast"/>)");
+  ASSERT_FALSE(nowhere);
+  EXPECT_EQ(nowhere.errors().front().message, "distance_scanner: no link named 'mast'");
 }
 
 }  // namespace

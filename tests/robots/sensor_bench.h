@@ -43,12 +43,13 @@ struct Bench {
     signals.emplace_back();
     return world.addRobot(spec, at);
   }
-  ReadingBuffers read(const Sensor& sensor, world::BodyId who) {
+  // `mount`: a sensor on a link (SensingContext::mount).
+  ReadingBuffers read(const Sensor& sensor, world::BodyId who, const world::LinkPose* mount = nullptr) {
     ReadingBuffers out;
     const world::Pose2 p = world.pose(who);
     world.bodiesNear({p.x, p.y}, 10, who, out.nearby);
     const world::Vec2 heading(std::cos(p.yaw), std::sin(p.yaw));
-    const SensingContext context{world, who, p, heading, signals, out.nearby, random, noise};
+    const SensingContext context{world, who, p, heading, signals, out.nearby, random, noise, mount};
     sensor.read(context, out);
     return out;
   }

@@ -209,6 +209,8 @@
   <swarmsim>
     <actuator type="differential_drive" body="links" left_joint="front_left_wheel_joint rear_left_wheel_joint" right_joint="front_right_wheel_joint rear_right_wheel_joint" max_speed="0.6"/>
     <sensor type="range_and_bearing" range="3"/>
+    <!-- A laser scanner on the rail, 2 cm above it: its distances from there. -->
+    <sensor type="distance_scanner" count="36" range="4" height="0.02" rotation_speed="62.832" link="sensor_rail"/>
     <actuator type="range_and_bearing"/>
     <actuator type="led_ring" count="4"/>
   </swarmsim>
