@@ -111,32 +111,6 @@ void deriveTreels(BodyDerivation& body, const DeviceDeclaration& drive, const Ge
   checkBody(body, drive);
 }
 
-// The rim of a wheel: how far its collision reaches from the joint's axis.
-std::optional<double> rimRadius(const world::ArticulatedLink& wheel, const Vec3& axis) {
-  double rim = 0;
-  const auto reach = [&](const Vec3& p) { rim = std::max(rim, (p - p.dot(axis) * axis).norm()); };
-  for (const world::CollisionShape& c : wheel.collisions) {
-    switch (c.kind) {
-      case world::CollisionShape::Kind::cylinder:
-      case world::CollisionShape::Kind::sphere:
-        // A tyre about the axis, or a ball: its radius from the shape's centre.
-        rim = std::max(rim, (c.origin.translation() - c.origin.translation().dot(axis) * axis).norm() +
-                                c.size.x());
-        break;
-      case world::CollisionShape::Kind::box:
-        for (int corner = 0; corner < 8; ++corner)
-          reach(c.origin * Vec3(c.size.cwiseProduct(
-                               Vec3((corner & 1) - 0.5, (corner >> 1 & 1) - 0.5, (corner >> 2 & 1) - 0.5))));
-        break;
-      case world::CollisionShape::Kind::convex_hull:
-        for (const Vec3& p : c.points) reach(c.origin * p);
-        break;
-    }
-  }
-  if (rim <= 0) return std::nullopt;
-  return rim;
-}
-
 // g, for the default wheel torque.
 constexpr double kGravity = 9.81;
 // A wheel joint with no <limit effort>: all wheels together push with half
@@ -177,14 +151,18 @@ void deriveLinks(BodyDerivation& body, const DeviceDeclaration& drive) {
                                          formatNumber(axis.z()) + " in the root link's frame");
         continue;
       }
-      const auto rim = rimRadius(wheel, joint.axis);
-      if (!rim) {
-        body.error(body.link(wheel.name), "wheel link '" + wheel.name + "' has no collision to roll on");
+      const auto tyre = wheel.collisions.size() == 1 ? world::tyreOf(wheel.collisions.front(), joint.axis)
+                                                     : std::nullopt;
+      if (!tyre) {
+        body.error(body.link(wheel.name), "wheel link '" + wheel.name +
+                                              "' needs one collision that rolls about its joint's axis: a "
+                                              "cylinder about it, a sphere or a mesh centred on it");
         continue;
       }
+      const double rim = tyre->rim;
       auto& wheels = side == 0 ? spec->left_wheels : spec->right_wheels;
-      wheels.push_back({k, axis.y() > 0 ? 1.0 : -1.0, *rim});
-      radius_sum += *rim;
+      wheels.push_back({k, axis.y() > 0 ? 1.0 : -1.0, rim});
+      radius_sum += rim;
       y_sum[side] += frame.translation().y();
       ++count;
     }

@@ -77,41 +77,6 @@ constexpr int kJointIterations = 100;
 // and 0x5357'0002.)
 constexpr int kRollingTag = 0x5357'0003;
 
-// The round tyre a continuous joint's one collision makes, in its link's
-// frame (the joint's: the axle passes through its origin along `axis`): a
-// cylinder about the axle, a ball on it, or a mesh's hull about it;
-// nullopt for anything else, which keeps Bullet's own contacts.
-std::optional<RoundTyre> roundTyre(const CollisionShape& c, const Vec3& axis) {
-  const Vec3 centre = c.origin.translation();
-  const Vec3 on_axle = axis * centre.dot(axis);
-  const auto tyre = [&](const Vec3& middle, double rim) {
-    return RoundTyre(world::toBullet(axis), world::toBullet(middle), rim);
-  };
-  const bool centred = (centre - on_axle).norm() < 1e-6;
-  switch (c.kind) {
-    case CollisionShape::Kind::cylinder:
-      if (!centred || std::abs((c.origin.rotation() * Vec3::UnitZ()).dot(axis)) < 0.999) return std::nullopt;
-      return tyre(on_axle, c.size.x());
-    case CollisionShape::Kind::sphere:
-      if (!centred) return std::nullopt;
-      return tyre(on_axle, c.size.x());
-    case CollisionShape::Kind::convex_hull: {
-      double rim = 0, low = INFINITY, high = -INFINITY;
-      for (const Vec3& point : c.points) {
-        const Vec3 p = c.origin * point;
-        const double along = p.dot(axis);
-        low = std::min(low, along);
-        high = std::max(high, along);
-        rim = std::max(rim, (p - along * axis).norm());
-      }
-      return tyre(axis * (low + high) / 2, rim + kHullMargin);
-    }
-    case CollisionShape::Kind::box:
-      break;
-  }
-  return std::nullopt;
-}
-
 double wrap(double angle) {
   while (angle > M_PI) angle -= 2 * M_PI;
   while (angle < -M_PI) angle += 2 * M_PI;
@@ -136,16 +101,22 @@ ArticulatedBody::ArticulatedBody(const BodyContext& context, const BodySpec& spe
       links_[a].body->setIgnoreCollisionCheck(links_[b].body.get(), true);
       links_[b].body->setIgnoreCollisionCheck(links_[a].body.get(), true);
     }
+  // A chain (a joint below another) needs more solver iterations; joints on
+  // the root alone (wheels) converge with the world's.
+  in_chain_ = std::any_of(spec_->joints.begin(), spec_->joints.end(),
+                          [](const ArticulatedJoint& j) { return j.parent != 0; });
   joints_.reserve(spec_->joints.size());
   for (const ArticulatedJoint& j : spec_->joints) addJoint(j);
   for (const ArticulatedJoint& j : spec_->joints) {
     if (j.kind != ArticulatedJoint::Kind::continuous) continue;
     const auto& collisions = spec_->links[j.child].collisions;
     if (collisions.size() != 1) continue;
-    const auto tyre = roundTyre(collisions.front(), j.axis);
+    const auto tyre = tyreOf(collisions.front(), j.axis);
     if (!tyre) continue;
+    // A hull is its margin larger than its mesh.
+    const double rim = tyre->rim + (collisions.front().kind == CollisionShape::Kind::convex_hull ? kHullMargin : 0);
     Link& wheel = links_[j.child];
-    wheel.tyre = std::make_unique<RoundTyre>(*tyre);
+    wheel.tyre = std::make_unique<RoundTyre>(world::toBullet(j.axis), world::toBullet(tyre->middle), rim);
     wheel.body->setUserIndex2(kRollingTag);
     wheel.body->setUserPointer(&wheel);
   }
@@ -220,11 +191,7 @@ void ArticulatedBody::addJoint(const ArticulatedJoint& spec) {
     if (spec.kind == ArticulatedJoint::Kind::revolute) hinge->setLimit(spec.lower, spec.upper);
     joint.constraint = std::move(hinge);
   }
-  // A chain (a joint below another) needs them; joints on the root alone
-  // (wheels) converge with the world's.
-  const bool in_chain = std::any_of(spec_->joints.begin(), spec_->joints.end(),
-                                    [](const ArticulatedJoint& j) { return j.parent != 0; });
-  if (in_chain) joint.constraint->setOverrideNumSolverIterations(kJointIterations);
+  if (in_chain_) joint.constraint->setOverrideNumSolverIterations(kJointIterations);
   joint.constraint->setJointFeedback(&joint.feedback);
   joints_.push_back(std::move(joint));
   // The feedback moved with the joint: point the constraint at its new place.

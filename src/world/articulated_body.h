@@ -81,6 +81,7 @@ class ArticulatedBody final : public Body, public JointControl {
   std::shared_ptr<const ArticulatedSpec> spec_;
   std::vector<Link> links_;
   std::vector<Joint> joints_;
+  bool in_chain_ = false;  // some joint hangs below another
   double work_ = 0;  // J the motors did this control step
 };
 

@@ -4,6 +4,9 @@
 // physics engine. The model loader fills it (robots/articulated_derivation.cpp);
 // docs/models.md says what each URDF element becomes.
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,6 +55,45 @@ struct ArticulatedJoint {
   double damping = 0;           // N m per rad/s, or N per m/s
   double friction = 0;          // N m or N, opposing motion
 };
+
+// A tyre that rolls about an axle through its link's origin: the middle of
+// its tread on the axle, and its radius.
+struct TyreShape {
+  Vec3 middle{0, 0, 0};  // in the link's frame
+  double rim = 0;        // m
+};
+
+// The tyre one collision makes about unit `axis` (the link's joint's, in its
+// frame): a cylinder about the axle, a ball on it, a mesh's hull about it;
+// nullopt for anything else, which cannot roll.
+inline std::optional<TyreShape> tyreOf(const CollisionShape& c, const Vec3& axis) {
+  const Vec3 centre = c.origin.translation();
+  const Vec3 on_axle = axis * centre.dot(axis);
+  const bool centred = (centre - on_axle).norm() < 1e-6;
+  switch (c.kind) {
+    case CollisionShape::Kind::cylinder:
+      if (!centred || std::abs((c.origin.rotation() * Vec3::UnitZ()).dot(axis)) < 0.999) return std::nullopt;
+      return TyreShape{on_axle, c.size.x()};
+    case CollisionShape::Kind::sphere:
+      if (!centred) return std::nullopt;
+      return TyreShape{on_axle, c.size.x()};
+    case CollisionShape::Kind::convex_hull: {
+      double rim = 0, low = INFINITY, high = -INFINITY;
+      for (const Vec3& point : c.points) {
+        const Vec3 p = c.origin * point;
+        const double along = p.dot(axis);
+        low = std::min(low, along);
+        high = std::max(high, along);
+        rim = std::max(rim, (p - along * axis).norm());
+      }
+      if (c.points.empty()) return std::nullopt;
+      return TyreShape{axis * (low + high) / 2, rim};
+    }
+    case CollisionShape::Kind::box:
+      break;
+  }
+  return std::nullopt;
+}
 
 // A wheel the differential drive turns: its joint, +1 when the joint's
 // positive direction rolls the robot forwards, and the rim's radius.

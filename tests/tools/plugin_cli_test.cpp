@@ -27,7 +27,7 @@ TEST(PluginCli, ListShowsAPluginsTypesUnderTheLibraryTheyComeFrom) {
   EXPECT_EQ(result.status, 0) << result.output;
   const auto at = result.output.find("plugin " + fs::canonical(kGood).string() + " (hash ");
   ASSERT_NE(at, std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("built against swarmsim 0.2.0):\n  controllers:\n    test_wanderer: ", at),
+  EXPECT_NE(result.output.find("built against swarmsim 0.2.1):\n  controllers:\n    test_wanderer: ", at),
             std::string::npos)
       << result.output.substr(at);
   EXPECT_NE(result.output.find("  observers:\n    test_spread: ", at), std::string::npos);
